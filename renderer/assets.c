@@ -1,0 +1,520 @@
+/* assets: Assimp import, material rules of the original engine, texture decoding. */
+#include "assets.h"
+
+#include <assimp/cimport.h>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "stb_image.h"
+
+/* The original's default when a material has no shininess (OBJ without Ns). */
+#define EM_DEFAULT_SHININESS 86.0f
+
+/* As the original: flat normals where a file has none (a cube stays a cube), tangents
+ * for normal maps; vertices are not joined, so flat normals stay flat. */
+static const unsigned IMPORT_FLAGS = aiProcess_Triangulate | aiProcess_GenNormals |
+                                     aiProcess_CalcTangentSpace | aiProcess_SortByPType |
+                                     aiProcess_ValidateDataStructure;
+
+/* ---------------------------------------------------------------- small helpers */
+
+static char *copy_string(const char *text)
+{
+    size_t length = strlen(text) + 1;
+    char *copy = malloc(length);
+    if (copy)
+        memcpy(copy, text, length);
+    return copy;
+}
+
+static void *grow(void *array, int count, size_t element_size)
+{
+    /* capacity doubles at powers of two, so a push is amortised O(1) */
+    if (count & (count - 1))
+        return array;
+    size_t capacity = count ? (size_t)count * 2 : 4;
+    return realloc(array, capacity * element_size);
+}
+
+/* ---------------------------------------------------------------- images */
+
+static void flip_rows(unsigned char *pixels, int width, int height)
+{
+    size_t row = (size_t)width * 4;
+    unsigned char *swap = malloc(row);
+    if (!swap)
+        return;
+    for (int y = 0; y < height / 2; y++) {
+        unsigned char *top = pixels + (size_t)y * row;
+        unsigned char *bottom = pixels + (size_t)(height - 1 - y) * row;
+        memcpy(swap, top, row);
+        memcpy(top, bottom, row);
+        memcpy(bottom, swap, row);
+    }
+    free(swap);
+}
+
+static int find_image(const em_assets *assets, const char *name)
+{
+    for (int i = 0; i < assets->image_count; i++)
+        if (strcmp(assets->images[i].name, name) == 0)
+            return i;
+    return EM_NO_IMAGE;
+}
+
+/* Takes ownership of pixels (top row first, RGBA8). */
+static int add_image(em_assets *assets, const char *name, unsigned char *pixels, int width,
+                     int height)
+{
+    em_image *images = grow(assets->images, assets->image_count, sizeof *images);
+    char *name_copy = copy_string(name);
+    if (images)
+        assets->images = images;
+    if (!images || !name_copy) {
+        free(name_copy);
+        stbi_image_free(pixels);
+        return EM_NO_IMAGE;
+    }
+    flip_rows(pixels, width, height);
+    images[assets->image_count] = (em_image){pixels, width, height, name_copy};
+    return assets->image_count++;
+}
+
+static unsigned char *texels_to_rgba(const struct aiTexture *texture)
+{
+    size_t count = (size_t)texture->mWidth * texture->mHeight;
+    unsigned char *pixels = malloc(count * 4);
+    if (!pixels)
+        return NULL;
+    for (size_t i = 0; i < count; i++) {
+        const struct aiTexel *texel = &texture->pcData[i];
+        pixels[4 * i + 0] = texel->r;
+        pixels[4 * i + 1] = texel->g;
+        pixels[4 * i + 2] = texel->b;
+        pixels[4 * i + 3] = texel->a;
+    }
+    return pixels;
+}
+
+static const struct aiTexture *embedded_texture(const struct aiScene *ai_scene,
+                                                const char *reference)
+{
+    if (reference[0] == '*') {
+        char *end;
+        long index = strtol(reference + 1, &end, 10);
+        if (*end == '\0' && index >= 0 && index < (long)ai_scene->mNumTextures)
+            return ai_scene->mTextures[index];
+        return NULL;
+    }
+    for (unsigned i = 0; i < ai_scene->mNumTextures; i++)
+        if (strcmp(ai_scene->mTextures[i]->mFilename.data, reference) == 0)
+            return ai_scene->mTextures[i];
+    return NULL;
+}
+
+static int load_embedded_image(em_assets *assets, const char *model_path,
+                               const struct aiTexture *texture, const char *reference)
+{
+    char name[4096];
+    snprintf(name, sizeof name, "%s%s%s", model_path, reference[0] == '*' ? "" : "*",
+             reference);
+    int found = find_image(assets, name);
+    if (found != EM_NO_IMAGE)
+        return found;
+    int width, height, channels;
+    unsigned char *pixels;
+    if (texture->mHeight == 0) {
+        pixels = stbi_load_from_memory((const unsigned char *)texture->pcData,
+                                       (int)texture->mWidth, &width, &height, &channels, 4);
+    } else {
+        pixels = texels_to_rgba(texture);
+        width = (int)texture->mWidth;
+        height = (int)texture->mHeight;
+    }
+    if (!pixels) {
+        em_warn("%s: embedded texture %s cannot be decoded (%s); using the default",
+                model_path, reference, stbi_failure_reason());
+        return EM_NO_IMAGE;
+    }
+    return add_image(assets, name, pixels, width, height);
+}
+
+/* Texture paths in .mtl files written on Windows use backslashes (`map_Kd .\tex.jpg`). */
+static void texture_file_path(const char *model_path, const char *reference, char *out,
+                              size_t size)
+{
+    char relative[4096];
+    snprintf(relative, sizeof relative, "%s", reference);
+    for (char *c = relative; *c; c++)
+        if (*c == '\\')
+            *c = '/';
+    const char *slash = strrchr(model_path, '/');
+    if (relative[0] == '/' || !slash)
+        snprintf(out, size, "%s", relative);
+    else
+        snprintf(out, size, "%.*s/%s", (int)(slash - model_path), model_path, relative);
+}
+
+static int load_file_image(em_assets *assets, const char *model_path, const char *reference)
+{
+    char path[8192];
+    texture_file_path(model_path, reference, path, sizeof path);
+    int found = find_image(assets, path);
+    if (found != EM_NO_IMAGE)
+        return found;
+    int width, height, channels;
+    unsigned char *pixels = stbi_load(path, &width, &height, &channels, 4);
+    if (!pixels) {
+        em_warn("%s: texture %s cannot be read (%s); using the default", model_path, path,
+                stbi_failure_reason());
+        return EM_NO_IMAGE;
+    }
+    return add_image(assets, path, pixels, width, height);
+}
+
+static int material_image(em_assets *assets, const char *model_path,
+                          const struct aiScene *ai_scene, const struct aiMaterial *material,
+                          enum aiTextureType type)
+{
+    struct aiString reference;
+    if (aiGetMaterialTextureCount(material, type) == 0 ||
+        aiGetMaterialTexture(material, type, 0, &reference, NULL, NULL, NULL, NULL, NULL,
+                             NULL) != AI_SUCCESS)
+        return EM_NO_IMAGE;
+    const struct aiTexture *embedded = embedded_texture(ai_scene, reference.data);
+    if (embedded)
+        return load_embedded_image(assets, model_path, embedded, reference.data);
+    if (reference.data[0] == '*') {
+        em_warn("%s: embedded texture %s does not exist; using the default", model_path,
+                reference.data);
+        return EM_NO_IMAGE;
+    }
+    return load_file_image(assets, model_path, reference.data);
+}
+
+/* ---------------------------------------------------------------- materials */
+
+static void read_material(em_assets *assets, const char *model_path,
+                          const struct aiScene *ai_scene, const struct aiMaterial *source,
+                          em_material *material)
+{
+    material->diffuse_image = material_image(assets, model_path, ai_scene, source,
+                                             aiTextureType_DIFFUSE);
+    material->specular_image = material_image(assets, model_path, ai_scene, source,
+                                              aiTextureType_SPECULAR);
+    material->normal_image = material_image(assets, model_path, ai_scene, source,
+                                            aiTextureType_HEIGHT);
+    if (material->normal_image == EM_NO_IMAGE)
+        material->normal_image = material_image(assets, model_path, ai_scene, source,
+                                                aiTextureType_NORMALS);
+
+    struct aiColor4D diffuse = {1, 1, 1, 1};
+    aiGetMaterialColor(source, AI_MATKEY_COLOR_DIFFUSE, &diffuse);
+    material->diffuse_color[0] = diffuse.r;
+    material->diffuse_color[1] = diffuse.g;
+    material->diffuse_color[2] = diffuse.b;
+
+    float shininess = 0;
+    unsigned count = 1;
+    if (aiGetMaterialFloatArray(source, AI_MATKEY_SHININESS, &shininess, &count) !=
+            AI_SUCCESS ||
+        !(shininess > 0) || !isfinite(shininess))
+        shininess = EM_DEFAULT_SHININESS;
+    material->shininess = shininess / 3.0f;
+}
+
+/* ---------------------------------------------------------------- meshes */
+
+static void transform_point(const struct aiMatrix4x4 *m, const struct aiVector3D *v, float *out)
+{
+    out[0] = m->a1 * v->x + m->a2 * v->y + m->a3 * v->z + m->a4;
+    out[1] = m->b1 * v->x + m->b2 * v->y + m->b3 * v->z + m->b4;
+    out[2] = m->c1 * v->x + m->c2 * v->y + m->c3 * v->z + m->c4;
+}
+
+static void transform_direction(const struct aiMatrix3x3 *m, const struct aiVector3D *v,
+                                float *out)
+{
+    out[0] = m->a1 * v->x + m->a2 * v->y + m->a3 * v->z;
+    out[1] = m->b1 * v->x + m->b2 * v->y + m->b3 * v->z;
+    out[2] = m->c1 * v->x + m->c2 * v->y + m->c3 * v->z;
+}
+
+static bool normalize3(float *v)
+{
+    float length = sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (!(length > 1e-12f) || !isfinite(length))
+        return false;
+    v[0] /= length;
+    v[1] /= length;
+    v[2] /= length;
+    return true;
+}
+
+/* Any unit vector perpendicular to the normal: used where Assimp gives no tangent (no
+ * texture coordinates) or a degenerate one, so the shader never normalises zero. */
+static void fallback_tangent(const float *normal, float *tangent)
+{
+    const float *axis = fabsf(normal[0]) < 0.9f ? (const float[]){1, 0, 0}
+                                                : (const float[]){0, 1, 0};
+    float d = axis[0] * normal[0] + axis[1] * normal[1] + axis[2] * normal[2];
+    for (int i = 0; i < 3; i++)
+        tangent[i] = axis[i] - d * normal[i];
+    normalize3(tangent);
+}
+
+static void repair_frame(em_vertex *vertex)
+{
+    if (!normalize3(vertex->normal)) {
+        vertex->normal[0] = 0;
+        vertex->normal[1] = 1;
+        vertex->normal[2] = 0;
+    }
+    float *t = vertex->tangent, *n = vertex->normal;
+    float d = t[0] * n[0] + t[1] * n[1] + t[2] * n[2];
+    for (int i = 0; i < 3; i++)
+        t[i] -= d * n[i]; /* Gram-Schmidt against the normal */
+    if (!isfinite(d) || !normalize3(t))
+        fallback_tangent(n, t);
+}
+
+static void fill_vertex(const struct aiMesh *source, unsigned i, const struct aiMatrix4x4 *m,
+                        const struct aiMatrix3x3 *normal_matrix, em_vertex *vertex)
+{
+    memset(vertex, 0, sizeof *vertex);
+    transform_point(m, &source->mVertices[i], vertex->position);
+    if (source->mNormals)
+        transform_direction(normal_matrix, &source->mNormals[i], vertex->normal);
+    if (source->mTangents) {
+        struct aiMatrix3x3 linear;
+        aiMatrix3FromMatrix4(&linear, m);
+        transform_direction(&linear, &source->mTangents[i], vertex->tangent);
+    }
+    if (source->mTextureCoords[0]) {
+        vertex->uv[0] = source->mTextureCoords[0][i].x;
+        vertex->uv[1] = source->mTextureCoords[0][i].y;
+    }
+    repair_frame(vertex);
+}
+
+/* Bounds count only vertices that triangles use: files may carry stray unused ones. */
+static void extend_box(const em_mesh *mesh, float low[3], float high[3])
+{
+    for (int i = 0; i < mesh->index_count; i++)
+        for (int a = 0; a < 3; a++) {
+            low[a] = fminf(low[a], mesh->vertices[mesh->indices[i]].position[a]);
+            high[a] = fmaxf(high[a], mesh->vertices[mesh->indices[i]].position[a]);
+        }
+}
+
+static float farthest_vertex(const em_mesh *mesh, const float center[3])
+{
+    float max_distance2 = 0;
+    for (int i = 0; i < mesh->index_count; i++) {
+        float d2 = 0;
+        for (int a = 0; a < 3; a++) {
+            float d = mesh->vertices[mesh->indices[i]].position[a] - center[a];
+            d2 += d * d;
+        }
+        max_distance2 = fmaxf(max_distance2, d2);
+    }
+    return sqrtf(max_distance2);
+}
+
+/* A sphere around the box centre of the given meshes, through their farthest vertex. */
+static void bounding_sphere(const em_mesh *meshes, int count, float center[3], float *radius)
+{
+    float low[3] = {INFINITY, INFINITY, INFINITY}, high[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (int m = 0; m < count; m++)
+        extend_box(&meshes[m], low, high);
+    for (int a = 0; a < 3; a++)
+        center[a] = count ? 0.5f * (low[a] + high[a]) : 0.0f;
+    *radius = 0;
+    for (int m = 0; m < count; m++)
+        *radius = fmaxf(*radius, farthest_vertex(&meshes[m], center));
+}
+
+static bool vertex_is_finite(const em_vertex *v)
+{
+    for (int a = 0; a < 3; a++)
+        if (!isfinite(v->position[a]))
+            return false;
+    return isfinite(v->uv[0]) && isfinite(v->uv[1]);
+}
+
+/* Copies the triangles whose three corners are valid; returns the number of indices. */
+static int copy_triangles(const struct aiMesh *source, const em_vertex *vertices,
+                          unsigned *indices)
+{
+    int count = 0;
+    for (unsigned f = 0; f < source->mNumFaces; f++) {
+        const struct aiFace *face = &source->mFaces[f];
+        if (face->mNumIndices != 3)
+            continue;
+        bool valid = true;
+        for (int c = 0; c < 3; c++)
+            valid = valid && face->mIndices[c] < source->mNumVertices &&
+                    vertex_is_finite(&vertices[face->mIndices[c]]);
+        if (!valid)
+            continue;
+        for (int c = 0; c < 3; c++)
+            indices[count++] = face->mIndices[c];
+    }
+    return count;
+}
+
+static int convert_mesh(const struct aiMesh *source, const struct aiMatrix4x4 *transform,
+                        em_mesh *mesh)
+{
+    struct aiMatrix3x3 normal_matrix; /* inverse transpose of the linear part */
+    aiMatrix3FromMatrix4(&normal_matrix, transform);
+    aiMatrix3Inverse(&normal_matrix);
+    aiTransposeMatrix3(&normal_matrix);
+
+    memset(mesh, 0, sizeof *mesh);
+    mesh->vertices = malloc(sizeof *mesh->vertices * (source->mNumVertices ? source->mNumVertices : 1));
+    mesh->indices = malloc(sizeof *mesh->indices * 3 * (source->mNumFaces ? source->mNumFaces : 1));
+    if (!mesh->vertices || !mesh->indices)
+        return -1;
+    for (unsigned i = 0; i < source->mNumVertices; i++)
+        fill_vertex(source, i, transform, &normal_matrix, &mesh->vertices[i]);
+    mesh->vertex_count = (int)source->mNumVertices;
+    mesh->index_count = copy_triangles(source, mesh->vertices, mesh->indices);
+    mesh->material = (int)source->mMaterialIndex;
+    bounding_sphere(mesh, 1, mesh->bounds_center, &mesh->bounds_radius);
+    return 0;
+}
+
+static void free_mesh(em_mesh *mesh)
+{
+    free(mesh->vertices);
+    free(mesh->indices);
+}
+
+typedef struct {
+    const struct aiScene *ai_scene;
+    em_model *model;
+    int failed;
+} node_walk;
+
+static void add_node_meshes(node_walk *walk, const struct aiNode *node,
+                            const struct aiMatrix4x4 *parent)
+{
+    struct aiMatrix4x4 transform = *parent;
+    aiMultiplyMatrix4(&transform, &node->mTransformation);
+    for (unsigned i = 0; i < node->mNumMeshes && !walk->failed; i++) {
+        const struct aiMesh *source = walk->ai_scene->mMeshes[node->mMeshes[i]];
+        if (!(source->mPrimitiveTypes & aiPrimitiveType_TRIANGLE))
+            continue; /* points and lines: nothing to shade */
+        em_model *model = walk->model;
+        em_mesh *meshes = grow(model->meshes, model->mesh_count, sizeof *meshes);
+        if (!meshes) {
+            walk->failed = 1;
+            return;
+        }
+        model->meshes = meshes;
+        em_mesh *mesh = &meshes[model->mesh_count];
+        if (convert_mesh(source, &transform, mesh)) {
+            free_mesh(mesh);
+            walk->failed = 1;
+            return;
+        }
+        if (mesh->index_count == 0) {
+            free_mesh(mesh);
+            continue;
+        }
+        model->mesh_count++;
+        model->triangle_count += mesh->index_count / 3;
+    }
+    for (unsigned c = 0; c < node->mNumChildren && !walk->failed; c++)
+        add_node_meshes(walk, node->mChildren[c], &transform);
+}
+
+/* ---------------------------------------------------------------- models */
+
+static int import_model(em_assets *assets, const char *path, const em_instance_def *instance,
+                        const char *scene_file, em_model *model, em_error *err)
+{
+    memset(model, 0, sizeof *model);
+    model->path = copy_string(path);
+    const struct aiScene *ai_scene = aiImportFile(path, IMPORT_FLAGS);
+    if (!ai_scene || !ai_scene->mRootNode)
+        return em_error_set(err, EM_EXIT_INPUT, scene_file, instance->line,
+                            instance->path_column, "cannot import model %s: %s", path,
+                            aiGetErrorString());
+    model->material_count = (int)ai_scene->mNumMaterials;
+    model->materials = calloc(ai_scene->mNumMaterials ? ai_scene->mNumMaterials : 1,
+                              sizeof *model->materials);
+    for (unsigned i = 0; model->materials && i < ai_scene->mNumMaterials; i++)
+        read_material(assets, path, ai_scene, ai_scene->mMaterials[i], &model->materials[i]);
+    struct aiMatrix4x4 identity;
+    aiIdentityMatrix4(&identity);
+    node_walk walk = {ai_scene, model, !model->materials};
+    add_node_meshes(&walk, ai_scene->mRootNode, &identity);
+    aiReleaseImport(ai_scene);
+    if (walk.failed)
+        return em_error_set(err, EM_EXIT_INPUT, scene_file, instance->line,
+                            instance->path_column, "out of memory importing %s", path);
+    for (int m = 0; m < model->mesh_count; m++)
+        if (model->meshes[m].material >= model->material_count)
+            model->meshes[m].material = -1;
+    if (model->mesh_count == 0)
+        em_warn("%s: model %s has no triangles; it draws nothing", scene_file, path);
+    bounding_sphere(model->meshes, model->mesh_count, model->bounds_center, &model->bounds_radius);
+    return 0;
+}
+
+static int find_model(const em_assets *assets, const char *path)
+{
+    for (int i = 0; i < assets->model_count; i++)
+        if (strcmp(assets->models[i].path, path) == 0)
+            return i;
+    return -1;
+}
+
+int em_assets_load(const em_scene *scene, em_assets *assets, em_error *err)
+{
+    memset(assets, 0, sizeof *assets);
+    assets->instance_count = scene->instance_count;
+    assets->instance_model = calloc(scene->instance_count ? scene->instance_count : 1, sizeof(int));
+    assets->models = calloc(scene->instance_count ? scene->instance_count : 1, sizeof *assets->models);
+    if (!assets->instance_model || !assets->models)
+        return em_error_set(err, EM_EXIT_INPUT, scene->file_path, 0, 0, "out of memory");
+    for (int i = 0; i < scene->instance_count; i++) {
+        const em_instance_def *instance = &scene->instances[i];
+        const char *path = instance->resolved_path ? instance->resolved_path : instance->model_path;
+        int index = find_model(assets, path);
+        if (index < 0) {
+            index = assets->model_count++;
+            if (import_model(assets, path, instance, scene->file_path,
+                             &assets->models[index], err))
+                return -1;
+        }
+        assets->instance_model[i] = index;
+    }
+    return 0;
+}
+
+void em_assets_free(em_assets *assets)
+{
+    for (int i = 0; i < assets->model_count; i++) {
+        em_model *model = &assets->models[i];
+        for (int m = 0; m < model->mesh_count; m++)
+            free_mesh(&model->meshes[m]);
+        free(model->meshes);
+        free(model->materials);
+        free(model->path);
+    }
+    for (int i = 0; i < assets->image_count; i++) {
+        stbi_image_free(assets->images[i].pixels);
+        free(assets->images[i].name);
+    }
+    free(assets->models);
+    free(assets->images);
+    free(assets->instance_model);
+    memset(assets, 0, sizeof *assets);
+}

@@ -1,0 +1,93 @@
+/* gl_util: shader program construction and small GL helpers. */
+#include "gl_util.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "shader_sources.h"
+
+static GLuint compile_shader(GLenum type, const char *name, em_error *err)
+{
+    const char *body = em_shader_source_find(name);
+    const char *common = em_shader_source_find("common.glsl");
+    if (!body || !common) {
+        em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "shader %s is not built in", name);
+        return 0;
+    }
+    const char *parts[] = {"#version 430 core\n", common, "#line 1\n", body};
+    GLuint shader = glCreateShader(type);
+    glShaderSource(shader, 4, parts, NULL);
+    glCompileShader(shader);
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[768];
+        glGetShaderInfoLog(shader, sizeof log, NULL, log);
+        em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "shader %s does not compile: %s", name,
+                     log);
+        glDeleteShader(shader);
+        return 0;
+    }
+    return shader;
+}
+
+GLuint em_gl_program(const char *vertex_name, const char *fragment_name, em_error *err)
+{
+    GLuint vertex = compile_shader(GL_VERTEX_SHADER, vertex_name, err);
+    if (!vertex)
+        return 0;
+    GLuint fragment = compile_shader(GL_FRAGMENT_SHADER, fragment_name, err);
+    if (!fragment) {
+        glDeleteShader(vertex);
+        return 0;
+    }
+    GLuint program = glCreateProgram();
+    glAttachShader(program, vertex);
+    glAttachShader(program, fragment);
+    glLinkProgram(program);
+    glDeleteShader(vertex);
+    glDeleteShader(fragment);
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[768];
+        glGetProgramInfoLog(program, sizeof log, NULL, log);
+        em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "shaders %s + %s do not link: %s",
+                     vertex_name, fragment_name, log);
+        glDeleteProgram(program);
+        return 0;
+    }
+    return program;
+}
+
+GLuint em_gl_texture(GLenum internal_format, int width, int height)
+{
+    GLuint texture;
+    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+    glTextureStorage2D(texture, 1, internal_format, width, height);
+    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return texture;
+}
+
+int em_gl_check_framebuffer(const char *what, em_error *err)
+{
+    GLenum status = glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
+    if (status == GL_FRAMEBUFFER_COMPLETE)
+        return 0;
+    return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0,
+                        "the %s framebuffer is incomplete (status 0x%x)", what, status);
+}
+
+int em_gl_check_errors(const char *what, em_error *err)
+{
+    GLenum code = glGetError();
+    if (code == GL_NO_ERROR)
+        return 0;
+    while (glGetError() != GL_NO_ERROR)
+        ;
+    return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "OpenGL error 0x%x during %s", code,
+                        what);
+}

@@ -1,0 +1,147 @@
+/* gpu_scene: one-time upload of meshes and textures. */
+#include "gpu_scene.h"
+
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gl_util.h"
+
+static int mip_levels(int width, int height)
+{
+    int levels = 1, size = width > height ? width : height;
+    while (size > 1) {
+        size >>= 1;
+        levels++;
+    }
+    return levels;
+}
+
+static GLuint upload_image(const em_image *image, GLenum internal_format)
+{
+    GLuint texture;
+    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+    glTextureStorage2D(texture, mip_levels(image->width, image->height), internal_format,
+                       image->width, image->height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(texture, 0, 0, 0, image->width, image->height, GL_RGBA,
+                        GL_UNSIGNED_BYTE, image->pixels);
+    glGenerateTextureMipmap(texture);
+    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    return texture;
+}
+
+static void upload_textures(em_gpu_scene *gpu, const em_assets *assets)
+{
+    for (int m = 0; m < assets->model_count; m++) {
+        const em_model *model = &assets->models[m];
+        for (int i = 0; i < model->material_count; i++) {
+            const em_material *material = &model->materials[i];
+            int diffuse = material->diffuse_image;
+            if (diffuse != EM_NO_IMAGE && !gpu->srgb_textures[diffuse])
+                gpu->srgb_textures[diffuse] =
+                    upload_image(&assets->images[diffuse], GL_SRGB8_ALPHA8);
+            int data_images[2] = {material->specular_image, material->normal_image};
+            for (int d = 0; d < 2; d++)
+                if (data_images[d] != EM_NO_IMAGE && !gpu->linear_textures[data_images[d]])
+                    gpu->linear_textures[data_images[d]] =
+                        upload_image(&assets->images[data_images[d]], GL_RGBA8);
+        }
+    }
+}
+
+static void describe_vertex_layout(GLuint vertex_array)
+{
+    static const struct {
+        GLuint location;
+        GLint size;
+        size_t offset;
+    } attributes[] = {
+        {0, 3, offsetof(em_vertex, position)},
+        {1, 3, offsetof(em_vertex, normal)},
+        {2, 2, offsetof(em_vertex, uv)},
+        {3, 3, offsetof(em_vertex, tangent)},
+    };
+    for (size_t a = 0; a < sizeof attributes / sizeof attributes[0]; a++) {
+        glEnableVertexArrayAttrib(vertex_array, attributes[a].location);
+        glVertexArrayAttribFormat(vertex_array, attributes[a].location, attributes[a].size,
+                                  GL_FLOAT, GL_FALSE, (GLuint)attributes[a].offset);
+        glVertexArrayAttribBinding(vertex_array, attributes[a].location, 0);
+    }
+}
+
+static int upload_model(em_gpu_model *gpu_model, const em_model *model)
+{
+    long vertices = 0, indices = 0;
+    for (int i = 0; i < model->mesh_count; i++) {
+        vertices += model->meshes[i].vertex_count;
+        indices += model->meshes[i].index_count;
+    }
+    gpu_model->meshes = calloc(model->mesh_count ? model->mesh_count : 1, sizeof *gpu_model->meshes);
+    if (!gpu_model->meshes)
+        return -1;
+    gpu_model->mesh_count = model->mesh_count;
+    glCreateBuffers(1, &gpu_model->vertex_buffer);
+    glCreateBuffers(1, &gpu_model->index_buffer);
+    glNamedBufferStorage(gpu_model->vertex_buffer, (GLsizeiptr)(vertices ? vertices : 1) * (GLsizeiptr)sizeof(em_vertex), NULL, GL_DYNAMIC_STORAGE_BIT);
+    glNamedBufferStorage(gpu_model->index_buffer, (GLsizeiptr)(indices ? indices : 1) * (GLsizeiptr)sizeof(unsigned), NULL, GL_DYNAMIC_STORAGE_BIT);
+    long vertex_at = 0, index_at = 0;
+    for (int i = 0; i < model->mesh_count; i++) {
+        const em_mesh *mesh = &model->meshes[i];
+        glNamedBufferSubData(gpu_model->vertex_buffer, vertex_at * (GLintptr)sizeof(em_vertex),
+                             mesh->vertex_count * (GLsizeiptr)sizeof(em_vertex), mesh->vertices);
+        glNamedBufferSubData(gpu_model->index_buffer, index_at * (GLintptr)sizeof(unsigned),
+                             mesh->index_count * (GLsizeiptr)sizeof(unsigned), mesh->indices);
+        gpu_model->meshes[i] = (em_gpu_mesh){(GLint)index_at, mesh->index_count, (GLint)vertex_at};
+        vertex_at += mesh->vertex_count;
+        index_at += mesh->index_count;
+    }
+    glCreateVertexArrays(1, &gpu_model->vertex_array);
+    glVertexArrayVertexBuffer(gpu_model->vertex_array, 0, gpu_model->vertex_buffer, 0,
+                              sizeof(em_vertex));
+    glVertexArrayElementBuffer(gpu_model->vertex_array, gpu_model->index_buffer);
+    describe_vertex_layout(gpu_model->vertex_array);
+    return 0;
+}
+
+int em_gpu_scene_upload(em_gpu_scene *gpu, const em_assets *assets, em_error *err)
+{
+    memset(gpu, 0, sizeof *gpu);
+    int images = assets->image_count ? assets->image_count : 1;
+    gpu->models = calloc(assets->model_count ? assets->model_count : 1, sizeof *gpu->models);
+    gpu->srgb_textures = calloc(images, sizeof(GLuint));
+    gpu->linear_textures = calloc(images, sizeof(GLuint));
+    gpu->image_count = assets->image_count;
+    if (!gpu->models || !gpu->srgb_textures || !gpu->linear_textures)
+        return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "out of memory uploading the scene");
+    for (int m = 0; m < assets->model_count; m++) {
+        if (upload_model(&gpu->models[m], &assets->models[m]))
+            return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "out of memory uploading %s",
+                                assets->models[m].path);
+        gpu->model_count = m + 1;
+    }
+    upload_textures(gpu, assets);
+    return em_gl_check_errors("scene upload", err);
+}
+
+void em_gpu_scene_free(em_gpu_scene *gpu)
+{
+    for (int m = 0; m < gpu->model_count; m++) {
+        em_gpu_model *model = &gpu->models[m];
+        glDeleteVertexArrays(1, &model->vertex_array);
+        glDeleteBuffers(1, &model->vertex_buffer);
+        glDeleteBuffers(1, &model->index_buffer);
+        free(model->meshes);
+    }
+    if (gpu->srgb_textures)
+        glDeleteTextures(gpu->image_count, gpu->srgb_textures);
+    if (gpu->linear_textures)
+        glDeleteTextures(gpu->image_count, gpu->linear_textures);
+    free(gpu->models);
+    free(gpu->srgb_textures);
+    free(gpu->linear_textures);
+    memset(gpu, 0, sizeof *gpu);
+}

@@ -1,0 +1,35 @@
+/* gpu_scene: the scene's meshes and textures on the GPU, uploaded once before the first
+ * frame: one vertex/index buffer pair per model, one texture per image and colour space
+ * (diffuse maps are sRGB, specular and normal maps linear), mipmapped. */
+#ifndef EM_GPU_SCENE_H
+#define EM_GPU_SCENE_H
+
+#include <epoxy/gl.h>
+
+#include "assets.h"
+#include "error.h"
+
+typedef struct {
+    GLint first_index; /* into the model's index buffer */
+    GLsizei index_count;
+    GLint base_vertex;
+} em_gpu_mesh;
+
+typedef struct {
+    GLuint vertex_array, vertex_buffer, index_buffer;
+    em_gpu_mesh *meshes;
+    int mesh_count;
+} em_gpu_model;
+
+typedef struct {
+    em_gpu_model *models;
+    int model_count;
+    GLuint *srgb_textures;   /* per image; 0 where no material uses it as a diffuse map */
+    GLuint *linear_textures; /* per image; 0 where no material uses it as data */
+    int image_count;
+} em_gpu_scene;
+
+int em_gpu_scene_upload(em_gpu_scene *gpu, const em_assets *assets, em_error *err);
+void em_gpu_scene_free(em_gpu_scene *gpu);
+
+#endif

@@ -1,0 +1,153 @@
+/* output: file naming, folder creation and atomic PNG writing through libpng. */
+#include "output.h"
+
+#include <errno.h>
+#include <png.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+int em_output_pattern_has_number(const char *pattern)
+{
+    return strchr(pattern, '#') != NULL;
+}
+
+int em_output_path(const char *pattern, long frame, char *out, size_t size)
+{
+    size_t used = 0;
+    for (const char *c = pattern; *c;) {
+        int written;
+        if (*c == '#') {
+            int width = 0;
+            while (c[width] == '#')
+                width++;
+            written = snprintf(out + used, size - used, "%0*ld", width, frame);
+            c += width;
+        } else {
+            written = snprintf(out + used, size - used, "%c", *c);
+            c++;
+        }
+        if (written < 0 || (size_t)written >= size - used)
+            return -1;
+        used += (size_t)written;
+    }
+    if (used == 0 && size > 0)
+        out[0] = '\0';
+    return 0;
+}
+
+int em_output_make_parent_folders(const char *path, em_error *err)
+{
+    char folder[4096];
+    snprintf(folder, sizeof folder, "%s", path);
+    char *slash = strrchr(folder, '/');
+    if (!slash || slash == folder)
+        return 0;
+    *slash = '\0';
+    for (char *c = folder + 1; ; c++) {
+        if (*c != '/' && *c != '\0')
+            continue;
+        char saved = *c;
+        *c = '\0';
+        if (mkdir(folder, 0777) != 0 && errno != EEXIST)
+            return em_error_set(err, EM_EXIT_OUTPUT, folder, 0, 0, "cannot create folder: %s",
+                                strerror(errno));
+        *c = saved;
+        if (saved == '\0')
+            break;
+    }
+    return 0;
+}
+
+typedef struct {
+    char message[256];
+} png_failure;
+
+static void on_png_error(png_structp png, png_const_charp message)
+{
+    png_failure *failure = png_get_error_ptr(png);
+    snprintf(failure->message, sizeof failure->message, "%s", message);
+    png_longjmp(png, 1);
+}
+
+static void on_png_warning(png_structp png, png_const_charp message)
+{
+    (void)png;
+    (void)message;
+}
+
+static void set_text(png_structp png, png_infop info, const em_png_text *text)
+{
+    char frame[32], time[32];
+    snprintf(frame, sizeof frame, "%ld", text->frame);
+    snprintf(time, sizeof time, "%.6g", text->time);
+    png_text entries[4] = {
+        {.compression = PNG_TEXT_COMPRESSION_NONE, .key = "Software", .text = (char *)text->software},
+        {.compression = PNG_TEXT_COMPRESSION_NONE, .key = "Source", .text = (char *)text->scene},
+        {.compression = PNG_TEXT_COMPRESSION_NONE, .key = "Frame", .text = frame},
+        {.compression = PNG_TEXT_COMPRESSION_NONE, .key = "Time", .text = time},
+    };
+    png_set_text(png, info, entries, 4);
+}
+
+/* Encodes into an open file; returns 0 or -1 with failure->message set. */
+static int encode_png(FILE *file, const unsigned char *rgba, int width, int height,
+                      const em_png_text *text, png_failure *failure)
+{
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, failure, on_png_error,
+                                              on_png_warning);
+    png_infop info = png ? png_create_info_struct(png) : NULL;
+    if (!png || !info) {
+        png_destroy_write_struct(&png, &info);
+        snprintf(failure->message, sizeof failure->message, "out of memory");
+        return -1;
+    }
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        return -1;
+    }
+    png_init_io(png, file);
+    png_set_compression_level(png, 3); /* frames are many: favour speed over size */
+    png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, 8, PNG_COLOR_TYPE_RGB,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    if (text)
+        set_text(png, info, text);
+    png_write_info(png, info);
+    png_set_filler(png, 0, PNG_FILLER_AFTER); /* rows are RGBA; the file is RGB */
+    for (int y = 0; y < height; y++)
+        png_write_row(png, rgba + (size_t)y * (size_t)width * 4);
+    png_write_end(png, info);
+    png_destroy_write_struct(&png, &info);
+    return 0;
+}
+
+int em_output_write_png_rgb8(const char *path, const unsigned char *rgba, int width, int height,
+                             const em_png_text *text, em_error *err)
+{
+    char temporary[4200];
+    snprintf(temporary, sizeof temporary, "%s.tmp%ld", path, (long)getpid());
+    FILE *file = fopen(temporary, "wb");
+    if (!file)
+        return em_error_set(err, EM_EXIT_OUTPUT, path, 0, 0, "cannot write: %s", strerror(errno));
+    png_failure failure = {{0}};
+    int rc = encode_png(file, rgba, width, height, text, &failure);
+    int write_failed = ferror(file);
+    if (fclose(file) != 0)
+        write_failed = 1;
+    if (rc || write_failed) {
+        int saved = errno;
+        remove(temporary);
+        return em_error_set(err, EM_EXIT_OUTPUT, path, 0, 0, "cannot write: %s",
+                            rc ? failure.message : strerror(saved));
+    }
+    if (rename(temporary, path) != 0) {
+        int saved = errno;
+        remove(temporary);
+        return em_error_set(err, EM_EXIT_OUTPUT, path, 0, 0, "cannot rename into place: %s",
+                            strerror(saved));
+    }
+    return 0;
+}

@@ -1,0 +1,32 @@
+/* output: frame file names and image files. Every file is written to a temporary name
+ * in the same folder and renamed into place, so a frame appears complete or not at all. */
+#ifndef EM_OUTPUT_H
+#define EM_OUTPUT_H
+
+#include <stddef.h>
+
+#include "error.h"
+
+/* Text stored in each PNG's tEXt chunks. */
+typedef struct {
+    const char *software;
+    const char *scene;
+    long frame;
+    double time;
+} em_png_text;
+
+/* Replaces each run of '#' in pattern with the frame number zero-padded to the run's
+ * length (a longer number is written in full). Returns -1 when out is too small. */
+int em_output_path(const char *pattern, long frame, char *out, size_t size);
+
+/* True when pattern contains at least one '#'. */
+int em_output_pattern_has_number(const char *pattern);
+
+/* Creates every missing folder on the way to path's folder. */
+int em_output_make_parent_folders(const char *path, em_error *err);
+
+/* Writes RGBA8 pixels (top row first) as an 8-bit RGB PNG, atomically. */
+int em_output_write_png_rgb8(const char *path, const unsigned char *rgba, int width, int height,
+                             const em_png_text *text, em_error *err);
+
+#endif

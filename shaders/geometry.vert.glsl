@@ -1,0 +1,25 @@
+// geometry.vert: transforms a mesh into the G-buffer pass; world-space position and a
+// world-space tangent frame for normal mapping.
+layout(location = 0) in vec3 in_position;
+layout(location = 1) in vec3 in_normal;
+layout(location = 2) in vec2 in_uv;
+layout(location = 3) in vec3 in_tangent;
+
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix; // inverse transpose of the model matrix's 3x3
+uniform mat4 u_view_projection;
+
+out vec3 v_world_position;
+out vec3 v_normal;
+out vec3 v_tangent;
+out vec2 v_uv;
+
+void main()
+{
+    vec4 world = u_model * vec4(in_position, 1.0);
+    v_world_position = world.xyz;
+    v_normal = u_normal_matrix * in_normal;
+    v_tangent = mat3(u_model) * in_tangent;
+    v_uv = in_uv;
+    gl_Position = u_view_projection * world;
+}

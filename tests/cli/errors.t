@@ -1,0 +1,231 @@
+#!/usr/bin/env bash
+# errors.t: every failure of `emerald render` / `emerald info` has its documented exit
+# status (2 usage, 3 bad input, 4 output, 5 no GL context) and a message that says what
+# is wrong, and leaves no output file behind. Runs with Mesa llvmpipe; no GPU needed.
+source "$(dirname "$0")/tap.sh"
+
+write_quad_scene "$tmp/quad"
+SCENE="$tmp/quad/scene.txt"
+
+# ------------------------------------------------------------------ usage errors: exit 2
+# usage_error DESCRIPTION REGEX -- ARGS...: exit 2, one "emerald: error:" line that
+# matches REGEX, nothing on stdout.
+usage_error() {
+    local description=$1 regex=$2
+    shift 2
+    [ "$1" = "--" ] && shift
+    is_exit 2 "$description" -- "$@"
+    like "$ERR" "^emerald: error: .*$regex" "$description: message"
+    empty "$OUT" "$description: nothing on stdout"
+}
+
+U="$tmp/usage"   # no usage error may create anything under here
+
+is_exit 2 "no command" -- "$EMERALD"
+like "$ERR" '^Usage: emerald COMMAND' "no command: the usage on stderr"
+empty "$OUT" "no command: nothing on stdout"
+
+usage_error "unknown command" 'unknown command "bogus"' -- "$EMERALD" bogus
+like "$ERR" '^Usage: emerald COMMAND' "unknown command: the usage follows"
+
+usage_error "render without a scene" 'no scene file given' -- "$EMERALD" render -o "$U/a.png"
+like "$ERR" "see 'emerald render --help'" "render without a scene: points to --help"
+usage_error "unknown long option" 'unknown option --bogus' \
+    -- "$EMERALD" render "$SCENE" --bogus -o "$U/a.png"
+usage_error "unknown short option" 'unknown option -x' \
+    -- "$EMERALD" render "$SCENE" -x -o "$U/a.png"
+usage_error "long option missing its value" 'option --size needs a value' \
+    -- "$EMERALD" render "$SCENE" -o "$U/a.png" --size
+usage_error "short option missing its value" 'option -o needs a value' \
+    -- "$EMERALD" render "$SCENE" -o
+
+usage_error "--size 0x0" '--size: expected each side from 1 to 16384, found "0x0"' \
+    -- "$EMERALD" render "$SCENE" -s 0x0 -o "$U/a.png"
+usage_error "--size 100000x100000" '--size: expected each side from 1 to 16384, found "100000x100000"' \
+    -- "$EMERALD" render "$SCENE" -s 100000x100000 -o "$U/a.png"
+usage_error "--size abc" '--size: expected WIDTHxHEIGHT.*found "abc"' \
+    -- "$EMERALD" render "$SCENE" -s abc -o "$U/a.png"
+usage_error "--size 12x" '--size: expected WIDTHxHEIGHT.*found "12x"' \
+    -- "$EMERALD" render "$SCENE" --size 12x -o "$U/a.png"
+
+usage_error "--frames abc" '--frames abc: expected a frame number' \
+    -- "$EMERALD" render "$SCENE" -f abc -o "$U/a_#.png"
+usage_error "--frames 5-1" '--frames 5-1: range "5-1" ends before it starts' \
+    -- "$EMERALD" render "$SCENE" -f 5-1 -o "$U/a_#.png"
+usage_error "--frames 0-9:0" '--frames 0-9:0: expected a step of 1 or more' \
+    -- "$EMERALD" render "$SCENE" -f 0-9:0 -o "$U/a_#.png"
+usage_error "--frames 1,,2" '--frames 1,,2: expected a frame number' \
+    -- "$EMERALD" render "$SCENE" --frames 1,,2 -o "$U/a_#.png"
+
+usage_error "--ssao maybe" '--ssao: expected on or off, found "maybe"' \
+    -- "$EMERALD" render "$SCENE" --ssao maybe -o "$U/a.png"
+usage_error "--ssao-samples 0" '--ssao-samples: expected a whole number from 1 to 256, found "0"' \
+    -- "$EMERALD" render "$SCENE" --ssao-samples 0 -o "$U/a.png"
+usage_error "--ssao-samples 300" '--ssao-samples: expected a whole number from 1 to 256, found "300"' \
+    -- "$EMERALD" render "$SCENE" --ssao-samples=300 -o "$U/a.png"
+usage_error "negative --time-step" '--time-step: expected a number from .*found "-1"' \
+    -- "$EMERALD" render "$SCENE" --time-step -1 -o "$U/a.png"
+
+usage_error "--output not ending in .png" '--output .*a\.jpg: the name must end in \.png' \
+    -- "$EMERALD" render "$SCENE" -o "$U/a.jpg"
+usage_error "several frames, no # in --output" "has no '#' for the frame number, but 4 frames" \
+    -- "$EMERALD" render "$SCENE" -f 0-3 -o "$U/a.png"
+usage_error "unexpected extra argument" 'unexpected argument "extra"' \
+    -- "$EMERALD" render "$SCENE" extra -o "$U/a.png"
+usage_error "EMERALD_GPU=abc" 'EMERALD_GPU: expected a whole number from 0 to 15, found "abc"' \
+    -- env EMERALD_GPU=abc "$EMERALD" render "$SCENE" -o "$U/a.png"
+
+usage_error "info without a scene" 'no scene file given' -- "$EMERALD" info
+usage_error "info: unknown option" 'unknown option --bogus' -- "$EMERALD" info --bogus "$SCENE"
+usage_error "info: unexpected extra argument" 'unexpected argument "extra"' \
+    -- "$EMERALD" info "$SCENE" extra
+usage_error "info: --asset-root missing its value" 'option --asset-root needs a value' \
+    -- "$EMERALD" info "$SCENE" --asset-root
+
+[ ! -e "$U" ]
+ok $? "usage errors leave no output file or folder behind"
+
+# ------------------------------------------------------------------ scene errors: exit 3
+S="$tmp/scenes"
+mkdir -p "$S"
+cp "$tmp/quad/quad.obj" "$tmp/quad/quad.mtl" "$S/"
+SO="$tmp/scene-out"   # no scene error may create anything under here
+
+# scene_error NAME CONTENT LINE:COL REGEX: the error, at FILE:LINE:COL, for render and info.
+scene_error() {
+    local name=$1 content=$2 where=$3 regex=$4
+    printf '%b' "$content" >"$S/$name.txt"
+    local command
+    for command in render info; do
+        if [ "$command" = render ]; then
+            is_exit 3 "$command: $name" -- "$EMERALD" render "$S/$name.txt" -s 32x24 -o "$SO/$name.png"
+        else
+            is_exit 3 "$command: $name" -- "$EMERALD" info "$S/$name.txt"
+        fi
+        like "$ERR" "^emerald: error: $S/$name\\.txt:$where: $regex" \
+            "$command: $name: message at $name.txt:$where"
+    done
+}
+
+scene_error bad-number '[lights]\n0 0 abc | 1 1 1\n' 2:5 'expected a number, found "abc"'
+scene_error too-few-fields '[lights]\n0 0 0 | 1 1\n' 2:1 'expected 6 fields .*found 5'
+scene_error unknown-section '# header\n\n[bogus]\n' 3:1 'unknown section \[bogus\]'
+scene_error terrain '[lights]\n0 5 0 | 1 1 1\n[terrain]\nheight.png\n' 3:1 \
+    'unsupported section \[terrain\]'
+scene_error rel '[models]\nquad.obj rel 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n' 2:10 'unsupported: rel'
+scene_error data-before-section '0 0 0 | 1 1 1\n[lights]\n' 1:1 'data line before any section'
+scene_error three-point-path '[animations]\n0 0 0 | 1 0 0 | 0 1 0 | 10\n' 2:1 \
+    'a path needs at least 4 points.*found 3'
+scene_error unknown-animation-id \
+    '[animations]\n0 0 0 | 1 0 0 | 1 1 0 | 0 1 0 | 10\n[models]\nquad.obj 0 0 0 | 0 0 0 | 1 | 3 0 | 0\n' \
+    4:30 'animation id 3 does not exist'
+scene_error missing-attached-lights \
+    '[models]\nquad.obj 0 0 0 | 0 0 0 | 1 | -1 0 | 2\n0 0 1 | 1 1 1\n' 2:37 \
+    'model announces 2 attached light lines.*only 1'
+
+is_exit 3 "render: a scene file that does not exist" -- "$EMERALD" render "$S/nothere.txt" -o "$SO/x.png"
+like "$ERR" "^emerald: error: $S/nothere\\.txt: cannot read: No such file or directory" \
+    "render: the missing scene file is named"
+
+# --camera-path FILE: the file is read in the scene grammar, with the same errors.
+printf '[camera]\nfov 50\n' >"$S/no-camera.txt"
+is_exit 3 "render: --camera-path file without a camera" \
+    -- "$EMERALD" render "$SCENE" --camera-path "$S/no-camera.txt" -o "$SO/x.png"
+like "$ERR" "^emerald: error: $S/no-camera\\.txt: .*nothing to take the camera from" \
+    "render: --camera-path without a camera: message"
+printf '[camera_animation]\n0 0 | 0 0\n' >"$S/bad-camera.txt"
+is_exit 3 "render: --camera-path file with an unknown path id" \
+    -- "$EMERALD" render "$SCENE" --camera-path "$S/bad-camera.txt" -o "$SO/x.png"
+like "$ERR" "^emerald: error: $S/bad-camera\\.txt:2:1: animation id 0 does not exist" \
+    "render: --camera-path error at FILE:LINE:COL"
+
+# ------------------------------------------------------------------ model files: exit 3
+M="$tmp/models"
+mkdir -p "$M"
+printf '\n[models]\nnope/none.obj 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n' >"$M/missing.txt"
+for command in render info; do
+    if [ "$command" = render ]; then
+        is_exit 3 "$command: a missing model file" -- "$EMERALD" render "$M/missing.txt" -s 32x24 -o "$SO/m.png"
+    else
+        is_exit 3 "$command: a missing model file" -- "$EMERALD" info "$M/missing.txt"
+    fi
+    like "$ERR" "^emerald: error: $M/missing\\.txt:3(:[0-9]+)?: model file \"nope/none\\.obj\" not found" \
+        "$command: missing model: names the scene line and the path"
+    like "$ERR" "tried \"$M/nope/none\\.obj\" \\(scene folder\\)" \
+        "$command: missing model: lists the places tried"
+done
+
+# Garbage that Assimp cannot import: a .obj of binary junk (fixed bytes, so every run
+# sees the same file), an empty .ply and a .ply with a header but no mesh.
+for i in $(seq 64); do printf '\000\001\002\377\376\177\200\033\000\000\336\255\276\357'; done >"$M/junk.obj"
+: >"$M/empty.ply"
+printf 'ply\nformat ascii 1.0\nelement vertex 0\nend_header\n' >"$M/header-only.ply"
+for model in junk.obj empty.ply header-only.ply; do
+    printf '[lights]\n0 0 5 | 1 1 1\n[models]\n%s 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n' "$model" >"$M/$model.txt"
+    for command in render info; do
+        if [ "$command" = render ]; then
+            is_exit 3 "$command: garbage model $model" -- "$EMERALD" render "$M/$model.txt" -s 32x24 -o "$SO/g.png"
+        else
+            is_exit 3 "$command: garbage model $model" -- "$EMERALD" info "$M/$model.txt"
+        fi
+        like "$ERR" "^emerald: error: $M/$model\\.txt:4(:[0-9]+)?: cannot import model $M/${model//./\\.}: ." \
+            "$command: garbage model $model: names the scene line, the file and a reason"
+    done
+done
+
+# A model with no triangles (only a polyline) is no error: it draws nothing, with a warning.
+printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nl 1 2 3\n' >"$M/lines.obj"
+printf '[models]\nlines.obj 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n' >"$M/lines.txt"
+is_exit 0 "info: a model without triangles" -- "$EMERALD" info "$M/lines.txt"
+like "$ERR" '^emerald: warning: .*lines\.obj has no triangles' "info: a model without triangles: warning"
+
+[ ! -e "$SO" ]
+ok $? "scene and model errors leave no output file or folder behind"
+
+# ------------------------------------------------------------------ output errors: exit 4
+: >"$tmp/afile"
+is_exit 4 "render: output folder is a regular file" \
+    -- "$EMERALD" render "$SCENE" -q -s 32x24 -o "$tmp/afile/x.png"
+like "$ERR" "^emerald: error: $tmp/afile/x\\.png: cannot write" "output folder is a file: message names the file"
+is_exit 4 "render: output folder to create under a regular file" \
+    -- "$EMERALD" render "$SCENE" -q -s 32x24 -o "$tmp/afile/sub/x.png"
+like "$ERR" "^emerald: error: $tmp/afile(/sub)?: cannot create folder" "folder under a file: message names the folder"
+
+# The output name is an existing folder: the temporary file is written, the rename fails
+# and the temporary file must go.
+mkdir -p "$tmp/dir-out/x.png"
+is_exit 4 "render: output name is an existing folder" \
+    -- "$EMERALD" render "$SCENE" -q -s 32x24 -o "$tmp/dir-out/x.png"
+like "$ERR" "^emerald: error: $tmp/dir-out/x\\.png: cannot rename into place" \
+    "output name is a folder: message"
+leftovers=$(find "$tmp/dir-out" -mindepth 1 ! -path "$tmp/dir-out/x.png")
+is "$leftovers" "" "output name is a folder: no temporary file left"
+
+if [ "$(id -u)" -ne 0 ]; then
+    mkdir -p "$tmp/read-only"
+    chmod 555 "$tmp/read-only"
+    is_exit 4 "render: read-only output folder" \
+        -- "$EMERALD" render "$SCENE" -q -s 32x24 -o "$tmp/read-only/x.png"
+    like "$ERR" "^emerald: error: $tmp/read-only/x\\.png: cannot write: Permission denied" \
+        "read-only output folder: message"
+    chmod 755 "$tmp/read-only"
+else
+    skip "running as root: folder permissions do not stop root" 2
+fi
+
+# ------------------------------------------------------------------ no GL context: exit 5
+is_exit 5 "render --gpu 9 (no such EGL device)" \
+    -- "$EMERALD" render "$SCENE" -q -s 32x24 --gpu 9 -o "$tmp/gpu/x.png"
+like "$ERR" '^emerald: error: no usable OpenGL context: tried .*EGL device 9' \
+    "--gpu 9: the message says what was tried"
+is_exit 5 "render with EMERALD_GPU=9" \
+    -- env EMERALD_GPU=9 "$EMERALD" render "$SCENE" -q -s 32x24 -o "$tmp/gpu/x.png"
+like "$ERR" '^emerald: error: no usable OpenGL context: tried .*EGL device 9' \
+    "EMERALD_GPU=9: the message says what was tried"
+[ ! -e "$tmp/gpu" ]
+ok $? "no GL context: no output file or folder"
+
+tmpfiles=$(find "$tmp" -name '*.tmp*')
+is "$tmpfiles" "" "no temporary file left anywhere"
+
+done_testing
