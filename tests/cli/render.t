@@ -119,4 +119,22 @@ is_exit 0 "render the demo from another folder (built-in shaders)" \
 is_png "$tmp/elsewhere/frames/demo_0005.png" 160x90 "demo frame 5 is a 160x90 PNG"
 cd "$tmp" || exit 1
 
+# ------------------------------------------------------------------ progress on a terminal
+# script(1) gives the command a pseudo-terminal, so stderr is a TTY as in a user's shell.
+if command -v script >/dev/null 2>&1; then
+    script -qec "$EMERALD render '$DEMO' -s 32x18 -f 0-3 -o '$tmp/tty/f_#.png'" "$tmp/tty.log" \
+        >/dev/null 2>&1
+    ok $? "render on a terminal succeeds"
+    like "$tmp/tty.log" '4/4 frames +[0-9.]+ frames/s +[0-9]+:[0-9]{2}:[0-9]{2} left' \
+        "a terminal gets a progress bar with frame count, frames/s and time left"
+    script -qec "$EMERALD render '$DEMO' -q -s 32x18 -f 0-1 -o '$tmp/tty/q_#.png'" "$tmp/tty-q.log" \
+        >/dev/null 2>&1
+    unlike "$tmp/tty-q.log" 'frames/s' "-q: no progress bar on a terminal"
+    is_exit 0 "render without a terminal" \
+        -- "$EMERALD" render "$DEMO" -s 32x18 -f 0-1 -o "$tmp/tty/p_#.png"
+    unlike "$ERR" 'frames/s' "no progress bar when stderr is not a terminal"
+else
+    skip "script(1) is not installed" 5
+fi
+
 done_testing

@@ -91,6 +91,34 @@ static void test_plane_facing_light(void)
         TAP_NEAR(centre[c], expected, 2.0, "centre pixel channel %d matches the Phong formula", c);
 }
 
+/* 1024 lights of 0.8/1024 each at the same place must add up to the one light above: a
+ * renderer that dropped or capped lights (the original kept 25) would be far darker. */
+static void test_many_lights(void)
+{
+    size_t size = 128 + 1024 * 64 + 256;
+    char *scene = malloc(size);
+    int used = snprintf(scene, size, "[camera]\nposition 0 0 10\nlook_at 0 0 0\n[lights]\n");
+    for (int i = 0; i < 1024; i++)
+        used += snprintf(scene + used, size - (size_t)used, "3 0 4 | %.9g %.9g %.9g\n",
+                         0.8 / 1024, 0.8 / 1024, 0.8 / 1024);
+    snprintf(scene + used, size - (size_t)used, "[models]\nplane.obj 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n");
+    write_text_file(folder, "many.txt", scene);
+    free(scene);
+    int rc = run_emerald("render %s/many.txt -s %dx%d --ssao off -q -o %s/many.png", folder,
+                         SIZE, SIZE, folder);
+    char path[1024];
+    snprintf(path, sizeof path, "%s/many.png", folder);
+    test_image image;
+    TAP_OK(rc == 0 && read_png_rgb(path, &image) == 0, "a scene with 1024 lights renders");
+    if (rc != 0)
+        return;
+    double normal[3] = {0, 0, 1}, light[3] = {3, 0, 4};
+    double expected = srgb_encode(shade(stored_albedo(0.5), 10.0, normal, light, 0.8, 10)) * 255;
+    TAP_NEAR(pixel_at(&image, SIZE / 2, SIZE / 2)[1], expected, 2.0,
+             "1024 lights of 1/1024 add up to one light: none is dropped");
+    free(image.rgb);
+}
+
 /* ---------------------------------------------------------------- normal map */
 
 static void write_uniform_normal_map(const char *name, int r, int g, int b)
@@ -218,6 +246,7 @@ int main(void)
         return tap_done();
     }
     test_plane_facing_light();
+    test_many_lights();
     test_normal_map();
     test_ssao_corner();
     char command[256];
