@@ -30,6 +30,14 @@ static inline char *make_temp_folder(void)
     return mkdtemp(templ);
 }
 
+static inline void remove_temp_folder(const char *folder)
+{
+    char command[256];
+    snprintf(command, sizeof command, "rm -rf '%s'", folder);
+    if (system(command) != 0)
+        printf("# could not remove %s\n", folder);
+}
+
 static inline int write_text_file(const char *folder, const char *name, const char *text)
 {
     char path[1024];

@@ -292,9 +292,6 @@ int main(void)
     test_materials_and_tangents();
     test_shared_models();
     test_errors();
-    char command[256];
-    snprintf(command, sizeof command, "rm -rf %s", folder);
-    if (system(command) != 0)
-        printf("# could not remove %s\n", folder);
+    remove_temp_folder(folder);
     return tap_done();
 }

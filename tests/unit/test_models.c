@@ -114,9 +114,6 @@ int main(void)
     }
     for (size_t i = 0; i < sizeof CASES / sizeof CASES[0]; i++)
         test_model(&CASES[i], (int)i);
-    char command[256];
-    snprintf(command, sizeof command, "rm -rf %s", folder);
-    if (system(command) != 0)
-        printf("# could not remove %s\n", folder);
+    remove_temp_folder(folder);
     return tap_done();
 }

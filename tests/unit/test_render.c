@@ -91,6 +91,29 @@ static void test_plane_facing_light(void)
         TAP_NEAR(centre[c], expected, 2.0, "centre pixel channel %d matches the Phong formula", c);
 }
 
+/* --camera-path takes the camera from another file: the plane scene looking away from the
+ * plane's centre, given the camera of the known-answer test, gives its answer. */
+static void test_camera_path_file(void)
+{
+    write_text_file(folder, "aside.txt",
+                    "[camera]\nposition 0 0 10\nlook_at 30 0 0\n[lights]\n3 0 4 | 0.8 0.8 0.8\n"
+                    "[models]\nplane.obj 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n");
+    write_text_file(folder, "camera.txt", "[camera]\nposition 0 0 10\nlook_at 0 0 0\n");
+    int rc = run_emerald("render %s/aside.txt --camera-path %s/camera.txt -s %dx%d --ssao off -q "
+                         "-o %s/aside.png", folder, folder, SIZE, SIZE, folder);
+    char path[1024];
+    snprintf(path, sizeof path, "%s/aside.png", folder);
+    test_image image;
+    TAP_OK(rc == 0 && read_png_rgb(path, &image) == 0, "--camera-path renders");
+    if (rc != 0)
+        return;
+    double normal[3] = {0, 0, 1}, light[3] = {3, 0, 4};
+    double expected = srgb_encode(shade(stored_albedo(0.5), 10.0, normal, light, 0.8, 10)) * 255;
+    TAP_NEAR(pixel_at(&image, SIZE / 2, SIZE / 2)[1], expected, 2.0,
+             "the camera of the --camera-path file replaces the scene's");
+    free(image.rgb);
+}
+
 /* 1024 lights of 0.8/1024 each at the same place must add up to the one light above: a
  * renderer that dropped or capped lights (the original kept 25) would be far darker. */
 static void test_many_lights(void)
@@ -247,11 +270,9 @@ int main(void)
     }
     test_plane_facing_light();
     test_many_lights();
+    test_camera_path_file();
     test_normal_map();
     test_ssao_corner();
-    char command[256];
-    snprintf(command, sizeof command, "rm -rf %s", folder);
-    if (system(command) != 0)
-        printf("# could not remove %s\n", folder);
+    remove_temp_folder(folder);
     return tap_done();
 }
