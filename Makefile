@@ -3,10 +3,12 @@
 #   make check           build and run the whole test suite (prove, TAP)
 #   make check SAN=1     the same with AddressSanitizer + UndefinedBehaviorSanitizer
 #   make install         PREFIX=/usr/local by default
+#   make golden-check    render golden/cases.txt and compare with golden/images/
+#   make golden-update   re-render the approved images of golden/images/ (on purpose)
 
 CC      ?= cc
 PREFIX  ?= /usr/local
-PKGS    := epoxy assimp cglm libpng egl
+PKGS    := epoxy assimp cglm libpng egl OpenEXR
 VERSION := $(shell cat VERSION)
 
 ifeq ($(SAN),1)
@@ -23,7 +25,7 @@ CPPFLAGS += -Irenderer -Icli -I$(BUILD) -I/usr/include/stb -DEM_VERSION='"$(VERS
             $(shell pkg-config --cflags $(PKGS))
 CFLAGS  += -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Werror \
            $(OPT) -g $(SANFLAGS) -MMD -MP
-LDFLAGS += $(SANFLAGS)
+LDFLAGS += $(SANFLAGS) -Wl,--as-needed
 LDLIBS  += $(shell pkg-config --libs $(PKGS)) -lstb -lpthread -lm
 
 RENDERER_SRC := $(wildcard renderer/*.c)
@@ -43,7 +45,7 @@ else
 TARGET := emerald
 endif
 
-.PHONY: all check unit install clean deps demo
+.PHONY: all check unit install clean deps demo golden-check golden-update
 all: $(TARGET)
 
 $(TARGET): $(BUILD)/cli/main.o $(CLI_LIB_OBJ) $(LIB)
@@ -82,6 +84,15 @@ deps:
 
 demo: $(TARGET)
 	./$(TARGET) render scenes/demo.txt -f 0-239 -o out/demo/frame_####.png
+
+# The golden-image suite (golden/README.md): check renders every case of golden/cases.txt
+# into $(BUILD)/golden/ and compares it with the approved image, writing report.html there
+# on a failure; update re-renders the approved images, to be looked at before committing.
+golden-check: $(TARGET)
+	EMERALD=$(abspath $(TARGET)) GOLDEN_OUT=$(abspath $(BUILD))/golden sh scripts/golden.sh check
+
+golden-update: $(TARGET)
+	EMERALD=$(abspath $(TARGET)) GOLDEN_OUT=$(abspath $(BUILD))/golden sh scripts/golden.sh update
 
 install: $(TARGET)
 	install -D -m 755 $(TARGET) $(DESTDIR)$(PREFIX)/bin/emerald

@@ -70,7 +70,7 @@ static int find_image(const em_assets *assets, const char *name)
 static int add_image(em_assets *assets, const char *name, unsigned char *pixels, int width,
                      int height)
 {
-    em_image *images = grow(assets->images, assets->image_count, sizeof *images);
+    em_texture *images = grow(assets->images, assets->image_count, sizeof *images);
     char *name_copy = copy_string(name);
     if (images)
         assets->images = images;
@@ -80,7 +80,7 @@ static int add_image(em_assets *assets, const char *name, unsigned char *pixels,
         return EM_NO_IMAGE;
     }
     flip_rows(pixels, width, height);
-    images[assets->image_count] = (em_image){pixels, width, height, name_copy};
+    images[assets->image_count] = (em_texture){pixels, width, height, name_copy};
     return assets->image_count++;
 }
 

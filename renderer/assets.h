@@ -25,7 +25,7 @@ typedef struct {
     unsigned char *pixels; /* RGBA8, bottom row first (GL's texture origin) */
     int width, height;
     char *name;            /* file path, or "MODEL*N" for an embedded texture */
-} em_image;
+} em_texture;
 
 enum { EM_NO_IMAGE = -1 };
 
@@ -62,7 +62,7 @@ typedef struct {
     int model_count;
     int *instance_model; /* per scene instance: index into models */
     int instance_count;
-    em_image *images;
+    em_texture *images;
     int image_count;
 } em_assets;
 

@@ -6,17 +6,29 @@
 
 #include "shader_sources.h"
 
-static GLuint compile_shader(GLenum type, const char *name, em_error *err)
+#define EM_MAX_SHADER_LIBRARIES 4
+
+static GLuint compile_shader(GLenum type, const char *name, const char *const *libraries,
+                             em_error *err)
 {
-    const char *body = em_shader_source_find(name);
-    const char *common = em_shader_source_find("common.glsl");
-    if (!body || !common) {
-        em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "shader %s is not built in", name);
-        return 0;
+    const char *parts[4 + EM_MAX_SHADER_LIBRARIES] = {"#version 430 core\n", "common.glsl"};
+    int count = 2;
+    for (int i = 0; libraries && libraries[i] && i < EM_MAX_SHADER_LIBRARIES; i++)
+        parts[count++] = libraries[i];
+    parts[count++] = "#line 1\n";
+    parts[count++] = name;
+    for (int i = 1; i < count; i++) {
+        if (parts[i][0] == '#')
+            continue;
+        const char *text = em_shader_source_find(parts[i]);
+        if (!text) {
+            em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "shader %s is not built in", parts[i]);
+            return 0;
+        }
+        parts[i] = text;
     }
-    const char *parts[] = {"#version 430 core\n", common, "#line 1\n", body};
     GLuint shader = glCreateShader(type);
-    glShaderSource(shader, 4, parts, NULL);
+    glShaderSource(shader, count, parts, NULL);
     glCompileShader(shader);
     GLint ok = GL_FALSE;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -31,12 +43,13 @@ static GLuint compile_shader(GLenum type, const char *name, em_error *err)
     return shader;
 }
 
-GLuint em_gl_program(const char *vertex_name, const char *fragment_name, em_error *err)
+GLuint em_gl_program(const char *vertex_name, const char *fragment_name,
+                     const char *const *fragment_libraries, em_error *err)
 {
-    GLuint vertex = compile_shader(GL_VERTEX_SHADER, vertex_name, err);
+    GLuint vertex = compile_shader(GL_VERTEX_SHADER, vertex_name, NULL, err);
     if (!vertex)
         return 0;
-    GLuint fragment = compile_shader(GL_FRAGMENT_SHADER, fragment_name, err);
+    GLuint fragment = compile_shader(GL_FRAGMENT_SHADER, fragment_name, fragment_libraries, err);
     if (!fragment) {
         glDeleteShader(vertex);
         return 0;
@@ -72,9 +85,9 @@ GLuint em_gl_texture(GLenum internal_format, int width, int height)
     return texture;
 }
 
-int em_gl_check_framebuffer(const char *what, em_error *err)
+int em_gl_check_framebuffer(GLuint framebuffer, const char *what, em_error *err)
 {
-    GLenum status = glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
+    GLenum status = glCheckNamedFramebufferStatus(framebuffer, GL_DRAW_FRAMEBUFFER);
     if (status == GL_FRAMEBUFFER_COMPLETE)
         return 0;
     return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0,

@@ -7,15 +7,18 @@
 
 #include "error.h"
 
-/* Compiles "#version 430 core" + common.glsl + each named shader file and links them.
- * A failure is a driver that cannot run emerald: exit EM_EXIT_CONTEXT with the log. */
-GLuint em_gl_program(const char *vertex_name, const char *fragment_name, em_error *err);
+/* Compiles "#version 430 core" + common.glsl + each named shader file and links them;
+ * the fragment shader gets the shared files of fragment_libraries (NULL-terminated, may
+ * be NULL) between common.glsl and its own text. A failure is a driver that cannot run
+ * emerald: exit EM_EXIT_CONTEXT with the log. */
+GLuint em_gl_program(const char *vertex_name, const char *fragment_name,
+                     const char *const *fragment_libraries, em_error *err);
 
 /* A 2D texture with storage for one level, linear filtering, clamped to the edge. */
 GLuint em_gl_texture(GLenum internal_format, int width, int height);
 
-/* Checks that the bound draw framebuffer is complete. */
-int em_gl_check_framebuffer(const char *what, em_error *err);
+/* Checks that a framebuffer is complete. */
+int em_gl_check_framebuffer(GLuint framebuffer, const char *what, em_error *err);
 
 /* Reports any pending GL error as an internal failure naming `what`. */
 int em_gl_check_errors(const char *what, em_error *err);

@@ -17,7 +17,7 @@ static int mip_levels(int width, int height)
     return levels;
 }
 
-static GLuint upload_image(const em_image *image, GLenum internal_format)
+static GLuint upload_image(const em_texture *image, GLenum internal_format)
 {
     GLuint texture;
     glCreateTextures(GL_TEXTURE_2D, 1, &texture);

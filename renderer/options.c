@@ -23,6 +23,11 @@ void em_render_options_defaults(em_render_options *options)
         .fov_degrees = EM_DEFAULT_FOV_DEGREES,
         .near_plane = EM_DEFAULT_NEAR,
         .far_plane = EM_DEFAULT_FAR,
+        .mode = EM_MODE_DEFERRED,
+        .tonemap = EM_TONEMAP_NONE,
+        .exposure = 0.0f,
+        .srgb = true,
+        .bit_depth = 8,
     };
 }
 

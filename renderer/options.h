@@ -14,8 +14,18 @@
 #define EM_DEFAULT_AMBIENT 0.05f
 #define EM_DEFAULT_TIME_STEP 0.1f
 
+typedef enum {
+    EM_MODE_DEFERRED, /* the G-buffer pipeline with SSAO */
+    EM_MODE_FORWARD,  /* one pass per mesh, no G-buffer, no SSAO: the original's comparison */
+    EM_MODE_VIEW,     /* one G-buffer quantity (view_aov) shown as the frame */
+} em_render_mode;
+
+typedef enum { EM_TONEMAP_NONE, EM_TONEMAP_REINHARD, EM_TONEMAP_ACES } em_tonemap;
+
 typedef struct {
     int width, height;
+    em_render_mode mode;
+    int view_aov; /* em_aov shown by EM_MODE_VIEW */
     bool ssao;
     bool ssao_blur;
     int ssao_samples;
@@ -29,6 +39,13 @@ typedef struct {
     /* camera projection; fov and planes may come from [camera] */
     float fov_degrees;
     float near_plane, far_plane;
+    /* the output image */
+    em_tonemap tonemap;
+    float exposure;   /* stops: the HDR image is scaled by 2^exposure before tone mapping */
+    bool srgb;        /* sRGB transfer (default) or linear values in PNG files */
+    int bit_depth;    /* 8 or 16 */
+    bool has_depth_range; /* depth visualisation over depth_range, else near..far */
+    float depth_range[2];
 } em_render_options;
 
 void em_render_options_defaults(em_render_options *options);

@@ -38,6 +38,16 @@ int em_output_path(const char *pattern, long frame, char *out, size_t size)
     return 0;
 }
 
+int em_output_aov_path(const char *frame_path, const char *aov_name, char *out, size_t size)
+{
+    const char *dot = strrchr(frame_path, '.');
+    const char *slash = strrchr(frame_path, '/');
+    if (!dot || (slash && dot < slash))
+        dot = frame_path + strlen(frame_path);
+    int n = snprintf(out, size, "%.*s.%s%s", (int)(dot - frame_path), frame_path, aov_name, dot);
+    return n < 0 || (size_t)n >= size ? -1 : 0;
+}
+
 int em_output_make_parent_folders(const char *path, em_error *err)
 {
     char folder[4096];
@@ -78,6 +88,12 @@ static void on_png_warning(png_structp png, png_const_charp message)
     (void)message;
 }
 
+static int is_little_endian(void)
+{
+    const unsigned short probe = 1;
+    return *(const unsigned char *)&probe == 1;
+}
+
 static void set_text(png_structp png, png_infop info, const em_png_text *text)
 {
     char frame[32], time[32];
@@ -93,8 +109,8 @@ static void set_text(png_structp png, png_infop info, const em_png_text *text)
 }
 
 /* Encodes into an open file; returns 0 or -1 with failure->message set. */
-static int encode_png(FILE *file, const unsigned char *rgba, int width, int height,
-                      const em_png_text *text, png_failure *failure)
+static int encode_png(FILE *file, const em_png_image *image, const em_png_text *text,
+                      png_failure *failure)
 {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, failure, on_png_error,
                                               on_png_warning);
@@ -110,22 +126,30 @@ static int encode_png(FILE *file, const unsigned char *rgba, int width, int heig
     }
     png_init_io(png, file);
     png_set_compression_level(png, 3); /* frames are many: favour speed over size */
-    png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, 8, PNG_COLOR_TYPE_RGB,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    png_set_IHDR(png, info, (png_uint_32)image->width, (png_uint_32)image->height,
+                 image->bit_depth, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    if (image->srgb)
+        png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    else
+        png_set_gAMA(png, info, 1.0); /* linear values: a viewer must not decode them */
     if (text)
         set_text(png, info, text);
     png_write_info(png, info);
     png_set_filler(png, 0, PNG_FILLER_AFTER); /* rows are RGBA; the file is RGB */
-    for (int y = 0; y < height; y++)
-        png_write_row(png, rgba + (size_t)y * (size_t)width * 4);
+    size_t sample_bytes = image->bit_depth == 16 ? 2 : 1;
+    if (sample_bytes == 2 && is_little_endian())
+        png_set_swap(png); /* PNG stores 16-bit samples big-endian */
+    const unsigned char *rows = image->pixels;
+    for (int y = 0; y < image->height; y++)
+        png_write_row(png, rows + (size_t)y * (size_t)image->width * 4 * sample_bytes);
     png_write_end(png, info);
     png_destroy_write_struct(&png, &info);
     return 0;
 }
 
-int em_output_write_png_rgb8(const char *path, const unsigned char *rgba, int width, int height,
-                             const em_png_text *text, em_error *err)
+int em_output_write_png(const char *path, const em_png_image *image, const em_png_text *text,
+                        em_error *err)
 {
     char temporary[4200];
     snprintf(temporary, sizeof temporary, "%s.tmp%ld", path, (long)getpid());
@@ -133,7 +157,7 @@ int em_output_write_png_rgb8(const char *path, const unsigned char *rgba, int wi
     if (!file)
         return em_error_set(err, EM_EXIT_OUTPUT, path, 0, 0, "cannot write: %s", strerror(errno));
     png_failure failure = {{0}};
-    int rc = encode_png(file, rgba, width, height, text, &failure);
+    int rc = encode_png(file, image, text, &failure);
     int write_failed = ferror(file);
     if (fclose(file) != 0)
         write_failed = 1;
@@ -150,4 +174,11 @@ int em_output_write_png_rgb8(const char *path, const unsigned char *rgba, int wi
                             strerror(saved));
     }
     return 0;
+}
+
+int em_output_write_png_rgb8(const char *path, const unsigned char *rgba, int width, int height,
+                             const em_png_text *text, em_error *err)
+{
+    em_png_image image = {rgba, width, height, 8, 1};
+    return em_output_write_png(path, &image, text, err);
 }

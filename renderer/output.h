@@ -22,10 +22,25 @@ int em_output_path(const char *pattern, long frame, char *out, size_t size);
 /* True when pattern contains at least one '#'. */
 int em_output_pattern_has_number(const char *pattern);
 
+/* The name of an AOV's PNG beside a frame: "out/f_0007.png" + "normal" ->
+ * "out/f_0007.normal.png". Returns -1 when out is too small. */
+int em_output_aov_path(const char *frame_path, const char *aov_name, char *out, size_t size);
+
 /* Creates every missing folder on the way to path's folder. */
 int em_output_make_parent_folders(const char *path, em_error *err);
 
-/* Writes RGBA8 pixels (top row first) as an 8-bit RGB PNG, atomically. */
+typedef struct {
+    const void *pixels; /* RGBA samples of bit_depth bits (native byte order), top row first */
+    int width, height;
+    int bit_depth;      /* 8 or 16 */
+    int srgb;           /* values are sRGB-encoded (sRGB chunk) or linear (gAMA 1.0) */
+} em_png_image;
+
+/* Writes an RGB PNG (alpha dropped), atomically. */
+int em_output_write_png(const char *path, const em_png_image *image, const em_png_text *text,
+                        em_error *err);
+
+/* Writes RGBA8 sRGB pixels (top row first) as an 8-bit RGB PNG, atomically. */
 int em_output_write_png_rgb8(const char *path, const unsigned char *rgba, int width, int height,
                              const em_png_text *text, em_error *err);
 

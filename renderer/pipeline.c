@@ -1,70 +1,12 @@
-/* pipeline: render targets, programs and the passes of a deferred frame. */
+/* pipeline: render targets and the passes of a frame. */
 #include "pipeline.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "gl_util.h"
 #include "ssao_kernel.h"
-
-/* Texture units; shaders/common.glsl names the same numbers. */
-enum { UNIT_POSITION = 0, UNIT_NORMAL = 1, UNIT_ALBEDO = 2, UNIT_AO = 3, UNIT_NOISE = 4 };
-enum { UNIT_DIFFUSE_MAP = 5, UNIT_SPECULAR_MAP = 6, UNIT_NORMAL_MAP = 7 };
-enum { LIGHT_BUFFER_BINDING = 0 };
-
-/* ---------------------------------------------------------------- programs */
-
-static int build_programs(em_pipeline *p, em_error *err)
-{
-    em_geometry_program *g = &p->geometry;
-    if (!(g->program = em_gl_program("geometry.vert.glsl", "geometry.frag.glsl", err)))
-        return -1;
-    g->model = glGetUniformLocation(g->program, "u_model");
-    g->normal_matrix = glGetUniformLocation(g->program, "u_normal_matrix");
-    g->view_projection = glGetUniformLocation(g->program, "u_view_projection");
-    g->has_diffuse_map = glGetUniformLocation(g->program, "u_has_diffuse_map");
-    g->has_specular_map = glGetUniformLocation(g->program, "u_has_specular_map");
-    g->has_normal_map = glGetUniformLocation(g->program, "u_has_normal_map");
-    g->diffuse_color = glGetUniformLocation(g->program, "u_diffuse_color");
-    g->shininess = glGetUniformLocation(g->program, "u_shininess");
-    glProgramUniform1i(g->program, glGetUniformLocation(g->program, "u_diffuse_map"), UNIT_DIFFUSE_MAP);
-    glProgramUniform1i(g->program, glGetUniformLocation(g->program, "u_specular_map"), UNIT_SPECULAR_MAP);
-    glProgramUniform1i(g->program, glGetUniformLocation(g->program, "u_normal_map"), UNIT_NORMAL_MAP);
-
-    em_ssao_program *s = &p->ssao;
-    if (!(s->program = em_gl_program("fullscreen.vert.glsl", "ssao.frag.glsl", err)))
-        return -1;
-    s->view = glGetUniformLocation(s->program, "u_view");
-    s->projection = glGetUniformLocation(s->program, "u_projection");
-    s->kernel = glGetUniformLocation(s->program, "u_kernel");
-    s->sample_count = glGetUniformLocation(s->program, "u_sample_count");
-    s->radius = glGetUniformLocation(s->program, "u_radius");
-    s->bias = glGetUniformLocation(s->program, "u_bias");
-    s->noise_scale = glGetUniformLocation(s->program, "u_noise_scale");
-
-    if (!(p->blur_program = em_gl_program("fullscreen.vert.glsl", "blur.frag.glsl", err)))
-        return -1;
-
-    em_lighting_program *l = &p->lighting;
-    if (!(l->program = em_gl_program("fullscreen.vert.glsl", "lighting.frag.glsl", err)))
-        return -1;
-    l->light_count = glGetUniformLocation(l->program, "u_light_count");
-    l->camera_position = glGetUniformLocation(l->program, "u_camera_position");
-    l->attenuation = glGetUniformLocation(l->program, "u_attenuation");
-    l->ambient = glGetUniformLocation(l->program, "u_ambient");
-    l->background = glGetUniformLocation(l->program, "u_background");
-
-    em_flat_program *f = &p->flat;
-    if (!(f->program = em_gl_program("flat.vert.glsl", "flat.frag.glsl", err)))
-        return -1;
-    f->model = glGetUniformLocation(f->program, "u_model");
-    f->view_projection = glGetUniformLocation(f->program, "u_view_projection");
-    f->color = glGetUniformLocation(f->program, "u_color");
-
-    if (!(p->resolve_program = em_gl_program("fullscreen.vert.glsl", "resolve.frag.glsl", err)))
-        return -1;
-    return 0;
-}
 
 /* ---------------------------------------------------------------- targets */
 
@@ -83,15 +25,6 @@ static GLuint framebuffer_with(const GLuint *colors, int color_count, GLuint dep
     return fbo;
 }
 
-static int check_complete(GLuint fbo, const char *what, em_error *err)
-{
-    GLenum status = glCheckNamedFramebufferStatus(fbo, GL_DRAW_FRAMEBUFFER);
-    if (status == GL_FRAMEBUFFER_COMPLETE)
-        return 0;
-    return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0,
-                        "the %s framebuffer is incomplete (status 0x%x)", what, status);
-}
-
 static int create_targets(em_pipeline *p, em_error *err)
 {
     int w = p->width, h = p->height;
@@ -102,7 +35,8 @@ static int create_targets(em_pipeline *p, em_error *err)
     p->ao_texture = em_gl_texture(GL_R16F, w, h);
     p->ao_blurred_texture = em_gl_texture(GL_R16F, w, h);
     p->hdr_texture = em_gl_texture(GL_RGBA16F, w, h);
-    p->output_texture = em_gl_texture(GL_RGBA8, w, h);
+    p->output_texture = em_gl_texture(p->bit_depth == 16 ? GL_RGBA16 : GL_RGBA8, w, h);
+    p->aov_texture = em_gl_texture(GL_RGBA32F, w, h);
 
     GLuint gbuffer[3] = {p->position_texture, p->normal_texture, p->albedo_texture};
     p->gbuffer_fbo = framebuffer_with(gbuffer, 3, p->depth_texture);
@@ -110,9 +44,13 @@ static int create_targets(em_pipeline *p, em_error *err)
     p->blur_fbo = framebuffer_with(&p->ao_blurred_texture, 1, 0);
     p->hdr_fbo = framebuffer_with(&p->hdr_texture, 1, p->depth_texture);
     p->output_fbo = framebuffer_with(&p->output_texture, 1, 0);
-    if (check_complete(p->gbuffer_fbo, "G-buffer", err) || check_complete(p->ao_fbo, "SSAO", err) ||
-        check_complete(p->blur_fbo, "SSAO blur", err) || check_complete(p->hdr_fbo, "HDR", err) ||
-        check_complete(p->output_fbo, "output", err))
+    p->aov_fbo = framebuffer_with(&p->aov_texture, 1, 0);
+    if (em_gl_check_framebuffer(p->gbuffer_fbo, "G-buffer", err) ||
+        em_gl_check_framebuffer(p->ao_fbo, "SSAO", err) ||
+        em_gl_check_framebuffer(p->blur_fbo, "SSAO blur", err) ||
+        em_gl_check_framebuffer(p->hdr_fbo, "HDR", err) ||
+        em_gl_check_framebuffer(p->output_fbo, "output", err) ||
+        em_gl_check_framebuffer(p->aov_fbo, "AOV", err))
         return -1;
     return 0;
 }
@@ -141,7 +79,8 @@ int em_pipeline_create(em_pipeline *p, const em_render_options *options,
     memset(p, 0, sizeof *p);
     p->width = options->width;
     p->height = options->height;
-    if (build_programs(p, err) || create_targets(p, err))
+    p->bit_depth = options->bit_depth;
+    if (em_programs_build(&p->programs, err) || create_targets(p, err))
         return -1;
     create_ssao_data(p, options->ssao_samples);
     glCreateVertexArrays(1, &p->empty_vertex_array);
@@ -156,33 +95,26 @@ int em_pipeline_create(em_pipeline *p, const em_render_options *options,
     return em_gl_check_errors("pipeline set-up", err);
 }
 
-/* ---------------------------------------------------------------- passes */
+/* ---------------------------------------------------------------- surface passes */
 
-static void bind_map(GLuint unit, GLuint texture)
+static void set_material(const em_pipeline *p, const em_material_uniforms *u,
+                         const em_model *model, int material_index)
 {
-    glBindTextureUnit(unit, texture);
-}
-
-static void set_material(const em_pipeline *p, const em_assets *assets, const em_model *model,
-                         int material_index)
-{
-    const em_geometry_program *g = &p->geometry;
     static const em_material default_material = {EM_NO_IMAGE, EM_NO_IMAGE, EM_NO_IMAGE,
                                                  {1, 1, 1}, 86.0f / 3.0f};
     const em_material *m =
         material_index >= 0 ? &model->materials[material_index] : &default_material;
-    (void)assets;
-    glUniform1i(g->has_diffuse_map, m->diffuse_image != EM_NO_IMAGE);
-    glUniform1i(g->has_specular_map, m->specular_image != EM_NO_IMAGE);
-    glUniform1i(g->has_normal_map, m->normal_image != EM_NO_IMAGE);
-    glUniform3fv(g->diffuse_color, 1, m->diffuse_color);
-    glUniform1f(g->shininess, m->shininess);
+    glUniform1i(u->has_diffuse_map, m->diffuse_image != EM_NO_IMAGE);
+    glUniform1i(u->has_specular_map, m->specular_image != EM_NO_IMAGE);
+    glUniform1i(u->has_normal_map, m->normal_image != EM_NO_IMAGE);
+    glUniform3fv(u->diffuse_color, 1, m->diffuse_color);
+    glUniform1f(u->shininess, m->shininess);
     if (m->diffuse_image != EM_NO_IMAGE)
-        bind_map(UNIT_DIFFUSE_MAP, p->gpu.srgb_textures[m->diffuse_image]);
+        glBindTextureUnit(EM_UNIT_DIFFUSE_MAP, p->gpu.srgb_textures[m->diffuse_image]);
     if (m->specular_image != EM_NO_IMAGE)
-        bind_map(UNIT_SPECULAR_MAP, p->gpu.linear_textures[m->specular_image]);
+        glBindTextureUnit(EM_UNIT_SPECULAR_MAP, p->gpu.linear_textures[m->specular_image]);
     if (m->normal_image != EM_NO_IMAGE)
-        bind_map(UNIT_NORMAL_MAP, p->gpu.linear_textures[m->normal_image]);
+        glBindTextureUnit(EM_UNIT_NORMAL_MAP, p->gpu.linear_textures[m->normal_image]);
 }
 
 static void draw_mesh(const em_pipeline *p, int model_index, int mesh_index)
@@ -195,21 +127,11 @@ static void draw_mesh(const em_pipeline *p, int model_index, int mesh_index)
                              mesh->base_vertex);
 }
 
-static void geometry_pass(em_pipeline *p, const em_assets *assets, const em_frame_state *state)
+/* Draws every visible lit mesh with the bound program (geometry or forward). */
+static void draw_lit_meshes(const em_pipeline *p, const em_material_uniforms *u,
+                            const em_assets *assets, const em_frame_state *state)
 {
-    static const float zero[4] = {0, 0, 0, 0};
-    glBindFramebuffer(GL_FRAMEBUFFER, p->gbuffer_fbo);
-    glViewport(0, 0, p->width, p->height);
-    glDepthMask(GL_TRUE); /* the full-screen passes turn it off, and it masks clears too */
-    for (int i = 0; i < 3; i++)
-        glClearBufferfv(GL_COLOR, i, zero);
-    static const float far_depth = 1.0f;
-    glClearBufferfv(GL_DEPTH, 0, &far_depth);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE); /* open meshes (planes, walls) are seen from both sides */
-    glUseProgram(p->geometry.program);
-    glUniformMatrix4fv(p->geometry.view_projection, 1, GL_FALSE, (const float *)state->camera.view_projection);
+    glUniformMatrix4fv(u->view_projection, 1, GL_FALSE, (const float *)state->camera.view_projection);
     for (int d = 0; d < state->lit_draw_count; d++) {
         em_draw_item item = state->lit_draws[d];
         int model_index = assets->instance_model[item.instance];
@@ -220,71 +142,63 @@ static void geometry_pass(em_pipeline *p, const em_assets *assets, const em_fram
         glm_mat4_inv(model_matrix, normal4);
         glm_mat4_transpose(normal4);
         glm_mat4_pick3(normal4, normal_matrix);
-        glUniformMatrix4fv(p->geometry.model, 1, GL_FALSE, (const float *)model_matrix);
-        glUniformMatrix3fv(p->geometry.normal_matrix, 1, GL_FALSE, (const float *)normal_matrix);
-        set_material(p, assets, model, model->meshes[item.mesh].material);
+        glUniformMatrix4fv(u->model, 1, GL_FALSE, (const float *)model_matrix);
+        glUniformMatrix3fv(u->normal_matrix, 1, GL_FALSE, (const float *)normal_matrix);
+        set_material(p, u, model, model->meshes[item.mesh].material);
         draw_mesh(p, model_index, item.mesh);
     }
 }
 
-static void fullscreen_pass(GLuint fbo, GLuint program, const em_pipeline *p)
+static void begin_surface_pass(const em_pipeline *p, GLuint fbo, int color_count,
+                               const float *clear_color)
 {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glViewport(0, 0, p->width, p->height);
-    glDisable(GL_DEPTH_TEST);
-    glDepthMask(GL_FALSE);
-    glUseProgram(program);
-    glBindVertexArray(p->empty_vertex_array);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthMask(GL_TRUE); /* the full-screen passes turn it off, and it masks clears too */
+    for (int i = 0; i < color_count; i++)
+        glClearBufferfv(GL_COLOR, i, clear_color);
+    static const float far_depth = 1.0f;
+    glClearBufferfv(GL_DEPTH, 0, &far_depth);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE); /* open meshes (planes, walls) are seen from both sides */
 }
 
-static void ssao_pass(em_pipeline *p, const em_frame_state *state,
-                      const em_render_options *options)
+static void geometry_pass(em_pipeline *p, const em_assets *assets, const em_frame_state *state)
 {
-    if (!options->ssao) {
-        static const float open[4] = {1, 1, 1, 1};
-        glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, open);
-        return;
-    }
-    const em_ssao_program *s = &p->ssao;
-    glUseProgram(s->program);
-    glUniformMatrix4fv(s->view, 1, GL_FALSE, (const float *)state->camera.view);
-    glUniformMatrix4fv(s->projection, 1, GL_FALSE, (const float *)state->camera.projection);
-    glUniform3fv(s->kernel, p->kernel_samples, (const float *)p->kernel);
-    glUniform1i(s->sample_count, p->kernel_samples);
-    glUniform1f(s->radius, options->ssao_radius);
-    glUniform1f(s->bias, options->ssao_bias);
-    glUniform2f(s->noise_scale, p->width / (float)EM_SSAO_NOISE_SIZE,
-                p->height / (float)EM_SSAO_NOISE_SIZE);
-    glBindTextureUnit(UNIT_POSITION, p->position_texture);
-    glBindTextureUnit(UNIT_NORMAL, p->normal_texture);
-    glBindTextureUnit(UNIT_NOISE, p->noise_texture);
-    fullscreen_pass(options->ssao_blur ? p->ao_fbo : p->blur_fbo, s->program, p);
-    if (options->ssao_blur) {
-        glBindTextureUnit(UNIT_AO, p->ao_texture);
-        fullscreen_pass(p->blur_fbo, p->blur_program, p);
-    }
+    static const float zero[4] = {0, 0, 0, 0};
+    begin_surface_pass(p, p->gbuffer_fbo, 3, zero);
+    glUseProgram(p->programs.geometry);
+    draw_lit_meshes(p, &p->programs.geometry_material, assets, state);
 }
 
-static void lighting_pass(em_pipeline *p, const em_frame_state *state,
-                          const em_render_options *options)
+static void upload_lights(em_pipeline *p, const em_frame_state *state)
 {
-    const em_lighting_program *l = &p->lighting;
     GLsizeiptr bytes = (GLsizeiptr)sizeof(em_light) * state->light_count;
     if (bytes > 0 && bytes <= p->light_buffer_capacity)
         glNamedBufferSubData(p->light_buffer, 0, bytes, state->lights);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LIGHT_BUFFER_BINDING, p->light_buffer);
-    glUseProgram(l->program);
-    glUniform1i(l->light_count, state->light_count);
-    glUniform3fv(l->camera_position, 1, state->camera.position);
-    glUniform3fv(l->attenuation, 1, options->attenuation);
-    glUniform1f(l->ambient, options->ambient);
-    glUniform3fv(l->background, 1, options->background);
-    glBindTextureUnit(UNIT_POSITION, p->position_texture);
-    glBindTextureUnit(UNIT_NORMAL, p->normal_texture);
-    glBindTextureUnit(UNIT_ALBEDO, p->albedo_texture);
-    glBindTextureUnit(UNIT_AO, p->ao_blurred_texture);
-    fullscreen_pass(p->hdr_fbo, l->program, p);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, EM_LIGHT_BUFFER_BINDING, p->light_buffer);
+}
+
+static void set_shading(const em_shading_uniforms *u, const em_frame_state *state,
+                        const em_render_options *options)
+{
+    glUniform1i(u->light_count, state->light_count);
+    glUniform3fv(u->camera_position, 1, state->camera.position);
+    glUniform3fv(u->attenuation, 1, options->attenuation);
+    glUniform1f(u->ambient, options->ambient);
+}
+
+static void forward_pass(em_pipeline *p, const em_assets *assets, const em_frame_state *state,
+                         const em_render_options *options)
+{
+    const float background[4] = {options->background[0], options->background[1],
+                                 options->background[2], 0.0f};
+    begin_surface_pass(p, p->hdr_fbo, 1, background);
+    upload_lights(p, state);
+    glUseProgram(p->programs.forward);
+    set_shading(&p->programs.forward_shading, state, options);
+    draw_lit_meshes(p, &p->programs.forward_material, assets, state);
 }
 
 /* A [flat] instance shows the colour of its first attached light, or white. */
@@ -302,38 +216,149 @@ static void flat_pass(em_pipeline *p, const em_scene *scene, const em_assets *as
     glBindFramebuffer(GL_FRAMEBUFFER, p->hdr_fbo);
     glEnable(GL_DEPTH_TEST);
     glDepthMask(GL_TRUE);
-    glUseProgram(p->flat.program);
-    glUniformMatrix4fv(p->flat.view_projection, 1, GL_FALSE, (const float *)state->camera.view_projection);
+    glUseProgram(p->programs.flat);
+    glUniformMatrix4fv(p->programs.flat_view_projection, 1, GL_FALSE,
+                       (const float *)state->camera.view_projection);
     for (int d = 0; d < state->flat_draw_count; d++) {
         em_draw_item item = state->flat_draws[d];
-        glUniformMatrix4fv(p->flat.model, 1, GL_FALSE, (const float *)state->instance_matrices[item.instance]);
-        glUniform3fv(p->flat.color, 1, flat_color(&scene->instances[item.instance]));
+        glUniformMatrix4fv(p->programs.flat_model, 1, GL_FALSE,
+                           (const float *)state->instance_matrices[item.instance]);
+        glUniform3fv(p->programs.flat_color, 1, flat_color(&scene->instances[item.instance]));
         draw_mesh(p, assets->instance_model[item.instance], item.mesh);
     }
 }
 
-void em_pipeline_render(em_pipeline *p, const em_scene *scene, const em_assets *assets,
-                        const em_frame_state *state, const em_render_options *options)
+/* ---------------------------------------------------------------- screen passes */
+
+static void fullscreen_pass(GLuint fbo, GLuint program, const em_pipeline *p)
 {
-    geometry_pass(p, assets, state);
-    ssao_pass(p, state, options);
-    lighting_pass(p, state, options);
-    flat_pass(p, scene, assets, state);
-    glBindTextureUnit(0, p->hdr_texture);
-    fullscreen_pass(p->output_fbo, p->resolve_program, p);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, p->width, p->height);
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glUseProgram(program);
+    glBindVertexArray(p->empty_vertex_array);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void em_pipeline_read_rgba8(em_pipeline *p, unsigned char *rgba)
+/* The AO the lighting pass uses: blurred, or raw when the blur is off. */
+static GLuint ao_result(const em_pipeline *p, const em_render_options *options)
 {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, p->output_fbo);
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, p->width, p->height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-    /* GL's rows start at the bottom; images start at the top. */
-    size_t row = (size_t)p->width * 4;
-    for (int y = 0; y < p->height / 2; y++) {
-        unsigned char *top = rgba + (size_t)y * row, *bottom = rgba + (size_t)(p->height - 1 - y) * row;
-        for (size_t i = 0; i < row; i++) {
+    return options->ssao && options->ssao_blur ? p->ao_blurred_texture : p->ao_texture;
+}
+
+static void ssao_pass(em_pipeline *p, const em_frame_state *state,
+                      const em_render_options *options)
+{
+    if (!options->ssao) {
+        static const float open[4] = {1, 1, 1, 1};
+        glClearNamedFramebufferfv(p->ao_fbo, GL_COLOR, 0, open);
+        glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, open);
+        return;
+    }
+    const em_programs *g = &p->programs;
+    glUseProgram(g->ssao);
+    glUniformMatrix4fv(g->ssao_view, 1, GL_FALSE, (const float *)state->camera.view);
+    glUniformMatrix4fv(g->ssao_projection, 1, GL_FALSE, (const float *)state->camera.projection);
+    glUniform3fv(g->ssao_kernel, p->kernel_samples, (const float *)p->kernel);
+    glUniform1i(g->ssao_sample_count, p->kernel_samples);
+    glUniform1f(g->ssao_radius, options->ssao_radius);
+    glUniform1f(g->ssao_bias, options->ssao_bias);
+    glUniform2f(g->ssao_noise_scale, p->width / (float)EM_SSAO_NOISE_SIZE,
+                p->height / (float)EM_SSAO_NOISE_SIZE);
+    glBindTextureUnit(EM_UNIT_POSITION, p->position_texture);
+    glBindTextureUnit(EM_UNIT_NORMAL, p->normal_texture);
+    glBindTextureUnit(EM_UNIT_NOISE, p->noise_texture);
+    fullscreen_pass(p->ao_fbo, g->ssao, p);
+    if (options->ssao_blur) {
+        glBindTextureUnit(EM_UNIT_AO, p->ao_texture);
+        fullscreen_pass(p->blur_fbo, g->blur, p);
+    } else {
+        static const float open[4] = {1, 1, 1, 1};
+        glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, open);
+    }
+}
+
+static void bind_gbuffer(const em_pipeline *p, const em_render_options *options)
+{
+    glBindTextureUnit(EM_UNIT_POSITION, p->position_texture);
+    glBindTextureUnit(EM_UNIT_NORMAL, p->normal_texture);
+    glBindTextureUnit(EM_UNIT_ALBEDO, p->albedo_texture);
+    glBindTextureUnit(EM_UNIT_AO, ao_result(p, options));
+    glBindTextureUnit(EM_UNIT_AO_RAW, p->ao_texture);
+}
+
+static void lighting_pass(em_pipeline *p, const em_frame_state *state,
+                          const em_render_options *options)
+{
+    upload_lights(p, state);
+    glUseProgram(p->programs.lighting);
+    set_shading(&p->programs.lighting_shading, state, options);
+    glUniform3fv(p->programs.lighting_background, 1, options->background);
+    bind_gbuffer(p, options);
+    fullscreen_pass(p->hdr_fbo, p->programs.lighting, p);
+}
+
+static void resolve_pass(em_pipeline *p, const em_render_options *options)
+{
+    const em_programs *g = &p->programs;
+    glUseProgram(g->resolve);
+    glUniform1f(g->resolve_exposure_scale, exp2f(options->exposure));
+    glUniform1i(g->resolve_tonemap, (int)options->tonemap);
+    glUniform1i(g->resolve_srgb, options->srgb);
+    glBindTextureUnit(0, p->hdr_texture);
+    fullscreen_pass(p->output_fbo, g->resolve, p);
+}
+
+void em_pipeline_render(em_pipeline *p, const em_scene *scene, const em_assets *assets,
+                        const em_frame_state *state, const em_render_options *options,
+                        bool need_gbuffer)
+{
+    bool forward = options->mode == EM_MODE_FORWARD;
+    if (!forward || need_gbuffer) {
+        geometry_pass(p, assets, state);
+        ssao_pass(p, state, options);
+    }
+    if (forward)
+        forward_pass(p, assets, state, options);
+    else
+        lighting_pass(p, state, options);
+    flat_pass(p, scene, assets, state);
+    if (options->mode == EM_MODE_VIEW)
+        em_pipeline_draw_aov(p, (em_aov)options->view_aov, true, state, options);
+    else
+        resolve_pass(p, options);
+}
+
+void em_pipeline_draw_aov(em_pipeline *p, em_aov aov, bool visualise,
+                          const em_frame_state *state, const em_render_options *options)
+{
+    const em_programs *g = &p->programs;
+    glUseProgram(g->buffer);
+    glUniform1i(g->buffer_which, (int)aov);
+    glUniform1i(g->buffer_visualise, visualise);
+    glUniform1i(g->buffer_srgb, options->srgb);
+    glUniformMatrix4fv(g->buffer_view, 1, GL_FALSE, (const float *)state->camera.view);
+    glUniform4f(g->buffer_bounds, state->scene_center[0], state->scene_center[1],
+                state->scene_center[2], state->scene_radius);
+    float low = options->has_depth_range ? options->depth_range[0] : options->near_plane;
+    float high = options->has_depth_range ? options->depth_range[1] : options->far_plane;
+    glUniform2f(g->buffer_depth_range, low, high);
+    glUniform1f(g->buffer_far, options->far_plane);
+    glUniform1f(g->buffer_shininess_range, EM_SHININESS_VIEW_RANGE);
+    bind_gbuffer(p, options);
+    fullscreen_pass(visualise ? p->output_fbo : p->aov_fbo, g->buffer, p);
+}
+
+/* ---------------------------------------------------------------- read-back */
+
+/* GL's rows start at the bottom; images start at the top. */
+static void flip_rows(unsigned char *pixels, size_t row_bytes, int height)
+{
+    for (int y = 0; y < height / 2; y++) {
+        unsigned char *top = pixels + (size_t)y * row_bytes;
+        unsigned char *bottom = pixels + (size_t)(height - 1 - y) * row_bytes;
+        for (size_t i = 0; i < row_bytes; i++) {
             unsigned char t = top[i];
             top[i] = bottom[i];
             bottom[i] = t;
@@ -341,20 +366,41 @@ void em_pipeline_read_rgba8(em_pipeline *p, unsigned char *rgba)
     }
 }
 
+static void read_target(const em_pipeline *p, GLuint fbo, GLenum type, size_t sample_bytes,
+                        void *pixels)
+{
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, p->width, p->height, GL_RGBA, type, pixels);
+    flip_rows(pixels, (size_t)p->width * 4 * sample_bytes, p->height);
+}
+
+void em_pipeline_read_output(em_pipeline *p, void *pixels)
+{
+    if (p->bit_depth == 16)
+        read_target(p, p->output_fbo, GL_UNSIGNED_SHORT, 2, pixels);
+    else
+        read_target(p, p->output_fbo, GL_UNSIGNED_BYTE, 1, pixels);
+}
+
+void em_pipeline_read_float(em_pipeline *p, bool hdr, float *rgba)
+{
+    read_target(p, hdr ? p->hdr_fbo : p->aov_fbo, GL_FLOAT, sizeof(float), rgba);
+}
+
 void em_pipeline_destroy(em_pipeline *p)
 {
     em_gpu_scene_free(&p->gpu);
     GLuint textures[] = {p->position_texture, p->normal_texture, p->albedo_texture,
                          p->depth_texture, p->ao_texture, p->ao_blurred_texture,
-                         p->hdr_texture, p->output_texture, p->noise_texture};
+                         p->hdr_texture, p->output_texture, p->aov_texture, p->noise_texture};
     glDeleteTextures(sizeof textures / sizeof textures[0], textures);
-    GLuint framebuffers[] = {p->gbuffer_fbo, p->ao_fbo, p->blur_fbo, p->hdr_fbo, p->output_fbo};
+    GLuint framebuffers[] = {p->gbuffer_fbo, p->ao_fbo, p->blur_fbo, p->hdr_fbo,
+                             p->output_fbo, p->aov_fbo};
     glDeleteFramebuffers(sizeof framebuffers / sizeof framebuffers[0], framebuffers);
     glDeleteBuffers(1, &p->light_buffer);
     glDeleteVertexArrays(1, &p->empty_vertex_array);
-    GLuint programs[] = {p->geometry.program, p->ssao.program, p->blur_program,
-                         p->lighting.program, p->flat.program, p->resolve_program};
-    for (size_t i = 0; i < sizeof programs / sizeof programs[0]; i++)
-        glDeleteProgram(programs[i]);
+    em_programs_destroy(&p->programs);
     memset(p, 0, sizeof *p);
 }

@@ -12,6 +12,7 @@
 #define EM_UNIT_ALBEDO 2
 #define EM_UNIT_AO 3
 #define EM_UNIT_NOISE 4
+#define EM_UNIT_AO_RAW 8
 
 float em_linear_to_srgb(float linear)
 {

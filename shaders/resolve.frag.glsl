@@ -1,11 +1,26 @@
-// resolve.frag: the linear HDR image to the 8-bit output: clamp, then sRGB-encode.
+// resolve.frag: the linear HDR image to the output image: exposure, tone mapping
+// (none = clamp, Reinhard, or the ACES filmic fit of K. Narkowicz), then the transfer
+// function (sRGB or linear) of the file.
 in vec2 v_uv;
 layout(location = 0) out vec4 out_color;
 
 layout(binding = 0) uniform sampler2D u_hdr;
 
+uniform float u_exposure_scale; // 2^exposure
+uniform int u_tonemap;          // 0 none, 1 reinhard, 2 aces
+uniform bool u_srgb;
+
+vec3 tonemap(vec3 c)
+{
+    if (u_tonemap == 1)
+        return c / (1.0 + c);
+    if (u_tonemap == 2)
+        return clamp((c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
+    return clamp(c, 0.0, 1.0);
+}
+
 void main()
 {
-    vec3 linear = texture(u_hdr, v_uv).rgb;
-    out_color = vec4(em_linear_to_srgb(linear), 1.0);
+    vec3 linear = tonemap(max(texture(u_hdr, v_uv).rgb, 0.0) * u_exposure_scale);
+    out_color = vec4(u_srgb ? em_linear_to_srgb(linear) : linear, 1.0);
 }

@@ -66,8 +66,28 @@ usage_error "--ssao-samples 300" '--ssao-samples: expected a whole number from 1
 usage_error "negative --time-step" '--time-step: expected a number from .*found "-1"' \
     -- "$EMERALD" render "$SCENE" --time-step -1 -o "$U/a.png"
 
-usage_error "--output not ending in .png" '--output .*a\.jpg: the name must end in \.png' \
+usage_error "--output not ending in .png" '--output .*a\.jpg: the name must end in \.png or \.exr' \
     -- "$EMERALD" render "$SCENE" -o "$U/a.jpg"
+usage_error "--output .exr is accepted, .tiff is not" '--output .*a\.tiff: the name must end in \.png or \.exr' \
+    -- "$EMERALD" render "$SCENE" -o "$U/a.tiff"
+usage_error "--mode bogus" '--mode: expected one of deferred, forward, position, normal, albedo, specular, ssao, found "bogus"' \
+    -- "$EMERALD" render "$SCENE" --mode bogus -o "$U/a.png"
+usage_error "--aov with an unknown AOV" '--aov: unknown AOV "colour"' \
+    -- "$EMERALD" render "$SCENE" --aov normal,colour -o "$U/a.png"
+usage_error "--bit-depth 12" '--bit-depth: expected one of 8, 16, found "12"' \
+    -- "$EMERALD" render "$SCENE" --bit-depth 12 -o "$U/a.png"
+usage_error "--transfer gamma" '--transfer: expected one of srgb, linear, found "gamma"' \
+    -- "$EMERALD" render "$SCENE" --transfer gamma -o "$U/a.png"
+usage_error "--tonemap filmic" '--tonemap: expected one of none, reinhard, aces, found "filmic"' \
+    -- "$EMERALD" render "$SCENE" --tonemap filmic -o "$U/a.png"
+usage_error "--exposure abc" '--exposure: expected a number from -64 to 64, found "abc"' \
+    -- "$EMERALD" render "$SCENE" --exposure abc -o "$U/a.png"
+usage_error "--exr-compression lzma" '--exr-compression: expected one of zip, piz, none, found "lzma"' \
+    -- "$EMERALD" render "$SCENE" --exr-compression lzma -o "$U/a.exr"
+usage_error "--depth-range 5,1" '--depth-range: expected NEAR,FAR with 0 <= NEAR < FAR, found "5,1"' \
+    -- "$EMERALD" render "$SCENE" --depth-range 5,1 -o "$U/a.png"
+usage_error "--contact-sheet not a .png" '--contact-sheet .*s\.jpg: the name must end in \.png' \
+    -- "$EMERALD" render "$SCENE" --contact-sheet "$U/s.jpg" -o "$U/a.png"
 usage_error "several frames, no # in --output" "has no '#' for the frame number, but 4 frames" \
     -- "$EMERALD" render "$SCENE" -f 0-3 -o "$U/a.png"
 usage_error "unexpected extra argument" 'unexpected argument "extra"' \

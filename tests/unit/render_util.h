@@ -63,23 +63,37 @@ static inline int run_emerald(const char *format, ...)
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
 
+/* Reads the file's samples as they are stored (no gamma or sRGB conversion, which
+ * libpng's simplified API would apply to a linear file), as 8-bit RGB. */
 static inline int read_png_rgb(const char *path, test_image *image)
 {
-    png_image png;
-    memset(&png, 0, sizeof png);
-    png.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&png, path))
+    FILE *file = fopen(path, "rb");
+    if (!file)
         return -1;
-    png.format = PNG_FORMAT_RGB;
-    image->width = (int)png.width;
-    image->height = (int)png.height;
-    image->rgb = malloc(PNG_IMAGE_SIZE(png));
-    if (!image->rgb || !png_image_finish_read(&png, NULL, image->rgb, 0, NULL)) {
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_infop info = png ? png_create_info_struct(png) : NULL;
+    image->rgb = NULL;
+    if (!png || !info || setjmp(png_jmpbuf(png))) {
+        png_destroy_read_struct(&png, &info, NULL);
+        fclose(file);
         free(image->rgb);
-        png_image_free(&png);
         return -1;
     }
-    return 0;
+    png_init_io(png, file);
+    png_read_info(png, info);
+    png_set_expand(png);
+    png_set_strip_16(png);
+    png_set_strip_alpha(png);
+    png_set_gray_to_rgb(png);
+    png_read_update_info(png, info);
+    image->width = (int)png_get_image_width(png, info);
+    image->height = (int)png_get_image_height(png, info);
+    image->rgb = malloc((size_t)image->width * image->height * 3);
+    for (int y = 0; image->rgb && y < image->height; y++)
+        png_read_row(png, image->rgb + (size_t)y * image->width * 3, NULL);
+    png_destroy_read_struct(&png, &info, NULL);
+    fclose(file);
+    return image->rgb ? 0 : -1;
 }
 
 static inline const unsigned char *pixel_at(const test_image *image, int x, int y)

@@ -117,7 +117,7 @@ static void test_materials_and_tangents(void)
         TAP_NEAR(plain->diffuse_color[1], 0.5, 1e-6, "without a diffuse map the material's Kd is kept");
     }
     if (textured && textured->diffuse_image != EM_NO_IMAGE) {
-        const em_image *image = &assets.images[textured->diffuse_image];
+        const em_texture *image = &assets.images[textured->diffuse_image];
         TAP_OK(image->width == 4 && image->pixels[0] == 200, "the diffuse texture is decoded (4x4, red %d)",
                image->pixels[0]);
     }

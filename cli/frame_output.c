@@ -1,0 +1,216 @@
+/* frame_output: the files of a frame, from the pipeline's targets. */
+#include "frame_output.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "output.h"
+
+static bool wants(unsigned set, em_aov aov)
+{
+    return (set >> aov) & 1u;
+}
+
+int em_frame_output_init(em_frame_output *output, const em_output_request *request,
+                         const em_render_options *options, em_error *err)
+{
+    memset(output, 0, sizeof *output);
+    output->request = *request;
+    output->width = options->width;
+    output->height = options->height;
+    output->bit_depth = options->bit_depth;
+    size_t pixels = (size_t)options->width * options->height;
+    output->pixels = malloc(pixels * 4 * (options->bit_depth == 16 ? 2 : 1));
+    bool ok = output->pixels != NULL;
+    if (request->exr) {
+        output->beauty = malloc(pixels * 4 * sizeof(float));
+        ok = ok && output->beauty;
+        for (int a = 0; a < EM_AOV_COUNT; a++) {
+            bool needed = wants(request->aovs, (em_aov)a) ||
+                          (options->mode == EM_MODE_VIEW && options->view_aov == a);
+            if (needed && !(output->aov_values[a] = malloc(pixels * 4 * sizeof(float))))
+                ok = false;
+        }
+    }
+    if (!ok) {
+        em_frame_output_free(output);
+        return em_error_set(err, EM_EXIT_OUTPUT, NULL, 0, 0,
+                            "out of memory for %dx%d frame buffers", options->width,
+                            options->height);
+    }
+    if (request->contact_sheet &&
+        em_contact_sheet_init(&output->sheet, options->width, options->height, 1 + EM_AOV_COUNT, err)) {
+        em_frame_output_free(output);
+        return -1;
+    }
+    return 0;
+}
+
+bool em_frame_output_needs_gbuffer(const em_frame_output *output)
+{
+    return output->request.aovs != 0 || output->request.contact_sheet != NULL;
+}
+
+/* A contact sheet named without '#' shows the first frame only. */
+static bool sheet_due(const em_frame_output *output)
+{
+    const char *sheet = output->request.contact_sheet;
+    return sheet && (em_output_pattern_has_number(sheet) || !output->sheet_written);
+}
+
+static int write_output_png(const em_frame_output *output, const char *path, bool srgb,
+                            const em_png_text *text, em_error *err)
+{
+    em_png_image image = {output->pixels, output->width, output->height, output->bit_depth, srgb};
+    return em_output_write_png(path, &image, text, err);
+}
+
+static const char *beauty_label(const em_render_options *options)
+{
+    if (options->mode == EM_MODE_VIEW)
+        return em_aov_describe((em_aov)options->view_aov)->name;
+    return options->mode == EM_MODE_FORWARD ? "beauty (forward)" : "beauty (deferred)";
+}
+
+/* PNG AOV files and contact-sheet tiles: each AOV visualised into the output target. */
+static int visualised_aovs(em_frame_output *output, em_pipeline *pipeline,
+                           const em_frame_state *state, const em_render_options *options,
+                           const char *frame_path, const em_png_text *text, bool sheet,
+                           em_error *err)
+{
+    int tile = 1;
+    for (int a = 0; a < EM_AOV_COUNT; a++) {
+        const em_aov_info *info = em_aov_describe((em_aov)a);
+        bool file = !output->request.exr && wants(output->request.aovs, (em_aov)a);
+        if (!file && !sheet)
+            continue;
+        em_pipeline_draw_aov(pipeline, (em_aov)a, true, state, options);
+        em_pipeline_read_output(pipeline, output->pixels);
+        char path[4200];
+        if (file && em_output_aov_path(frame_path, info->name, path, sizeof path))
+            return em_error_set(err, EM_EXIT_OUTPUT, frame_path, 0, 0, "the file name is too long");
+        if (file && write_output_png(output, path, info->is_colour && options->srgb, text, err))
+            return -1;
+        if (sheet)
+            em_contact_sheet_put(&output->sheet, tile++, output->pixels, output->bit_depth, info->name);
+    }
+    return 0;
+}
+
+static int write_sheet(em_frame_output *output, long frame, const em_png_text *text,
+                       em_error *err)
+{
+    char path[4096];
+    if (em_output_path(output->request.contact_sheet, frame, path, sizeof path))
+        return em_error_set(err, EM_EXIT_OUTPUT, output->request.contact_sheet, 0, 0,
+                            "the file name is too long");
+    em_png_image image = {output->sheet.rgba, output->sheet.width, output->sheet.height, 8, 1};
+    if (em_output_make_parent_folders(path, err) || em_output_write_png(path, &image, text, err))
+        return -1;
+    output->sheet_written = true;
+    return 0;
+}
+
+/* ---------------------------------------------------------------- EXR */
+
+static void add_rgba_planes(em_exr_plane *planes, int *count, const float *rgba)
+{
+    static const char *const names[4] = {"R", "G", "B", "A"};
+    for (int c = 0; c < 4; c++)
+        planes[(*count)++] = (em_exr_plane){names[c], rgba + c, 4};
+}
+
+static void add_aov_planes(em_frame_output *output, em_pipeline *pipeline,
+                           const em_frame_state *state, const em_render_options *options,
+                           em_exr_plane *planes, int *count)
+{
+    for (int a = 0; a < EM_AOV_COUNT; a++) {
+        if (!wants(output->request.aovs, (em_aov)a))
+            continue;
+        const em_aov_info *info = em_aov_describe((em_aov)a);
+        em_pipeline_draw_aov(pipeline, (em_aov)a, false, state, options);
+        em_pipeline_read_float(pipeline, false, output->aov_values[a]);
+        for (int c = 0; c < info->channel_count; c++)
+            planes[(*count)++] = (em_exr_plane){info->channels[c], output->aov_values[a] + c, 4};
+    }
+}
+
+/* In a --mode view the EXR's R G B are the chosen buffer's raw values. */
+static void view_as_beauty(em_frame_output *output, em_pipeline *pipeline,
+                           const em_frame_state *state, const em_render_options *options)
+{
+    em_aov view = (em_aov)options->view_aov;
+    em_pipeline_draw_aov(pipeline, view, false, state, options);
+    float *values = output->aov_values[view];
+    em_pipeline_read_float(pipeline, false, values);
+    int channels = em_aov_describe(view)->channel_count;
+    size_t pixels = (size_t)output->width * output->height;
+    for (size_t i = 0; i < pixels; i++) {
+        for (int c = 0; c < 3; c++)
+            output->beauty[4 * i + c] = values[4 * i + (channels == 1 ? 0 : c)];
+        output->beauty[4 * i + 3] = 1.0f;
+    }
+}
+
+static int write_exr_frame(em_frame_output *output, em_pipeline *pipeline,
+                           const em_frame_state *state, const em_scene *scene,
+                           const em_render_options *options, long frame, const char *path,
+                           em_error *err)
+{
+    if (options->mode == EM_MODE_VIEW)
+        view_as_beauty(output, pipeline, state, options);
+    else
+        em_pipeline_read_float(pipeline, true, output->beauty);
+    em_exr_plane planes[4 + 3 * EM_AOV_COUNT];
+    int count = 0;
+    add_rgba_planes(planes, &count, output->beauty);
+    add_aov_planes(output, pipeline, state, options, planes, &count);
+    em_exr_metadata metadata = {"emerald " EM_VERSION, scene->file_path, frame, state->time,
+                                {0}, {0}};
+    memcpy(metadata.world_to_camera, state->camera.view, sizeof metadata.world_to_camera);
+    memcpy(metadata.world_to_ndc, state->camera.view_projection, sizeof metadata.world_to_ndc);
+    em_exr_format format = {output->width, output->height, output->request.exr_half,
+                            output->request.exr_compression};
+    return em_exr_write(path, &format, planes, count, &metadata, err);
+}
+
+/* ---------------------------------------------------------------- a frame */
+
+int em_frame_output_write(em_frame_output *output, em_pipeline *pipeline,
+                          const em_frame_state *state, const em_scene *scene,
+                          const em_render_options *options, long frame, em_error *err)
+{
+    char path[4096];
+    if (em_output_path(output->request.pattern, frame, path, sizeof path))
+        return em_error_set(err, EM_EXIT_OUTPUT, output->request.pattern, 0, 0,
+                            "the file name is too long");
+    if (em_output_make_parent_folders(path, err))
+        return -1;
+    em_png_text text = {"emerald " EM_VERSION, scene->file_path, frame, state->time};
+    bool sheet = sheet_due(output);
+    /* The output target holds the beauty now: take it before AOVs overwrite it. */
+    if (!output->request.exr || sheet)
+        em_pipeline_read_output(pipeline, output->pixels);
+    bool beauty_is_colour = options->mode != EM_MODE_VIEW ||
+                            em_aov_describe((em_aov)options->view_aov)->is_colour;
+    if (!output->request.exr && write_output_png(output, path, beauty_is_colour && options->srgb, &text, err))
+        return -1;
+    if (sheet)
+        em_contact_sheet_put(&output->sheet, 0, output->pixels, output->bit_depth, beauty_label(options));
+    if (output->request.exr && write_exr_frame(output, pipeline, state, scene, options, frame, path, err))
+        return -1;
+    if (visualised_aovs(output, pipeline, state, options, path, &text, sheet, err))
+        return -1;
+    return sheet ? write_sheet(output, frame, &text, err) : 0;
+}
+
+void em_frame_output_free(em_frame_output *output)
+{
+    free(output->pixels);
+    free(output->beauty);
+    for (int a = 0; a < EM_AOV_COUNT; a++)
+        free(output->aov_values[a]);
+    em_contact_sheet_free(&output->sheet);
+    memset(output, 0, sizeof *output);
+}

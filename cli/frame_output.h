@@ -1,0 +1,50 @@
+/* frame_output: every file one rendered frame produces: the beauty image (PNG or EXR),
+ * PNG AOV files beside it or AOV channels inside the EXR, and the contact sheet. All
+ * buffers are allocated once, before the first frame. */
+#ifndef EM_FRAME_OUTPUT_H
+#define EM_FRAME_OUTPUT_H
+
+#include <stdbool.h>
+
+#include "aov.h"
+#include "contact_sheet.h"
+#include "error.h"
+#include "exr.h"
+#include "frame.h"
+#include "options.h"
+#include "pipeline.h"
+#include "scene.h"
+
+typedef struct {
+    const char *pattern;       /* -o */
+    bool exr;                  /* the pattern ends in .exr */
+    unsigned aovs;             /* bits by em_aov */
+    bool exr_half;
+    em_exr_compression exr_compression;
+    const char *contact_sheet; /* pattern or file; NULL for none */
+} em_output_request;
+
+typedef struct {
+    em_output_request request;
+    int width, height, bit_depth;
+    void *pixels;              /* output target read-back */
+    float *beauty;             /* HDR RGBA, for EXR */
+    float *aov_values[EM_AOV_COUNT];
+    em_contact_sheet sheet;
+    bool sheet_written;
+} em_frame_output;
+
+int em_frame_output_init(em_frame_output *output, const em_output_request *request,
+                         const em_render_options *options, em_error *err);
+
+/* Whether the frame needs the G-buffer for what it writes (AOVs or a contact sheet). */
+bool em_frame_output_needs_gbuffer(const em_frame_output *output);
+
+/* Writes the files of the frame the pipeline just rendered. */
+int em_frame_output_write(em_frame_output *output, em_pipeline *pipeline,
+                          const em_frame_state *state, const em_scene *scene,
+                          const em_render_options *options, long frame, em_error *err);
+
+void em_frame_output_free(em_frame_output *output);
+
+#endif

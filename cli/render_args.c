@@ -1,0 +1,331 @@
+/* render_args: option parsing of `emerald render`. */
+#include "render_args.h"
+
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "args.h"
+#include "output.h"
+
+static const char RENDER_HELP[] =
+    "Usage: emerald render SCENE [options]\n"
+    "\n"
+    "Renders frames of an Emerald scene file through the deferred + SSAO pipeline.\n"
+    "\n"
+    "Output:\n"
+    "  -o, --output PATTERN    frame files, .png or .exr; each run of '#' becomes the\n"
+    "                          zero-padded frame number (default frame_####.png);\n"
+    "                          folders are created\n"
+    "  -f, --frames SPEC       frames to render: 7, 0-99, 0-99:2, 1,5,9-12 (default 0)\n"
+    "  -s, --size WxH          image size in pixels (default 1280x720)\n"
+    "      --mode MODE         deferred (default), forward (no G-buffer, no SSAO), or one\n"
+    "                          buffer as the frame: position, normal, albedo, specular, ssao\n"
+    "      --aov LIST          also write G-buffer AOVs: position, normal, albedo, specular,\n"
+    "                          shininess, depth, ssao, ssao-raw, or all; PNG output writes\n"
+    "                          frame_0007.normal.png beside the frame, EXR output adds\n"
+    "                          channels to the frame's file\n"
+    "      --depth-range N,F   depth AOV pictures show N..F as black..white (default the\n"
+    "                          near and far planes)\n"
+    "      --contact-sheet FILE  a PNG with the beauty image and every AOV of a frame,\n"
+    "                          labelled; '#' in FILE makes one per frame, else the first\n"
+    "      --bit-depth 8|16    PNG samples (default 8)\n"
+    "      --transfer srgb|linear  PNG values sRGB-encoded (default) or linear\n"
+    "      --tonemap none|reinhard|aces  HDR to the PNG range (default none: clamp)\n"
+    "      --exposure EV       scale the HDR image by 2^EV before tone mapping (default 0)\n"
+    "      --exr-float         32-bit float EXR channels (default 16-bit half)\n"
+    "      --exr-compression zip|piz|none  (default zip)\n"
+    "\n"
+    "Shading (defaults are the original engine's, then the scene's [render] section):\n"
+    "      --ssao on|off       screen-space ambient occlusion (default on)\n"
+    "      --ssao-samples N    hemisphere samples, 1-256 (default 16)\n"
+    "      --ssao-radius R     sample radius in world units (default 5)\n"
+    "      --ssao-bias B       depth bias in world units (default 0.025)\n"
+    "      --ssao-blur on|off  the 4x4 blur of the SSAO term (default on)\n"
+    "      --ambient K         ambient factor (default 0.05)\n"
+    "      --background R,G,B  linear background colour (default 0,0,0)\n"
+    "\n"
+    "Camera and time:\n"
+    "      --camera-path FILE  take the camera from FILE's [animations] and\n"
+    "                          [camera_animation] (or [camera]) sections\n"
+    "      --fov DEGREES       vertical field of view (default 58.31)\n"
+    "      --time-step T       path time per frame (default 0.1)\n"
+    "      --no-cull           draw every mesh, skipping frustum culling\n"
+    "\n"
+    "Input and device:\n"
+    "      --asset-root DIR    another folder to look for model files in (repeatable)\n"
+    "      --gpu N             use EGL device N (EGL_EXT_platform_device); also EMERALD_GPU\n"
+    "\n"
+    "  -q, --quiet             no progress bar and no warnings\n"
+    "  -v, --verbose           print the GL renderer, the settings and timings\n"
+    "  -h, --help              show this help\n"
+    "\n"
+    "Exit status: 0 done, 2 usage error, 3 bad scene/model, 4 cannot write output,\n"
+    "5 no usable OpenGL context. See emerald(1) and emerald-scene(5).\n";
+
+enum {
+    OPT_SSAO = 256, OPT_SSAO_SAMPLES, OPT_SSAO_RADIUS, OPT_SSAO_BIAS, OPT_SSAO_BLUR,
+    OPT_AMBIENT, OPT_BACKGROUND, OPT_CAMERA_PATH, OPT_FOV, OPT_TIME_STEP, OPT_NO_CULL,
+    OPT_ASSET_ROOT, OPT_GPU, OPT_MODE, OPT_AOV, OPT_DEPTH_RANGE, OPT_CONTACT_SHEET,
+    OPT_BIT_DEPTH, OPT_TRANSFER, OPT_TONEMAP, OPT_EXPOSURE, OPT_EXR_FLOAT,
+    OPT_EXR_COMPRESSION,
+};
+
+static const struct option RENDER_OPTIONS[] = {
+    {"output", required_argument, 0, 'o'},
+    {"frames", required_argument, 0, 'f'},
+    {"size", required_argument, 0, 's'},
+    {"mode", required_argument, 0, OPT_MODE},
+    {"aov", required_argument, 0, OPT_AOV},
+    {"depth-range", required_argument, 0, OPT_DEPTH_RANGE},
+    {"contact-sheet", required_argument, 0, OPT_CONTACT_SHEET},
+    {"bit-depth", required_argument, 0, OPT_BIT_DEPTH},
+    {"transfer", required_argument, 0, OPT_TRANSFER},
+    {"tonemap", required_argument, 0, OPT_TONEMAP},
+    {"exposure", required_argument, 0, OPT_EXPOSURE},
+    {"exr-float", no_argument, 0, OPT_EXR_FLOAT},
+    {"exr-compression", required_argument, 0, OPT_EXR_COMPRESSION},
+    {"ssao", required_argument, 0, OPT_SSAO},
+    {"ssao-samples", required_argument, 0, OPT_SSAO_SAMPLES},
+    {"ssao-radius", required_argument, 0, OPT_SSAO_RADIUS},
+    {"ssao-bias", required_argument, 0, OPT_SSAO_BIAS},
+    {"ssao-blur", required_argument, 0, OPT_SSAO_BLUR},
+    {"ambient", required_argument, 0, OPT_AMBIENT},
+    {"background", required_argument, 0, OPT_BACKGROUND},
+    {"camera-path", required_argument, 0, OPT_CAMERA_PATH},
+    {"fov", required_argument, 0, OPT_FOV},
+    {"time-step", required_argument, 0, OPT_TIME_STEP},
+    {"no-cull", no_argument, 0, OPT_NO_CULL},
+    {"asset-root", required_argument, 0, OPT_ASSET_ROOT},
+    {"gpu", required_argument, 0, OPT_GPU},
+    {"quiet", no_argument, 0, 'q'},
+    {"verbose", no_argument, 0, 'v'},
+    {"help", no_argument, 0, 'h'},
+    {0, 0, 0, 0},
+};
+
+/* ---------------------------------------------------------------- render settings */
+
+static int parse_choice(const char *option, const char *value, const char *const *names,
+                        int count, int *out)
+{
+    for (int i = 0; i < count; i++)
+        if (strcmp(value, names[i]) == 0) {
+            *out = i;
+            return 0;
+        }
+    char expected[160] = "one of";
+    for (int i = 0; i < count; i++)
+        snprintf(expected + strlen(expected), sizeof expected - strlen(expected), "%s %s",
+                 i ? "," : "", names[i]);
+    fprintf(stderr, "emerald: error: %s: expected %s, found \"%s\"\n", option, expected, value);
+    return -1;
+}
+
+static int parse_mode(const char *value, em_render_options *o)
+{
+    static const char *const names[] = {"deferred", "forward", "position", "normal",
+                                        "albedo", "specular", "ssao"};
+    int choice;
+    if (parse_choice("--mode", value, names, 7, &choice))
+        return -1;
+    o->mode = choice == 0 ? EM_MODE_DEFERRED : choice == 1 ? EM_MODE_FORWARD : EM_MODE_VIEW;
+    if (o->mode == EM_MODE_VIEW)
+        o->view_aov = em_aov_for_mode_name(value);
+    return 0;
+}
+
+static int parse_depth_range(const char *value, em_render_options *o)
+{
+    char *comma, *end;
+    double low = strtod(value, &comma), high = *comma == ',' ? strtod(comma + 1, &end) : 0;
+    if (comma == value || *comma != ',' || end == comma + 1 || *end || !(low >= 0) ||
+        !(high > low) || !isfinite(high)) {
+        fprintf(stderr, "emerald: error: --depth-range: expected NEAR,FAR with 0 <= NEAR < FAR, "
+                        "found \"%s\"\n", value);
+        return -1;
+    }
+    o->has_depth_range = true;
+    o->depth_range[0] = (float)low;
+    o->depth_range[1] = (float)high;
+    return 0;
+}
+
+static int parse_output_setting(int code, const char *value, em_render_options *o)
+{
+    static const char *const depths[] = {"8", "16"};
+    static const char *const transfers[] = {"srgb", "linear"};
+    static const char *const tonemaps[] = {"none", "reinhard", "aces"};
+    int choice;
+    switch (code) {
+    case OPT_MODE: return parse_mode(value, o);
+    case OPT_DEPTH_RANGE: return parse_depth_range(value, o);
+    case OPT_BIT_DEPTH:
+        if (parse_choice("--bit-depth", value, depths, 2, &choice))
+            return -1;
+        o->bit_depth = choice ? 16 : 8;
+        return 0;
+    case OPT_TRANSFER:
+        if (parse_choice("--transfer", value, transfers, 2, &choice))
+            return -1;
+        o->srgb = choice == 0;
+        return 0;
+    case OPT_TONEMAP:
+        if (parse_choice("--tonemap", value, tonemaps, 3, &choice))
+            return -1;
+        o->tonemap = (em_tonemap)choice;
+        return 0;
+    case OPT_EXPOSURE: return em_arg_float("--exposure", value, -64, 64, &o->exposure);
+    default: return 1; /* not an output setting */
+    }
+}
+
+/* Sets one render setting on options; 1 when code is not a render setting. */
+static int apply_setting(int code, const char *value, em_render_options *o)
+{
+    switch (code) {
+    case 's': return em_arg_size("--size", value, &o->width, &o->height);
+    case OPT_SSAO: return em_arg_on_off("--ssao", value, &o->ssao);
+    case OPT_SSAO_SAMPLES:
+        return em_arg_int("--ssao-samples", value, 1, EM_MAX_SSAO_SAMPLES, &o->ssao_samples);
+    case OPT_SSAO_RADIUS: return em_arg_float("--ssao-radius", value, 1e-6, 1e6, &o->ssao_radius);
+    case OPT_SSAO_BIAS: return em_arg_float("--ssao-bias", value, 0, 1e6, &o->ssao_bias);
+    case OPT_SSAO_BLUR: return em_arg_on_off("--ssao-blur", value, &o->ssao_blur);
+    case OPT_AMBIENT: return em_arg_float("--ambient", value, 0, 1e6, &o->ambient);
+    case OPT_BACKGROUND: return em_arg_color("--background", value, o->background);
+    case OPT_FOV: return em_arg_float("--fov", value, 1, 179, &o->fov_degrees);
+    case OPT_TIME_STEP: return em_arg_float("--time-step", value, 1e-9, 1e9, &o->time_step);
+    case OPT_NO_CULL: o->cull = false; return 0;
+    default: return parse_output_setting(code, value, o);
+    }
+}
+
+void em_render_apply_settings(const em_render_request *request, em_render_options *options)
+{
+    for (int i = 0; i < request->setting_count; i++)
+        apply_setting(request->settings[i].code, request->settings[i].value, options);
+}
+
+/* ---------------------------------------------------------------- other options */
+
+static int parse_request_option(int code, const char *value, em_render_request *r)
+{
+    static const char *const compressions[] = {"zip", "piz", "none"};
+    static const em_exr_compression compression_codes[] = {EM_EXR_ZIP, EM_EXR_PIZ, EM_EXR_NONE};
+    char message[256];
+    int choice;
+    switch (code) {
+    case 'o': r->output.pattern = value; return 0;
+    case 'f': r->frames = value; return 0;
+    case OPT_CAMERA_PATH: r->camera_path = value; return 0;
+    case OPT_CONTACT_SHEET: r->output.contact_sheet = value; return 0;
+    case OPT_EXR_FLOAT: r->output.exr_half = false; return 0;
+    case OPT_EXR_COMPRESSION:
+        if (parse_choice("--exr-compression", value, compressions, 3, &choice))
+            return -1;
+        r->output.exr_compression = compression_codes[choice];
+        return 0;
+    case OPT_AOV:
+        if (em_aov_parse_list(value, &r->output.aovs, message, sizeof message) == 0)
+            return 0;
+        fprintf(stderr, "emerald: error: --aov: %s\n", message);
+        return -1;
+    case OPT_ASSET_ROOT:
+        if (r->load.asset_root_count == (int)(sizeof r->load.asset_roots / sizeof r->load.asset_roots[0])) {
+            fprintf(stderr, "emerald: error: --asset-root: at most 64 folders\n");
+            return -1;
+        }
+        r->load.asset_roots[r->load.asset_root_count++] = value;
+        return 0;
+    case OPT_GPU: return em_arg_int("--gpu", value, 0, 15, &r->gpu_index);
+    case 'q': r->quiet = true; return 0;
+    case 'v': r->verbose = true; return 0;
+    default: return 1;
+    }
+}
+
+/* A render setting is checked on a scratch copy now and replayed over the scene later. */
+static int keep_setting(int code, const char *value, em_render_request *r)
+{
+    em_render_options scratch;
+    em_render_options_defaults(&scratch);
+    if (apply_setting(code, value, &scratch))
+        return -1;
+    if (r->setting_count == EM_MAX_RENDER_SETTINGS) {
+        fprintf(stderr, "emerald: error: more than %d render settings\n", EM_MAX_RENDER_SETTINGS);
+        return -1;
+    }
+    r->settings[r->setting_count++] = (em_render_setting){code, value};
+    return 0;
+}
+
+static int parse_gpu_environment(em_render_request *request)
+{
+    const char *value = getenv("EMERALD_GPU");
+    if (!value || !*value)
+        return 0;
+    return em_arg_int("EMERALD_GPU", value, 0, 15, &request->gpu_index);
+}
+
+static void set_defaults(em_render_request *r)
+{
+    memset(r, 0, sizeof *r);
+    r->output.pattern = "frame_####.png";
+    r->output.exr_half = true;
+    r->output.exr_compression = EM_EXR_ZIP;
+    r->frames = "0";
+    r->gpu_index = -1;
+}
+
+int em_render_parse_arguments(int argc, char **argv, em_render_request *r)
+{
+    set_defaults(r);
+    optind = 1;
+    opterr = 0;
+    int code;
+    while ((code = getopt_long(argc, argv, ":o:f:s:qvh", RENDER_OPTIONS, NULL)) != -1) {
+        if (code == 'h') {
+            fputs(RENDER_HELP, stdout);
+            return 0;
+        }
+        if (code == '?')
+            return em_usage_error("render", "unknown option %s", argv[optind - 1]);
+        if (code == ':')
+            return em_usage_error("render", "option %s needs a value", argv[optind - 1]);
+        int handled = parse_request_option(code, optarg, r);
+        if (handled == 1)
+            handled = keep_setting(code, optarg, r);
+        if (handled)
+            return EM_EXIT_USAGE;
+    }
+    if (r->gpu_index < 0 && parse_gpu_environment(r))
+        return EM_EXIT_USAGE;
+    if (optind >= argc)
+        return em_usage_error("render", "no scene file given");
+    if (optind + 1 < argc)
+        return em_usage_error("render", "unexpected argument \"%s\"", argv[optind + 1]);
+    r->scene_path = argv[optind];
+    const char *dot = strrchr(r->output.pattern, '.');
+    r->output.exr = dot && strcmp(dot, ".exr") == 0;
+    return -1;
+}
+
+int em_render_check_output(const em_render_request *r, long frame_count)
+{
+    const char *pattern = r->output.pattern;
+    const char *dot = strrchr(pattern, '.');
+    if (!dot || (strcmp(dot, ".png") != 0 && strcmp(dot, ".exr") != 0))
+        return em_usage_error("render", "--output %s: the name must end in .png or .exr", pattern);
+    if (frame_count > 1 && !em_output_pattern_has_number(pattern))
+        return em_usage_error("render",
+                              "--output %s has no '#' for the frame number, but %ld frames "
+                              "are asked for",
+                              pattern, frame_count);
+    const char *sheet = r->output.contact_sheet;
+    const char *sheet_dot = sheet ? strrchr(sheet, '.') : NULL;
+    if (sheet && (!sheet_dot || strcmp(sheet_dot, ".png") != 0))
+        return em_usage_error("render", "--contact-sheet %s: the name must end in .png", sheet);
+    return 0;
+}

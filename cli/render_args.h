@@ -1,0 +1,43 @@
+/* render_args: the command line of `emerald render`: its help text, option table and
+ * the request it yields. Render settings are checked when parsed (so a bad value stops
+ * everything before any work) and kept in command-line order, to be applied over the
+ * scene's own [render]/[camera] values once the scene is read. */
+#ifndef EM_RENDER_ARGS_H
+#define EM_RENDER_ARGS_H
+
+#include <stdbool.h>
+
+#include "frame_output.h"
+#include "load.h"
+#include "options.h"
+
+#define EM_MAX_RENDER_SETTINGS 128
+
+typedef struct {
+    int code;          /* the option's getopt code */
+    const char *value; /* its argument (NULL for flags) */
+} em_render_setting;
+
+typedef struct {
+    const char *scene_path;
+    const char *frames;
+    const char *camera_path;
+    em_output_request output;
+    em_load_options load;
+    int gpu_index; /* -1: automatic */
+    bool quiet, verbose;
+    em_render_setting settings[EM_MAX_RENDER_SETTINGS];
+    int setting_count;
+} em_render_request;
+
+/* Returns -1 to go on, or an exit status to stop with (0 after --help, 2 after an error,
+ * which has been printed). */
+int em_render_parse_arguments(int argc, char **argv, em_render_request *request);
+
+/* Checks what depends on the frame count: the output name. Returns 0 or 2 (printed). */
+int em_render_check_output(const em_render_request *request, long frame_count);
+
+/* Applies the command line's render settings over options (already validated). */
+void em_render_apply_settings(const em_render_request *request, em_render_options *options);
+
+#endif

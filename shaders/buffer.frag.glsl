@@ -1,0 +1,62 @@
+// buffer.frag: one G-buffer quantity as an image: raw values for EXR AOVs, or the
+// documented 0..1 visualisation (with the file's transfer for colours) for PNG AOVs and
+// the --mode views. Buffer codes match em_aov in renderer/aov.h.
+in vec2 v_uv;
+layout(location = 0) out vec4 out_value;
+
+layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
+layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
+layout(binding = EM_UNIT_ALBEDO) uniform sampler2D g_albedo_specular;
+layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
+layout(binding = EM_UNIT_AO_RAW) uniform sampler2D u_occlusion_raw;
+
+uniform int u_buffer;
+uniform bool u_visualise;
+uniform bool u_srgb;
+uniform mat4 u_view;
+uniform vec4 u_bounds;      // scene bounding sphere: centre, radius
+uniform vec2 u_depth_range; // shown as 0..1
+uniform float u_far;        // raw depth of background pixels
+uniform float u_shininess_range;
+
+vec4 raw_value(vec4 world)
+{
+    bool covered = world.w != 0.0;
+    if (u_buffer == 0)
+        return vec4(world.xyz, 1.0);
+    if (u_buffer == 1)
+        return vec4(texture(g_normal_shininess, v_uv).xyz, 1.0);
+    if (u_buffer == 2)
+        return vec4(texture(g_albedo_specular, v_uv).rgb, 1.0);
+    if (u_buffer == 3)
+        return vec4(vec3(texture(g_albedo_specular, v_uv).a), 1.0);
+    if (u_buffer == 4)
+        return vec4(vec3(texture(g_normal_shininess, v_uv).w), 1.0);
+    if (u_buffer == 5)
+        return vec4(vec3(covered ? -(u_view * vec4(world.xyz, 1.0)).z : u_far), 1.0);
+    if (u_buffer == 6)
+        return vec4(vec3(texture(u_occlusion, v_uv).r), 1.0);
+    return vec4(vec3(texture(u_occlusion_raw, v_uv).r), 1.0);
+}
+
+vec3 visualised(vec3 raw, bool covered)
+{
+    if (u_buffer == 0)
+        return covered ? clamp((raw - (u_bounds.xyz - u_bounds.w)) / (2.0 * u_bounds.w), 0.0, 1.0) : vec3(0.0);
+    if (u_buffer == 1)
+        return covered ? raw * 0.5 + 0.5 : vec3(0.0);
+    if (u_buffer == 2)
+        return u_srgb ? em_linear_to_srgb(raw) : clamp(raw, 0.0, 1.0);
+    if (u_buffer == 4)
+        return clamp(raw / u_shininess_range, 0.0, 1.0);
+    if (u_buffer == 5)
+        return clamp((raw - u_depth_range.x) / (u_depth_range.y - u_depth_range.x), 0.0, 1.0);
+    return clamp(raw, 0.0, 1.0);
+}
+
+void main()
+{
+    vec4 world = texture(g_position, v_uv);
+    vec4 raw = raw_value(world);
+    out_value = u_visualise ? vec4(visualised(raw.rgb, world.w != 0.0), 1.0) : raw;
+}
