@@ -108,3 +108,20 @@ int em_arg_color(const char *option, const char *text, float out[3])
     }
     return 0;
 }
+
+int em_arg_numbers(const char *option, const char *text, int count, float *out,
+                   const char *expected)
+{
+    const char *c = text;
+    for (int i = 0; i < count; i++) {
+        char *end;
+        errno = 0;
+        double value = strtod(c, &end);
+        bool separator_ok = i < count - 1 ? *end == ',' : *end == '\0';
+        if (errno || end == c || !isfinite(value) || !separator_ok)
+            return fail(option, text, expected);
+        out[i] = (float)value;
+        c = end + 1;
+    }
+    return 0;
+}

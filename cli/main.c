@@ -15,6 +15,8 @@ static const char MAIN_HELP[] =
     "Commands:\n"
     "  render SCENE   render frames of a scene to image files\n"
     "  info SCENE     list what a scene holds: models, meshes, triangles, lights, paths\n"
+    "  path SCENE     write the camera position and target of every frame as CSV\n"
+    "  compare A B    compare two images (PNG, EXR): error metrics, pass/fail thresholds\n"
     "\n"
     "  -h, --help     show this help ('emerald COMMAND --help' for a command's options)\n"
     "      --version  print the version\n"
@@ -42,6 +44,10 @@ int main(int argc, char **argv)
         return em_command_render(argc - 1, argv + 1);
     if (strcmp(command, "info") == 0)
         return em_command_info(argc - 1, argv + 1);
+    if (strcmp(command, "path") == 0)
+        return em_command_path(argc - 1, argv + 1);
+    if (strcmp(command, "compare") == 0)
+        return em_command_compare(argc - 1, argv + 1);
     fprintf(stderr, "emerald: error: unknown command \"%s\"\n", command);
     fputs(MAIN_HELP, stderr);
     return EM_EXIT_USAGE;

@@ -17,27 +17,8 @@
 #include "output.h"
 #include "pipeline.h"
 #include "progress.h"
+#include "job.h"
 #include "render_args.h"
-
-/* --camera-path FILE: a file in the scene grammar whose camera replaces the scene's. */
-static int load_camera_path(const em_render_request *r, em_scene *camera_scene,
-                            em_camera_source *source)
-{
-    em_error err = {0};
-    if (em_scene_load(r->camera_path, camera_scene, &err)) {
-        em_error_print(&err);
-        em_scene_free(camera_scene);
-        return err.exit_code;
-    }
-    if (!camera_scene->camera_anim.present && !camera_scene->camera.has_position) {
-        fprintf(stderr, "emerald: error: %s: no [camera_animation] line and no [camera] "
-                        "position: nothing to take the camera from\n", r->camera_path);
-        em_scene_free(camera_scene);
-        return EM_EXIT_INPUT;
-    }
-    em_camera_source_from_scene(camera_scene, source);
-    return 0;
-}
 
 static void print_settings(const em_render_request *r, const em_context *context,
                            const em_render_options *o, const em_scene *scene,
@@ -131,67 +112,26 @@ static int render_on_gpu(const em_render_request *r, frame_loop *loop)
     return status;
 }
 
-/* Runs everything after the scene and assets are loaded; frees what it made. */
-static int render_loaded(const em_render_request *r, const em_scene *scene,
-                         const em_assets *assets, const em_camera_source *camera,
-                         const em_render_options *options, const em_frame_spec *frames)
-{
-    em_error err = {0};
-    em_frame_state state;
-    if (em_frame_state_init(&state, scene, assets, &err)) {
-        em_error_print(&err);
-        return err.exit_code;
-    }
-    em_frame_output output;
-    if (em_frame_output_init(&output, &r->output, options, &err)) {
-        em_error_print(&err);
-        em_frame_state_free(&state);
-        return err.exit_code;
-    }
-    frame_loop loop = {r, scene, assets, camera, options, frames, &state, NULL, &output};
-    int status = render_on_gpu(r, &loop);
-    em_frame_output_free(&output);
-    em_frame_state_free(&state);
-    return status;
-}
-
 int em_command_render(int argc, char **argv)
 {
     em_render_request request;
-    int status = em_render_parse_arguments(argc, argv, &request);
+    int status = em_render_parse_arguments("render", argc, argv, &request);
     if (status >= 0)
         return status;
-    em_frame_spec frames;
-    char message[256];
-    if (em_frame_spec_parse(request.frames, &frames, message, sizeof message))
-        return em_usage_error("render", "--frames %s: %s", request.frames, message);
-    if ((status = em_render_check_output(&request, frames.frame_count))) {
-        em_frame_spec_free(&frames);
+    em_job job;
+    if ((status = em_job_prepare(&request, &job)))
         return status;
+    em_error err = {0};
+    em_frame_output output;
+    if (em_frame_output_init(&output, &request.output, &job.options, &err)) {
+        em_error_print(&err);
+        em_job_free(&job);
+        return err.exit_code;
     }
-    em_warn_silence(request.quiet);
-
-    em_scene scene, camera_scene;
-    em_assets assets;
-    memset(&camera_scene, 0, sizeof camera_scene);
-    if ((status = em_load_scene_and_assets(request.scene_path, &request.load, &scene, &assets))) {
-        em_frame_spec_free(&frames);
-        return status;
-    }
-    em_camera_source camera;
-    em_camera_source_from_scene(&scene, &camera);
-    if (request.camera_path)
-        status = load_camera_path(&request, &camera_scene, &camera);
-    if (status == 0) {
-        em_render_options options;
-        em_render_options_defaults(&options);
-        em_render_options_apply_scene(&options, &scene);
-        em_render_apply_settings(&request, &options);
-        status = render_loaded(&request, &scene, &assets, &camera, &options, &frames);
-    }
-    em_scene_free(&camera_scene);
-    em_assets_free(&assets);
-    em_scene_free(&scene);
-    em_frame_spec_free(&frames);
+    frame_loop loop = {&request, &job.scene, &job.assets, &job.camera, &job.options,
+                       &job.frames, &job.state, NULL, &output};
+    status = render_on_gpu(&request, &loop);
+    em_frame_output_free(&output);
+    em_job_free(&job);
     return status;
 }

@@ -10,10 +10,48 @@
 #include "args.h"
 #include "output.h"
 
-static const char RENDER_HELP[] =
-    "Usage: emerald render SCENE [options]\n"
+#define CAMERA_HELP \
+    "Camera, lights and time:\n" \
+    "      --camera-path FILE  take the camera from FILE's [animations] and\n" \
+    "                          [camera_animation] (or [camera]) sections\n" \
+    "      --orbit N           N frames of a full orbit around the bounding sphere's\n" \
+    "                          centre (frames 0 to N-1 unless -f says otherwise)\n" \
+    "      --elevation DEG     orbit height above the centre, in degrees (default 20)\n" \
+    "      --turns T           orbits in the N frames (default 1)\n" \
+    "      --camera-position X,Y,Z  a fixed camera position\n" \
+    "      --look-at X,Y,Z     a fixed point to look at\n" \
+    "      --fov DEGREES       vertical field of view (default 58.31)\n" \
+    "      --up y|z            the model's up axis (default y; z turns +Z to +Y)\n" \
+    "      --light X,Y,Z,R,G,B  a point light (repeatable; for a model, instead of the rig)\n" \
+    "      --path-param uniform|centripetal|chordal  Catmull-Rom knot spacing (default\n" \
+    "                          uniform, as the original scenes were made with)\n" \
+    "      --constant-speed    time the paths by arc length, for an even speed\n" \
+    "      --time-step T       path time per frame (default 0.1)\n"
+
+static const char PATH_HELP[] =
+    "Usage: emerald path SCENE|MODEL --dump FILE.csv [options]\n"
     "\n"
-    "Renders frames of an Emerald scene file through the deferred + SSAO pipeline.\n"
+    "Writes the camera position and target of every frame as CSV (frame, time, position\n"
+    "x, y, z, target x, y, z), so a path can be plotted or checked before rendering.\n"
+    "Takes the camera options of 'emerald render'. FILE '-' is standard output.\n"
+    "\n"
+    "      --dump FILE         the CSV file to write\n"
+    "  -f, --frames SPEC       frames (default 0, or every frame of an --orbit)\n"
+    "  -s, --size WxH          image size, for the aspect ratio (default 1280x720)\n"
+    CAMERA_HELP
+    "      --asset-root DIR    another folder to look for model files in (repeatable)\n"
+    "  -q, --quiet             no warnings\n"
+    "  -h, --help              show this help\n"
+    "\n"
+    "Exit status: 0 done, 2 usage error, 3 bad scene/model, 4 cannot write the file.\n";
+
+static const char RENDER_HELP[] =
+    "Usage: emerald render SCENE|MODEL [options]\n"
+    "\n"
+    "Renders frames of an Emerald scene file through the deferred + SSAO pipeline. A model\n"
+    "file that Assimp imports (obj, gltf, glb, dae, fbx, ply, stl, 3ds, ...) is rendered on\n"
+    "its own: centred at the origin, lit by a key, a fill and a rim light scaled to its\n"
+    "size, framed by the camera, SSAO radius scaled to it.\n"
     "\n"
     "Output:\n"
     "  -o, --output PATTERN    frame files, .png or .exr; each run of '#' becomes the\n"
@@ -47,11 +85,7 @@ static const char RENDER_HELP[] =
     "      --ambient K         ambient factor (default 0.05)\n"
     "      --background R,G,B  linear background colour (default 0,0,0)\n"
     "\n"
-    "Camera and time:\n"
-    "      --camera-path FILE  take the camera from FILE's [animations] and\n"
-    "                          [camera_animation] (or [camera]) sections\n"
-    "      --fov DEGREES       vertical field of view (default 58.31)\n"
-    "      --time-step T       path time per frame (default 0.1)\n"
+    CAMERA_HELP
     "      --no-cull           draw every mesh, skipping frustum culling\n"
     "\n"
     "Input and device:\n"
@@ -70,7 +104,8 @@ enum {
     OPT_AMBIENT, OPT_BACKGROUND, OPT_CAMERA_PATH, OPT_FOV, OPT_TIME_STEP, OPT_NO_CULL,
     OPT_ASSET_ROOT, OPT_GPU, OPT_MODE, OPT_AOV, OPT_DEPTH_RANGE, OPT_CONTACT_SHEET,
     OPT_BIT_DEPTH, OPT_TRANSFER, OPT_TONEMAP, OPT_EXPOSURE, OPT_EXR_FLOAT,
-    OPT_EXR_COMPRESSION,
+    OPT_EXR_COMPRESSION, OPT_ORBIT, OPT_ELEVATION, OPT_TURNS, OPT_CAMERA_POSITION,
+    OPT_LOOK_AT, OPT_UP, OPT_LIGHT, OPT_PATH_PARAM, OPT_CONSTANT_SPEED, OPT_DUMP,
 };
 
 static const struct option RENDER_OPTIONS[] = {
@@ -98,6 +133,16 @@ static const struct option RENDER_OPTIONS[] = {
     {"fov", required_argument, 0, OPT_FOV},
     {"time-step", required_argument, 0, OPT_TIME_STEP},
     {"no-cull", no_argument, 0, OPT_NO_CULL},
+    {"orbit", required_argument, 0, OPT_ORBIT},
+    {"elevation", required_argument, 0, OPT_ELEVATION},
+    {"turns", required_argument, 0, OPT_TURNS},
+    {"camera-position", required_argument, 0, OPT_CAMERA_POSITION},
+    {"look-at", required_argument, 0, OPT_LOOK_AT},
+    {"up", required_argument, 0, OPT_UP},
+    {"light", required_argument, 0, OPT_LIGHT},
+    {"path-param", required_argument, 0, OPT_PATH_PARAM},
+    {"constant-speed", no_argument, 0, OPT_CONSTANT_SPEED},
+    {"dump", required_argument, 0, OPT_DUMP},
     {"asset-root", required_argument, 0, OPT_ASSET_ROOT},
     {"gpu", required_argument, 0, OPT_GPU},
     {"quiet", no_argument, 0, 'q'},
@@ -208,6 +253,60 @@ void em_render_apply_settings(const em_render_request *request, em_render_option
         apply_setting(request->settings[i].code, request->settings[i].value, options);
 }
 
+/* ---------------------------------------------------------------- camera options */
+
+static int parse_light(const char *value, em_render_request *r)
+{
+    float numbers[6];
+    if (em_arg_numbers("--light", value, 6, numbers, "X,Y,Z,R,G,B (a position and a linear colour)"))
+        return -1;
+    if (numbers[3] < 0 || numbers[4] < 0 || numbers[5] < 0) {
+        fprintf(stderr, "emerald: error: --light: colours must be >= 0, found \"%s\"\n", value);
+        return -1;
+    }
+    if (r->light_count == EM_MAX_COMMAND_LIGHTS) {
+        fprintf(stderr, "emerald: error: --light: at most %d lights\n", EM_MAX_COMMAND_LIGHTS);
+        return -1;
+    }
+    em_light_def *light = &r->lights[r->light_count++];
+    memcpy(light->position, numbers, sizeof light->position);
+    memcpy(light->color, numbers + 3, sizeof light->color);
+    light->line = 0;
+    return 0;
+}
+
+static int parse_camera_option(int code, const char *value, em_render_request *r)
+{
+    static const char *const params[] = {"uniform", "centripetal", "chordal"};
+    static const char *const ups[] = {"y", "z"};
+    int choice;
+    switch (code) {
+    case OPT_ORBIT: return em_arg_int("--orbit", value, 1, 1000000, &r->orbit_frames);
+    case OPT_ELEVATION:
+        return em_arg_float("--elevation", value, -89, 89, &r->orbit_elevation_degrees);
+    case OPT_TURNS: return em_arg_float("--turns", value, 1e-3, 1000, &r->orbit_turns);
+    case OPT_CAMERA_POSITION:
+        r->has_camera_position = true;
+        return em_arg_numbers("--camera-position", value, 3, r->camera_position, "X,Y,Z");
+    case OPT_LOOK_AT:
+        r->has_look_at = true;
+        return em_arg_numbers("--look-at", value, 3, r->look_at, "X,Y,Z");
+    case OPT_UP:
+        if (parse_choice("--up", value, ups, 2, &choice))
+            return -1;
+        r->z_up = choice == 1;
+        return 0;
+    case OPT_LIGHT: return parse_light(value, r);
+    case OPT_PATH_PARAM:
+        if (parse_choice("--path-param", value, params, 3, &choice))
+            return -1;
+        r->path_options.param = (em_path_param)choice;
+        return 0;
+    case OPT_CONSTANT_SPEED: r->path_options.constant_speed = true; return 0;
+    default: return 1;
+    }
+}
+
 /* ---------------------------------------------------------------- other options */
 
 static int parse_request_option(int code, const char *value, em_render_request *r)
@@ -242,7 +341,8 @@ static int parse_request_option(int code, const char *value, em_render_request *
     case OPT_GPU: return em_arg_int("--gpu", value, 0, 15, &r->gpu_index);
     case 'q': r->quiet = true; return 0;
     case 'v': r->verbose = true; return 0;
-    default: return 1;
+    case OPT_DUMP: r->dump_path = value; return 0;
+    default: return parse_camera_option(code, value, r);
     }
 }
 
@@ -269,31 +369,52 @@ static int parse_gpu_environment(em_render_request *request)
     return em_arg_int("EMERALD_GPU", value, 0, 15, &request->gpu_index);
 }
 
-static void set_defaults(em_render_request *r)
+static void set_defaults(const char *command, em_render_request *r)
 {
     memset(r, 0, sizeof *r);
+    r->command = command;
     r->output.pattern = "frame_####.png";
     r->output.exr_half = true;
     r->output.exr_compression = EM_EXR_ZIP;
-    r->frames = "0";
     r->gpu_index = -1;
+    r->orbit_elevation_degrees = 20.0f;
+    r->orbit_turns = 1.0f;
 }
 
-int em_render_parse_arguments(int argc, char **argv, em_render_request *r)
+/* Options of `render` that `path` has no use for, and the reverse. */
+static bool option_belongs(const char *command, int code)
 {
-    set_defaults(r);
+    static const int render_only[] = {'o', OPT_MODE, OPT_AOV, OPT_DEPTH_RANGE,
+                                      OPT_CONTACT_SHEET, OPT_BIT_DEPTH, OPT_TRANSFER,
+                                      OPT_TONEMAP, OPT_EXPOSURE, OPT_EXR_FLOAT,
+                                      OPT_EXR_COMPRESSION, OPT_SSAO, OPT_SSAO_SAMPLES,
+                                      OPT_SSAO_RADIUS, OPT_SSAO_BIAS, OPT_SSAO_BLUR,
+                                      OPT_AMBIENT, OPT_BACKGROUND, OPT_NO_CULL, OPT_GPU, 'v'};
+    bool path = strcmp(command, "path") == 0;
+    if (code == OPT_DUMP)
+        return path;
+    for (size_t i = 0; path && i < sizeof render_only / sizeof render_only[0]; i++)
+        if (render_only[i] == code)
+            return false;
+    return true;
+}
+
+int em_render_parse_arguments(const char *command, int argc, char **argv,
+                              em_render_request *r)
+{
+    set_defaults(command, r);
     optind = 1;
     opterr = 0;
     int code;
     while ((code = getopt_long(argc, argv, ":o:f:s:qvh", RENDER_OPTIONS, NULL)) != -1) {
         if (code == 'h') {
-            fputs(RENDER_HELP, stdout);
+            fputs(strcmp(command, "path") == 0 ? PATH_HELP : RENDER_HELP, stdout);
             return 0;
         }
-        if (code == '?')
-            return em_usage_error("render", "unknown option %s", argv[optind - 1]);
+        if (code == '?' || (code != ':' && !option_belongs(command, code)))
+            return em_usage_error(command, "unknown option %s", argv[optind - 1]);
         if (code == ':')
-            return em_usage_error("render", "option %s needs a value", argv[optind - 1]);
+            return em_usage_error(command, "option %s needs a value", argv[optind - 1]);
         int handled = parse_request_option(code, optarg, r);
         if (handled == 1)
             handled = keep_setting(code, optarg, r);
@@ -303,9 +424,11 @@ int em_render_parse_arguments(int argc, char **argv, em_render_request *r)
     if (r->gpu_index < 0 && parse_gpu_environment(r))
         return EM_EXIT_USAGE;
     if (optind >= argc)
-        return em_usage_error("render", "no scene file given");
+        return em_usage_error(command, "no scene file given");
     if (optind + 1 < argc)
-        return em_usage_error("render", "unexpected argument \"%s\"", argv[optind + 1]);
+        return em_usage_error(command, "unexpected argument \"%s\"", argv[optind + 1]);
+    if (strcmp(command, "path") == 0 && !r->dump_path)
+        return em_usage_error(command, "--dump FILE.csv is required");
     r->scene_path = argv[optind];
     const char *dot = strrchr(r->output.pattern, '.');
     r->output.exr = dot && strcmp(dot, ".exr") == 0;
@@ -314,6 +437,8 @@ int em_render_parse_arguments(int argc, char **argv, em_render_request *r)
 
 int em_render_check_output(const em_render_request *r, long frame_count)
 {
+    if (strcmp(r->command, "path") == 0)
+        return 0;
     const char *pattern = r->output.pattern;
     const char *dot = strrchr(pattern, '.');
     if (!dot || (strcmp(dot, ".png") != 0 && strcmp(dot, ".exr") != 0))

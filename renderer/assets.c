@@ -5,9 +5,12 @@
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "stb_image.h"
 
@@ -84,6 +87,30 @@ static int add_image(em_assets *assets, const char *name, unsigned char *pixels,
     return assets->image_count++;
 }
 
+/* stb_image leaves its reason unset on some failures; a NULL must never reach printf. */
+static const char *decode_failure(void)
+{
+    const char *reason = stbi_failure_reason();
+    return reason && *reason ? reason : "corrupt or unsupported image";
+}
+
+/* Checked on the header's size before decoding (EM_MAX_TEXTURE_SIDE, _BYTES). */
+static bool texture_size_allowed(long width, long height)
+{
+    return width >= 1 && height >= 1 && width <= EM_MAX_TEXTURE_SIDE &&
+           height <= EM_MAX_TEXTURE_SIDE &&
+           (size_t)width * (size_t)height * 4 <= EM_MAX_TEXTURE_BYTES;
+}
+
+static void warn_too_large(const char *model_path, const char *what, const char *name,
+                           long width, long height)
+{
+    em_warn("%s: %s %s is %ldx%ld, over the limit of %d per side and %zu MiB decoded; "
+            "using the default",
+            model_path, what, name, width, height, EM_MAX_TEXTURE_SIDE,
+            EM_MAX_TEXTURE_BYTES >> 20);
+}
+
 static unsigned char *texels_to_rgba(const struct aiTexture *texture)
 {
     size_t count = (size_t)texture->mWidth * texture->mHeight;
@@ -116,6 +143,52 @@ static const struct aiTexture *embedded_texture(const struct aiScene *ai_scene,
     return NULL;
 }
 
+/* A compressed embedded texture (PNG, JPEG, ... bytes): mHeight is 0, mWidth its size. */
+static unsigned char *decode_compressed(const char *model_path, const struct aiTexture *texture,
+                                        const char *reference, int *width, int *height)
+{
+    int channels;
+    const unsigned char *bytes = (const unsigned char *)texture->pcData;
+    if (texture->mWidth > INT_MAX) {
+        em_warn("%s: embedded texture %s is too large; using the default", model_path,
+                reference);
+        return NULL;
+    }
+    if (!stbi_info_from_memory(bytes, (int)texture->mWidth, width, height, &channels)) {
+        em_warn("%s: embedded texture %s cannot be decoded (%s); using the default",
+                model_path, reference, decode_failure());
+        return NULL;
+    }
+    if (!texture_size_allowed(*width, *height)) {
+        warn_too_large(model_path, "embedded texture", reference, *width, *height);
+        return NULL;
+    }
+    unsigned char *pixels =
+        stbi_load_from_memory(bytes, (int)texture->mWidth, width, height, &channels, 4);
+    if (!pixels)
+        em_warn("%s: embedded texture %s cannot be decoded (%s); using the default",
+                model_path, reference, decode_failure());
+    return pixels;
+}
+
+/* An uncompressed embedded texture: mWidth x mHeight texels. */
+static unsigned char *convert_texels(const char *model_path, const struct aiTexture *texture,
+                                     const char *reference, int *width, int *height)
+{
+    if (!texture_size_allowed(texture->mWidth, texture->mHeight)) {
+        warn_too_large(model_path, "embedded texture", reference, (long)texture->mWidth,
+                       (long)texture->mHeight);
+        return NULL;
+    }
+    unsigned char *pixels = texels_to_rgba(texture);
+    if (!pixels)
+        em_warn("%s: embedded texture %s: out of memory; using the default", model_path,
+                reference);
+    *width = (int)texture->mWidth;
+    *height = (int)texture->mHeight;
+    return pixels;
+}
+
 static int load_embedded_image(em_assets *assets, const char *model_path,
                                const struct aiTexture *texture, const char *reference)
 {
@@ -125,21 +198,18 @@ static int load_embedded_image(em_assets *assets, const char *model_path,
     int found = find_image(assets, name);
     if (found != EM_NO_IMAGE)
         return found;
-    int width, height, channels;
-    unsigned char *pixels;
-    if (texture->mHeight == 0) {
-        pixels = stbi_load_from_memory((const unsigned char *)texture->pcData,
-                                       (int)texture->mWidth, &width, &height, &channels, 4);
-    } else {
-        pixels = texels_to_rgba(texture);
-        width = (int)texture->mWidth;
-        height = (int)texture->mHeight;
-    }
-    if (!pixels) {
-        em_warn("%s: embedded texture %s cannot be decoded (%s); using the default",
-                model_path, reference, stbi_failure_reason());
+    if (!texture->pcData) {
+        em_warn("%s: embedded texture %s has no data; using the default", model_path,
+                reference);
         return EM_NO_IMAGE;
     }
+    int width, height;
+    unsigned char *pixels =
+        texture->mHeight == 0
+            ? decode_compressed(model_path, texture, reference, &width, &height)
+            : convert_texels(model_path, texture, reference, &width, &height);
+    if (!pixels)
+        return EM_NO_IMAGE;
     return add_image(assets, name, pixels, width, height);
 }
 
@@ -159,6 +229,33 @@ static void texture_file_path(const char *model_path, const char *reference, cha
         snprintf(out, size, "%.*s/%s", (int)(slash - model_path), model_path, relative);
 }
 
+/* Only regular files are opened: a FIFO or device named by a material would block the
+ * decoder or feed it forever. Then the header's size is checked before decoding. */
+static bool texture_file_usable(const char *model_path, const char *path)
+{
+    struct stat info;
+    int width, height, channels;
+    if (stat(path, &info) != 0) {
+        em_warn("%s: texture %s cannot be read (%s); using the default", model_path, path,
+                strerror(errno));
+        return false;
+    }
+    if (!S_ISREG(info.st_mode)) {
+        em_warn("%s: texture %s is not a regular file; using the default", model_path, path);
+        return false;
+    }
+    if (!stbi_info(path, &width, &height, &channels)) {
+        em_warn("%s: texture %s cannot be read (%s); using the default", model_path, path,
+                decode_failure());
+        return false;
+    }
+    if (!texture_size_allowed(width, height)) {
+        warn_too_large(model_path, "texture", path, width, height);
+        return false;
+    }
+    return true;
+}
+
 static int load_file_image(em_assets *assets, const char *model_path, const char *reference)
 {
     char path[8192];
@@ -166,11 +263,13 @@ static int load_file_image(em_assets *assets, const char *model_path, const char
     int found = find_image(assets, path);
     if (found != EM_NO_IMAGE)
         return found;
+    if (!texture_file_usable(model_path, path))
+        return EM_NO_IMAGE;
     int width, height, channels;
     unsigned char *pixels = stbi_load(path, &width, &height, &channels, 4);
     if (!pixels) {
         em_warn("%s: texture %s cannot be read (%s); using the default", model_path, path,
-                stbi_failure_reason());
+                decode_failure());
         return EM_NO_IMAGE;
     }
     return add_image(assets, path, pixels, width, height);
@@ -338,29 +437,33 @@ static void bounding_sphere(const em_mesh *meshes, int count, float center[3], f
         *radius = fmaxf(*radius, farthest_vertex(&meshes[m], center));
 }
 
-static bool vertex_is_finite(const em_vertex *v)
+/* fabsf(NaN) <= x is false, so this also rejects NaN. */
+static bool vertex_is_valid(const em_vertex *v)
 {
     for (int a = 0; a < 3; a++)
-        if (!isfinite(v->position[a]))
+        if (!(fabsf(v->position[a]) <= EM_MAX_COORDINATE))
             return false;
     return isfinite(v->uv[0]) && isfinite(v->uv[1]);
 }
 
-/* Copies the triangles whose three corners are valid; returns the number of indices. */
+/* Copies the triangles whose three corners are valid; returns the number of indices and
+ * counts the triangles left out in *skipped. */
 static int copy_triangles(const struct aiMesh *source, const em_vertex *vertices,
-                          unsigned *indices)
+                          unsigned *indices, long *skipped)
 {
     int count = 0;
     for (unsigned f = 0; f < source->mNumFaces; f++) {
         const struct aiFace *face = &source->mFaces[f];
-        if (face->mNumIndices != 3)
-            continue;
+        if (face->mNumIndices != 3 || !face->mIndices)
+            continue; /* points and lines SortByPType left in: nothing to shade */
         bool valid = true;
         for (int c = 0; c < 3; c++)
             valid = valid && face->mIndices[c] < source->mNumVertices &&
-                    vertex_is_finite(&vertices[face->mIndices[c]]);
-        if (!valid)
+                    vertex_is_valid(&vertices[face->mIndices[c]]);
+        if (!valid) {
+            (*skipped)++;
             continue;
+        }
         for (int c = 0; c < 3; c++)
             indices[count++] = face->mIndices[c];
     }
@@ -368,7 +471,7 @@ static int copy_triangles(const struct aiMesh *source, const em_vertex *vertices
 }
 
 static int convert_mesh(const struct aiMesh *source, const struct aiMatrix4x4 *transform,
-                        em_mesh *mesh)
+                        em_mesh *mesh, long *skipped)
 {
     struct aiMatrix3x3 normal_matrix; /* inverse transpose of the linear part */
     aiMatrix3FromMatrix4(&normal_matrix, transform);
@@ -376,6 +479,9 @@ static int convert_mesh(const struct aiMesh *source, const struct aiMatrix4x4 *t
     aiTransposeMatrix3(&normal_matrix);
 
     memset(mesh, 0, sizeof *mesh);
+    /* counts are ints from here on (and the GL's sizes) */
+    if (source->mNumVertices > INT_MAX || source->mNumFaces > INT_MAX / 3 || !source->mVertices)
+        return -1;
     mesh->vertices = malloc(sizeof *mesh->vertices * (source->mNumVertices ? source->mNumVertices : 1));
     mesh->indices = malloc(sizeof *mesh->indices * 3 * (source->mNumFaces ? source->mNumFaces : 1));
     if (!mesh->vertices || !mesh->indices)
@@ -383,7 +489,7 @@ static int convert_mesh(const struct aiMesh *source, const struct aiMatrix4x4 *t
     for (unsigned i = 0; i < source->mNumVertices; i++)
         fill_vertex(source, i, transform, &normal_matrix, &mesh->vertices[i]);
     mesh->vertex_count = (int)source->mNumVertices;
-    mesh->index_count = copy_triangles(source, mesh->vertices, mesh->indices);
+    mesh->index_count = copy_triangles(source, mesh->vertices, mesh->indices, skipped);
     mesh->material = (int)source->mMaterialIndex;
     bounding_sphere(mesh, 1, mesh->bounds_center, &mesh->bounds_radius);
     return 0;
@@ -398,6 +504,7 @@ static void free_mesh(em_mesh *mesh)
 typedef struct {
     const struct aiScene *ai_scene;
     em_model *model;
+    long skipped_triangles; /* with a corner out of range or not finite */
     int failed;
 } node_walk;
 
@@ -407,6 +514,9 @@ static void add_node_meshes(node_walk *walk, const struct aiNode *node,
     struct aiMatrix4x4 transform = *parent;
     aiMultiplyMatrix4(&transform, &node->mTransformation);
     for (unsigned i = 0; i < node->mNumMeshes && !walk->failed; i++) {
+        /* ValidateDataStructure checks this; checked here too, as it costs nothing */
+        if (node->mMeshes[i] >= walk->ai_scene->mNumMeshes)
+            continue;
         const struct aiMesh *source = walk->ai_scene->mMeshes[node->mMeshes[i]];
         if (!(source->mPrimitiveTypes & aiPrimitiveType_TRIANGLE))
             continue; /* points and lines: nothing to shade */
@@ -418,7 +528,7 @@ static void add_node_meshes(node_walk *walk, const struct aiNode *node,
         }
         model->meshes = meshes;
         em_mesh *mesh = &meshes[model->mesh_count];
-        if (convert_mesh(source, &transform, mesh)) {
+        if (convert_mesh(source, &transform, mesh, &walk->skipped_triangles)) {
             free_mesh(mesh);
             walk->failed = 1;
             return;
@@ -436,36 +546,100 @@ static void add_node_meshes(node_walk *walk, const struct aiNode *node,
 
 /* ---------------------------------------------------------------- models */
 
-static int import_model(em_assets *assets, const char *path, const em_instance_def *instance,
-                        const char *scene_file, em_model *model, em_error *err)
+/* Where an import's messages point: the scene file and the line naming the model, or
+ * nothing (file NULL) for a model imported from memory. */
+typedef struct {
+    const char *file;
+    int line, column;
+} import_origin;
+
+static void warn_about_content(const char *where, const em_model *model, long skipped)
 {
-    memset(model, 0, sizeof *model);
-    model->path = copy_string(path);
-    const struct aiScene *ai_scene = aiImportFile(path, IMPORT_FLAGS);
-    if (!ai_scene || !ai_scene->mRootNode)
-        return em_error_set(err, EM_EXIT_INPUT, scene_file, instance->line,
-                            instance->path_column, "cannot import model %s: %s", path,
-                            aiGetErrorString());
+    if (skipped > 0)
+        em_warn("%s: model %s: %ld triangle%s skipped (a corner that is not a finite number "
+                "or lies beyond +-%g)",
+                where, model->path, skipped, skipped == 1 ? "" : "s",
+                (double)EM_MAX_COORDINATE);
+    if (model->mesh_count == 0)
+        em_warn("%s: model %s has no triangles; it draws nothing", where, model->path);
+}
+
+/* What both import paths share: materials (decoding their textures), meshes baked with
+ * their node transforms, and bounds. Returns -1 only when memory runs out. */
+static int convert_scene(em_assets *assets, const struct aiScene *ai_scene, const char *where,
+                         em_model *model)
+{
     model->material_count = (int)ai_scene->mNumMaterials;
     model->materials = calloc(ai_scene->mNumMaterials ? ai_scene->mNumMaterials : 1,
                               sizeof *model->materials);
     for (unsigned i = 0; model->materials && i < ai_scene->mNumMaterials; i++)
-        read_material(assets, path, ai_scene, ai_scene->mMaterials[i], &model->materials[i]);
+        read_material(assets, model->path, ai_scene, ai_scene->mMaterials[i],
+                      &model->materials[i]);
     struct aiMatrix4x4 identity;
     aiIdentityMatrix4(&identity);
-    node_walk walk = {ai_scene, model, !model->materials};
+    node_walk walk = {ai_scene, model, 0, !model->materials};
     add_node_meshes(&walk, ai_scene->mRootNode, &identity);
-    aiReleaseImport(ai_scene);
     if (walk.failed)
-        return em_error_set(err, EM_EXIT_INPUT, scene_file, instance->line,
-                            instance->path_column, "out of memory importing %s", path);
+        return -1;
     for (int m = 0; m < model->mesh_count; m++)
         if (model->meshes[m].material >= model->material_count)
             model->meshes[m].material = -1;
-    if (model->mesh_count == 0)
-        em_warn("%s: model %s has no triangles; it draws nothing", scene_file, path);
+    warn_about_content(where, model, walk.skipped_triangles);
     bounding_sphere(model->meshes, model->mesh_count, model->bounds_center, &model->bounds_radius);
     return 0;
+}
+
+/* Converts what Assimp returned, or reports why it returned nothing; releases it. */
+static int finish_import(em_assets *assets, const struct aiScene *ai_scene,
+                         const import_origin *origin, em_model *model, em_error *err)
+{
+    if (!ai_scene || !ai_scene->mRootNode) {
+        int status = em_error_set(err, EM_EXIT_INPUT, origin->file, origin->line,
+                                  origin->column, "cannot import model %s: %s", model->path,
+                                  aiGetErrorString());
+        aiReleaseImport(ai_scene);
+        return status;
+    }
+    int failed = convert_scene(assets, ai_scene, origin->file ? origin->file : model->path,
+                               model);
+    aiReleaseImport(ai_scene);
+    if (failed)
+        return em_error_set(err, EM_EXIT_INPUT, origin->file, origin->line, origin->column,
+                            "out of memory importing %s", model->path);
+    return 0;
+}
+
+static int import_model(em_assets *assets, const char *path, const em_instance_def *instance,
+                        const char *scene_file, em_model *model, em_error *err)
+{
+    import_origin origin = {scene_file, instance->line, instance->path_column};
+    memset(model, 0, sizeof *model);
+    model->path = copy_string(path);
+    if (!model->path)
+        return em_error_set(err, EM_EXIT_INPUT, scene_file, instance->line,
+                            instance->path_column, "out of memory importing %s", path);
+    return finish_import(assets, aiImportFile(path, IMPORT_FLAGS), &origin, model, err);
+}
+
+int em_assets_import_memory(const void *data, size_t size, const char *format_hint,
+                            const char *name, em_assets *assets, em_error *err)
+{
+    import_origin origin = {NULL, 0, 0};
+    memset(assets, 0, sizeof *assets);
+    assets->models = calloc(1, sizeof *assets->models);
+    if (!assets->models)
+        return em_error_set(err, EM_EXIT_INPUT, NULL, 0, 0, "out of memory importing %s", name);
+    assets->model_count = 1;
+    em_model *model = &assets->models[0];
+    model->path = copy_string(name);
+    if (!model->path)
+        return em_error_set(err, EM_EXIT_INPUT, NULL, 0, 0, "out of memory importing %s", name);
+    if (size == 0 || size > UINT_MAX) /* Assimp takes an unsigned length, and not 0 */
+        return em_error_set(err, EM_EXIT_INPUT, NULL, 0, 0, "cannot import model %s: %s",
+                            name, size ? "too large" : "no data");
+    const struct aiScene *ai_scene =
+        aiImportFileFromMemory(data, (unsigned)size, IMPORT_FLAGS, format_hint);
+    return finish_import(assets, ai_scene, &origin, model, err);
 }
 
 static int find_model(const em_assets *assets, const char *path)

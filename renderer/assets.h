@@ -4,11 +4,14 @@
  * normals and tangents generated, degenerate tangents repaired), reading materials by the
  * original engine's rules, decoding every texture file once with stb_image (including
  * textures embedded in the model file), and the per-mesh bounding spheres used for culling.
- * No GL: the pipeline uploads what this holds. */
+ * Models come from files (em_assets_load) or from memory (em_assets_import_memory, which
+ * the fuzz targets use); both run the same conversion. No GL: the pipeline uploads what
+ * this holds. */
 #ifndef EM_ASSETS_H
 #define EM_ASSETS_H
 
 #include <stdbool.h>
+#include <stddef.h>
 
 #include "error.h"
 #include "scene.h"
@@ -28,6 +31,17 @@ typedef struct {
 } em_texture;
 
 enum { EM_NO_IMAGE = -1 };
+
+/* Textures over either limit are refused before they are decoded (a warning, and the
+ * material's default): a corrupt or hostile header must not make the decoder allocate
+ * gigabytes. 256 MiB of RGBA8 is 8192x8192. */
+#define EM_MAX_TEXTURE_SIDE 16384
+#define EM_MAX_TEXTURE_BYTES ((size_t)256 << 20)
+
+/* Vertex coordinates beyond this (or not finite) are treated as invalid: the triangles
+ * that use them are skipped with a warning, so bounding spheres stay finite (squares of
+ * coordinates up to 1e18 cannot overflow a float). */
+#define EM_MAX_COORDINATE 1e18f
 
 typedef struct {
     int diffuse_image;  /* index into em_assets.images, or EM_NO_IMAGE */
@@ -70,6 +84,15 @@ typedef struct {
  * name, once per file. Errors name the model path (exit EM_EXIT_INPUT); a missing or
  * unreadable texture is a warning, and the material falls back to the default. */
 int em_assets_load(const em_scene *scene, em_assets *assets, em_error *err);
+
+/* Imports one model held in memory, with the same conversion as em_assets_load, into
+ * assets->models[0] (model_count 1, no instances). format_hint is the file extension
+ * Assimp picks its importer by ("obj", "ply", "gltf", ...). name is the model's path for
+ * messages and for the textures it names, which are looked for beside it: a name in a
+ * folder that does not exist decodes only the textures embedded in the data. Errors
+ * (exit EM_EXIT_INPUT) name the model; after one, em_assets_free is still needed. */
+int em_assets_import_memory(const void *data, size_t size, const char *format_hint,
+                            const char *name, em_assets *assets, em_error *err);
 void em_assets_free(em_assets *assets);
 
 #endif

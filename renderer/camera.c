@@ -58,6 +58,7 @@ void em_camera_build(const em_camera_params *params, em_camera *camera)
     glm_mat4_mul(camera->projection, camera->view, camera->view_projection);
     extract_frustum(camera->view_projection, camera->frustum_planes);
     glm_vec3_copy((float *)params->position, camera->position);
+    glm_vec3_copy(target, camera->target);
 }
 
 bool em_frustum_sphere_visible(const em_camera *camera, const float center[3], float radius)

@@ -25,6 +25,7 @@ typedef struct {
     mat4 view_projection;
     vec4 frustum_planes[6]; /* normalised, inside where dot(plane, (p,1)) >= 0 */
     vec3 position;
+    vec3 target;
 } em_camera;
 
 /* T(position) * Rx(-rx) * Ry(-ry) * Rz(rz) * S(scale): the original's convention. */

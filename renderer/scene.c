@@ -295,7 +295,8 @@ static int append_path(scene_parser *parser, float (*points)[3], int point_count
         return fail_out_of_memory(parser);
     scene->paths = grown;
     scene->paths[scene->path_count++] =
-        (em_path){points, point_count, period, parser->line_number};
+        (em_path){.points = points, .point_count = point_count, .period = period,
+                  .line = parser->line_number};
     return 0;
 }
 

@@ -12,12 +12,17 @@
 
 #include "error.h"
 
-/* A closed uniform Catmull-Rom loop: N >= 4 control points, one lap per period. */
+/* A closed Catmull-Rom loop: N >= 4 control points, one lap per period. The parser
+ * leaves it uniform (the original's); anim.h's em_paths_prepare can change how it is
+ * parameterised and timed. */
 typedef struct {
     float (*points)[3];
     int point_count;
     float period;
     int line; /* line of the scene file that defined it */
+    float alpha;        /* knot exponent: 0 uniform, 0.5 centripetal, 1 chordal */
+    float *arc_lengths; /* NULL, or the cumulative length table of constant speed */
+    int arc_samples;    /* entries of arc_lengths */
 } em_path;
 
 typedef struct {

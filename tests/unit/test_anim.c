@@ -12,7 +12,7 @@ static float square_points[5][3] = {
 
 static em_path make_path(void)
 {
-    return (em_path){square_points, 5, 50.0f, 1};
+    return (em_path){.points = square_points, .point_count = 5, .period = 50.0f, .line = 1};
 }
 
 static double distance3(const float *a, const float *b)
@@ -108,11 +108,96 @@ static void test_camera_guard(void)
     TAP_NEAR(look, 5.0, 1e-9, "different paths: no guard");
 }
 
+/* Points evenly spaced on a circle: every knot interval is the same, so centripetal and
+ * chordal Catmull-Rom are the uniform curve. */
+static void test_parameterisations_agree(void)
+{
+    float circle[8][3];
+    for (int i = 0; i < 8; i++) {
+        circle[i][0] = 5 * cosf((float)i * 0.785398163f);
+        circle[i][1] = 2;
+        circle[i][2] = 5 * sinf((float)i * 0.785398163f);
+    }
+    em_path uniform = {.points = circle, .point_count = 8, .period = 16, .line = 1};
+    em_path centripetal = uniform, chordal = uniform;
+    centripetal.alpha = 0.5f;
+    chordal.alpha = 1.0f;
+    double worst = 0;
+    for (int i = 0; i <= 160; i++) {
+        float a[3], b[3], c[3];
+        em_path_evaluate(&uniform, i * 0.1, a);
+        em_path_evaluate(&centripetal, i * 0.1, b);
+        em_path_evaluate(&chordal, i * 0.1, c);
+        worst = fmax(worst, fmax(distance3(a, b), distance3(a, c)));
+    }
+    TAP_NEAR(worst, 0, 1e-4, "centripetal and chordal agree with uniform on evenly spaced points");
+}
+
+/* Centripetal Catmull-Rom stays within a segment's reach where uniform overshoots: on a
+ * path with one very short segment next to long ones, uniform loops out past its points. */
+static void test_centripetal_keeps_close(void)
+{
+    float points[5][3] = {{0, 0, 0}, {10, 0, 0}, {10.2f, 0.2f, 0}, {10.4f, 10, 0}, {0, 10, 0}};
+    em_path uniform = {.points = points, .point_count = 5, .period = 5, .line = 1};
+    em_path centripetal = uniform;
+    centripetal.alpha = 0.5f;
+    double overshoot_uniform = 0, overshoot_centripetal = 0;
+    for (int i = 0; i <= 100; i++) { /* segment 1 runs from C[2] to C[3]... use segment 0: C[1] -> C[2] */
+        float a[3], b[3];
+        em_path_evaluate(&uniform, i * 0.01, a);
+        em_path_evaluate(&centripetal, i * 0.01, b);
+        overshoot_uniform = fmax(overshoot_uniform, fmax(a[0] - 10.2, -a[1]));
+        overshoot_centripetal = fmax(overshoot_centripetal, fmax(b[0] - 10.2, -b[1]));
+    }
+    TAP_OK(overshoot_centripetal < overshoot_uniform,
+           "centripetal overshoots a short segment less than uniform (%.3f < %.3f)",
+           overshoot_centripetal, overshoot_uniform);
+}
+
+/* --constant-speed: equal time steps cover equal lengths, within 1 %. */
+static void test_constant_speed(void)
+{
+    /* a loop of radius 10 with its points at uneven angles: uniform timing speeds up and
+     * slows down between them */
+    static const float degrees[6] = {0, 20, 50, 120, 200, 300};
+    float points[6][3];
+    for (int i = 0; i < 6; i++) {
+        points[i][0] = 10 * cosf(degrees[i] * 0.0174532925f);
+        points[i][1] = 0.5f * (float)(i % 2);
+        points[i][2] = 10 * sinf(degrees[i] * 0.0174532925f);
+    }
+    em_path path = {.points = points, .point_count = 6, .period = 30, .line = 1};
+    em_path_options options = {EM_PATH_UNIFORM, true};
+    em_error err;
+    TAP_OK(em_paths_prepare(&path, 1, &options, &err) == 0 && path.arc_lengths, "the arc-length table is built");
+    double shortest = 1e30, longest = 0, uneven_shortest = 1e30, uneven_longest = 0;
+    em_path plain = path;
+    plain.arc_lengths = NULL;
+    for (int i = 0; i < 300; i++) {
+        float a[3], b[3], c[3], d[3];
+        em_path_evaluate(&path, i * 0.1, a);
+        em_path_evaluate(&path, (i + 1) * 0.1, b);
+        em_path_evaluate(&plain, i * 0.1, c);
+        em_path_evaluate(&plain, (i + 1) * 0.1, d);
+        shortest = fmin(shortest, distance3(a, b));
+        longest = fmax(longest, distance3(a, b));
+        uneven_shortest = fmin(uneven_shortest, distance3(c, d));
+        uneven_longest = fmax(uneven_longest, distance3(c, d));
+    }
+    TAP_OK(longest <= shortest * 1.01, "constant speed: steps from %.4f to %.4f, within 1%%", shortest, longest);
+    TAP_OK(uneven_longest > uneven_shortest * 1.5, "without it the same path is uneven (%.4f to %.4f)",
+           uneven_shortest, uneven_longest);
+    em_paths_release(&path, 1);
+}
+
 int main(void)
 {
     test_control_points();
     test_wrap();
     test_c1_joins();
     test_camera_guard();
+    test_parameterisations_agree();
+    test_centripetal_keeps_close();
+    test_constant_speed();
     return tap_done();
 }
