@@ -405,14 +405,20 @@ int em_render_parse_arguments(const char *command, int argc, char **argv,
     set_defaults(command, r);
     optind = 1;
     opterr = 0;
-    int code;
-    while ((code = getopt_long(argc, argv, ":o:f:s:qvh", RENDER_OPTIONS, NULL)) != -1) {
+    int code, index = -1;
+    while ((code = getopt_long(argc, argv, ":o:f:s:qvh", RENDER_OPTIONS, &index)) != -1) {
         if (code == 'h') {
             fputs(strcmp(command, "path") == 0 ? PATH_HELP : RENDER_HELP, stdout);
             return 0;
         }
-        if (code == '?' || (code != ':' && !option_belongs(command, code)))
+        if (code == '?')
             return em_usage_error(command, "unknown option %s", argv[optind - 1]);
+        if (code != ':' && !option_belongs(command, code)) {
+            if (index >= 0)
+                return em_usage_error(command, "unknown option --%s", RENDER_OPTIONS[index].name);
+            return em_usage_error(command, "unknown option -%c", code);
+        }
+        index = -1;
         if (code == ':')
             return em_usage_error(command, "option %s needs a value", argv[optind - 1]);
         int handled = parse_request_option(code, optarg, r);

@@ -88,6 +88,18 @@ usage_error "--depth-range 5,1" '--depth-range: expected NEAR,FAR with 0 <= NEAR
     -- "$EMERALD" render "$SCENE" --depth-range 5,1 -o "$U/a.png"
 usage_error "--contact-sheet not a .png" '--contact-sheet .*s\.jpg: the name must end in \.png' \
     -- "$EMERALD" render "$SCENE" --contact-sheet "$U/s.jpg" -o "$U/a.png"
+usage_error "path without --dump" '--dump FILE.csv is required' -- "$EMERALD" path "$SCENE"
+usage_error "path does not take render-only options" 'unknown option --aov' \
+    -- "$EMERALD" path "$SCENE" --aov normal --dump "$U/p.csv"
+usage_error "--orbit 0" '--orbit: expected a whole number from 1 to 1000000, found "0"' \
+    -- "$EMERALD" render "$SCENE" --orbit 0 -o "$U/a_#.png"
+usage_error "--light with five numbers" '--light: expected X,Y,Z,R,G,B' \
+    -- "$EMERALD" render "$SCENE" --light 1,2,3,4,5 -o "$U/a.png"
+usage_error "--camera-position with two numbers" '--camera-position: expected X,Y,Z' \
+    -- "$EMERALD" render "$SCENE" --camera-position 1,2 -o "$U/a.png"
+usage_error "--path-param bezier" '--path-param: expected one of uniform, centripetal, chordal' \
+    -- "$EMERALD" render "$SCENE" --path-param bezier -o "$U/a.png"
+usage_error "--up x" '--up: expected one of y, z' -- "$EMERALD" render "$SCENE" --up x -o "$U/a.png"
 usage_error "several frames, no # in --output" "has no '#' for the frame number, but 4 frames" \
     -- "$EMERALD" render "$SCENE" -f 0-3 -o "$U/a.png"
 usage_error "unexpected extra argument" 'unexpected argument "extra"' \

@@ -119,6 +119,15 @@ is_exit 0 "render the demo from another folder (built-in shaders)" \
 is_png "$tmp/elsewhere/frames/demo_0005.png" 160x90 "demo frame 5 is a 160x90 PNG"
 cd "$tmp" || exit 1
 
+# ------------------------------------------------------------------ orbit of a scene
+is_exit 0 "--orbit works for scene files: frames 0 to N-1 by default" \
+    -- "$EMERALD" render "$DEMO" -q -s 32x18 --orbit 3 -o "$tmp/orbit/o_#.png"
+is "$(ls "$tmp/orbit" | tr '\n' ' ')" "o_0.png o_1.png o_2.png " "--orbit 3 writes 3 frames"
+is_exit 0 "emerald path --dump - writes CSV to stdout" \
+    -- "$EMERALD" path "$DEMO" -f 0-2 --path-param centripetal --constant-speed --dump -
+like "$OUT" '^frame,time,position_x,position_y,position_z,target_x,target_y,target_z$' "path: CSV header"
+is "$(grep -c '^[0-9]' "$OUT")" "3" "path: one row per frame"
+
 # ------------------------------------------------------------------ progress on a terminal
 # script(1) gives the command a pseudo-terminal, so stderr is a TTY as in a user's shell.
 if command -v script >/dev/null 2>&1; then
