@@ -5,6 +5,10 @@
 #   make install         PREFIX=/usr/local by default
 #   make golden-check    render golden/cases.txt and compare with golden/images/
 #   make golden-update   re-render the approved images of golden/images/ (on purpose)
+#   make fuzz            build the libFuzzer targets of tests/fuzz/ with clang and run each
+#                        for FUZZ_SECONDS (60) seconds; needs `install-deps.sh --fuzz`
+#   make valgrind        a short render under valgrind; fails on a definite leak or an
+#                        invalid access outside the GL driver (tests/valgrind.supp)
 
 CC      ?= cc
 PREFIX  ?= /usr/local
@@ -32,12 +36,14 @@ RENDERER_SRC := $(wildcard renderer/*.c)
 CLI_SRC      := $(wildcard cli/*.c)
 SHADERS      := $(sort $(wildcard shaders/*.glsl))
 TEST_SRC     := $(wildcard tests/unit/test_*.c)
+FUZZ_TARGETS := scene framespec model
 
 RENDERER_OBJ := $(RENDERER_SRC:%.c=$(BUILD)/%.o) $(BUILD)/shaders_embedded.o
 CLI_OBJ      := $(CLI_SRC:%.c=$(BUILD)/%.o)
 CLI_LIB_OBJ  := $(filter-out $(BUILD)/cli/main.o,$(CLI_OBJ))
 TEST_BIN     := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 LIB          := $(BUILD)/libemerald.a
+FUZZ_ENTRY_OBJ := $(FUZZ_TARGETS:%=$(BUILD)/tests/fuzz/fuzz_%.o)
 
 ifeq ($(SAN),1)
 TARGET := $(BUILD)/emerald
@@ -45,7 +51,7 @@ else
 TARGET := emerald
 endif
 
-.PHONY: all check unit install clean deps demo golden-check golden-update
+.PHONY: all check unit install clean deps demo golden-check golden-update fuzz valgrind
 all: $(TARGET)
 
 $(TARGET): $(BUILD)/cli/main.o $(CLI_LIB_OBJ) $(LIB)
@@ -73,6 +79,18 @@ $(BUILD)/tests/%: tests/unit/%.c $(CLI_LIB_OBJ) $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
+# The fuzz targets' entry points compiled by $(CC), each under its own name, so that one
+# test links all three and replays tests/fuzz/corpus/ and tests/fuzz/regressions/ through
+# them in `make check` (and under the sanitizers in `make check SAN=1`), without clang.
+$(BUILD)/tests/fuzz/fuzz_%.o: tests/fuzz/fuzz_%.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -DLLVMFuzzerTestOneInput=em_fuzz_$* -c -o $@ $<
+
+$(BUILD)/tests/test_fuzz_regressions: tests/unit/test_fuzz_regressions.c $(FUZZ_ENTRY_OBJ) \
+                                      $(CLI_LIB_OBJ) $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
 unit: $(TEST_BIN)
 
 # The test command of the README. EMERALD names the binary under test for tests/cli.
@@ -81,6 +99,59 @@ check: $(TARGET) $(TEST_BIN)
 
 deps:
 	sh scripts/install-deps.sh
+
+# ---------------------------------------------------------------- fuzzing (clang only)
+# Only the modules the targets exercise are built, with clang's libFuzzer, ASan and UBSan;
+# nothing else in the build depends on clang. New corpus entries go to
+# build-fuzz/corpus/TARGET (the seeds in tests/fuzz/corpus/ stay as they are); a crash is
+# written to build-fuzz/artifacts/TARGET/ and stops the run. A crashing input, once
+# fixed, belongs in tests/fuzz/regressions/TARGET/, which `make check` replays.
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD   := build-fuzz
+FUZZ_FLAGS   := -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+                -fno-omit-frame-pointer
+FUZZ_LIB_SRC := renderer/error.c renderer/scene.c renderer/assets.c cli/framespec.c \
+                cli/sanitizer_options.c
+FUZZ_LIB_OBJ := $(FUZZ_LIB_SRC:%.c=$(FUZZ_BUILD)/%.o)
+FUZZ_BIN     := $(FUZZ_TARGETS:%=$(FUZZ_BUILD)/fuzz_%)
+FUZZ_RUN     := -max_total_time=$(FUZZ_SECONDS) -timeout=10 -print_final_stats=1
+
+$(FUZZ_BUILD)/%.o: %.c
+	@command -v $(FUZZ_CC) >/dev/null || \
+	    { echo "make fuzz: $(FUZZ_CC) not found; run: sh scripts/install-deps.sh --fuzz" >&2; exit 1; }
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) -Irenderer -Icli -I/usr/include/stb $(shell pkg-config --cflags assimp) \
+	    -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Werror -O1 -g \
+	    $(FUZZ_FLAGS) -MMD -MP -c -o $@ $<
+
+# kept between runs: they are only reached through the pattern rule below
+.SECONDARY: $(FUZZ_LIB_OBJ) $(FUZZ_TARGETS:%=$(FUZZ_BUILD)/tests/fuzz/fuzz_%.o)
+
+$(FUZZ_BUILD)/fuzz_%: $(FUZZ_BUILD)/tests/fuzz/fuzz_%.o $(FUZZ_LIB_OBJ)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -o $@ $^ $(shell pkg-config --libs assimp) -lstb -lm
+
+fuzz: $(FUZZ_BIN)
+	@for target in $(FUZZ_TARGETS); do \
+	    mkdir -p $(FUZZ_BUILD)/corpus/$$target $(FUZZ_BUILD)/artifacts/$$target && \
+	    echo "fuzz: $$target for $(FUZZ_SECONDS) s" && \
+	    $(FUZZ_BUILD)/fuzz_$$target $(FUZZ_RUN) -artifact_prefix=$(FUZZ_BUILD)/artifacts/$$target/ \
+	        $(FUZZ_BUILD)/corpus/$$target tests/fuzz/corpus/$$target \
+	        tests/fuzz/regressions/$$target || exit 1; \
+	done
+
+# ---------------------------------------------------------------- valgrind (not in check)
+# Memcheck of a two-frame render of the demo scene. Only the GL driver's own allocations
+# and accesses (Mesa, LLVM, EGL) are suppressed (tests/valgrind.supp, README); any other
+# error or definite leak makes valgrind, and so the target, fail.
+VALGRIND_FLAGS := --leak-check=full --errors-for-leak-kinds=definite --error-exitcode=99 \
+                  --suppressions=tests/valgrind.supp --num-callers=40
+
+valgrind: $(TARGET)
+	@[ "$(SAN)" != 1 ] || { echo "make valgrind: not with SAN=1 (ASan and valgrind exclude each other)" >&2; exit 1; }
+	@mkdir -p $(BUILD)/valgrind
+	valgrind $(VALGRIND_FLAGS) ./$(TARGET) render scenes/demo.txt -s 64x36 -f 0-1 \
+	    -o $(BUILD)/valgrind/v_#.png
 
 demo: $(TARGET)
 	./$(TARGET) render scenes/demo.txt -f 0-239 -o out/demo/frame_####.png
@@ -100,6 +171,6 @@ install: $(TARGET)
 	install -D -m 644 man/emerald-scene.5 $(DESTDIR)$(PREFIX)/share/man/man5/emerald-scene.5
 
 clean:
-	rm -rf build build-san emerald
+	rm -rf build build-san build-fuzz emerald
 
--include $(wildcard $(BUILD)/*/*.d $(BUILD)/*.d)
+-include $(wildcard $(BUILD)/*/*/*.d $(BUILD)/*/*.d $(BUILD)/*.d $(FUZZ_BUILD)/*/*/*.d $(FUZZ_BUILD)/*/*.d)

@@ -82,6 +82,8 @@ typedef struct {
     bool json, quiet;
 } compare_options;
 
+#define MAX_THRESHOLD 1e30
+
 enum verdict { PASS, WARNING, FAILURE };
 static const char *const VERDICT_NAMES[] = {"PASS", "WARNING", "FAILURE"};
 
@@ -95,7 +97,8 @@ typedef struct {
 
 /* ------------------------------------------------------------------ arguments */
 
-/* A threshold or a percentage, in double precision (args.h's floats would round 1e-6). */
+/* A threshold or a percentage, in double precision (args.h's floats would round 1e-6).
+ * Returns 0, or EM_EXIT_USAGE after printing the error. */
 static int parse_number(const char *option, const char *text, double max, double *out)
 {
     char *end;
@@ -104,7 +107,7 @@ static int parse_number(const char *option, const char *text, double max, double
     if (errno || end == text || *end || !isfinite(value) || value < 0 || value > max) {
         fprintf(stderr, "emerald: error: %s: expected a number from 0 to %g, found \"%s\"\n",
                 option, max, text);
-        return -1;
+        return EM_EXIT_USAGE;
     }
     *out = value;
     return 0;
@@ -132,20 +135,18 @@ static int take_option(int code, const char *value, compare_options *options)
 {
     switch (code) {
     case OPT_FAIL:
-        return parse_number("--fail", value, 1e30, &options->fail) ? EM_EXIT_USAGE : 0;
+        return parse_number("--fail", value, MAX_THRESHOLD, &options->fail);
     case OPT_FAIL_PERCENT:
-        return parse_number("--fail-percent", value, 100, &options->fail_percent) ? EM_EXIT_USAGE
-                                                                                 : 0;
+        return parse_number("--fail-percent", value, 100, &options->fail_percent);
     case OPT_HARD_FAIL:
         options->hard_given = true;
-        return parse_number("--hard-fail", value, 1e30, &options->hard_fail) ? EM_EXIT_USAGE : 0;
+        return parse_number("--hard-fail", value, MAX_THRESHOLD, &options->hard_fail);
     case OPT_WARN:
         options->warn_given = options->warn_threshold_given = true;
-        return parse_number("--warn", value, 1e30, &options->warn) ? EM_EXIT_USAGE : 0;
+        return parse_number("--warn", value, MAX_THRESHOLD, &options->warn);
     case OPT_WARN_PERCENT:
         options->warn_given = true;
-        return parse_number("--warn-percent", value, 100, &options->warn_percent) ? EM_EXIT_USAGE
-                                                                                 : 0;
+        return parse_number("--warn-percent", value, 100, &options->warn_percent);
     case OPT_CHANNELS:
         options->channels = value;
         return check_channel_list(value);

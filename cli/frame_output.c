@@ -4,8 +4,42 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "output.h"
+
+struct em_file_id {
+    dev_t device;
+    ino_t inode;
+};
+
+int em_frame_output_protect(em_frame_output *output, const char *const *paths, int count,
+                            em_error *err)
+{
+    output->inputs = calloc((size_t)(count ? count : 1), sizeof *output->inputs);
+    if (!output->inputs)
+        return em_error_set(err, EM_EXIT_OUTPUT, NULL, 0, 0, "out of memory");
+    for (int i = 0; i < count; i++) {
+        struct stat info;
+        if (paths[i] && stat(paths[i], &info) == 0)
+            output->inputs[output->input_count++] = (struct em_file_id){info.st_dev, info.st_ino};
+    }
+    return 0;
+}
+
+/* Same file as an input, whatever name leads to it (links, ./, ..). */
+static int refuse_input(const em_frame_output *output, const char *path, em_error *err)
+{
+    struct stat info;
+    if (stat(path, &info) != 0)
+        return 0;
+    for (int i = 0; i < output->input_count; i++)
+        if (output->inputs[i].device == info.st_dev && output->inputs[i].inode == info.st_ino)
+            return em_error_set(err, EM_EXIT_OUTPUT, path, 0, 0,
+                                "is an input of this render (scene, model or texture); "
+                                "refusing to overwrite it");
+    return 0;
+}
 
 static bool wants(unsigned set, em_aov aov)
 {
@@ -62,6 +96,8 @@ static bool sheet_due(const em_frame_output *output)
 static int write_output_png(const em_frame_output *output, const char *path, bool srgb,
                             const em_png_text *text, em_error *err)
 {
+    if (refuse_input(output, path, err))
+        return -1;
     em_png_image image = {output->pixels, output->width, output->height, output->bit_depth, srgb};
     return em_output_write_png(path, &image, text, err);
 }
@@ -106,7 +142,8 @@ static int write_sheet(em_frame_output *output, long frame, const em_png_text *t
         return em_error_set(err, EM_EXIT_OUTPUT, output->request.contact_sheet, 0, 0,
                             "the file name is too long");
     em_png_image image = {output->sheet.rgba, output->sheet.width, output->sheet.height, 8, 1};
-    if (em_output_make_parent_folders(path, err) || em_output_write_png(path, &image, text, err))
+    if (refuse_input(output, path, err) || em_output_make_parent_folders(path, err) ||
+        em_output_write_png(path, &image, text, err))
         return -1;
     output->sheet_written = true;
     return 0;
@@ -172,6 +209,8 @@ static int write_exr_frame(em_frame_output *output, em_pipeline *pipeline,
     memcpy(metadata.world_to_ndc, state->camera.view_projection, sizeof metadata.world_to_ndc);
     em_exr_format format = {output->width, output->height, output->request.exr_half,
                             output->request.exr_compression};
+    if (refuse_input(output, path, err))
+        return -1;
     return em_exr_write(path, &format, planes, count, &metadata, err);
 }
 
@@ -212,5 +251,6 @@ void em_frame_output_free(em_frame_output *output)
     for (int a = 0; a < EM_AOV_COUNT; a++)
         free(output->aov_values[a]);
     em_contact_sheet_free(&output->sheet);
+    free(output->inputs);
     memset(output, 0, sizeof *output);
 }

@@ -32,10 +32,17 @@ typedef struct {
     float *aov_values[EM_AOV_COUNT];
     em_contact_sheet sheet;
     bool sheet_written;
+    struct em_file_id *inputs; /* files the output must never replace */
+    int input_count;
 } em_frame_output;
 
 int em_frame_output_init(em_frame_output *output, const em_output_request *request,
                          const em_render_options *options, em_error *err);
+
+/* Records the input files (scene, models, textures) so that no output file ever
+ * replaces one of them: such a write is an output error naming the file. */
+int em_frame_output_protect(em_frame_output *output, const char *const *paths, int count,
+                            em_error *err);
 
 /* Whether the frame needs the G-buffer for what it writes (AOVs or a contact sheet). */
 bool em_frame_output_needs_gbuffer(const em_frame_output *output);

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "args.h"
 #include "context.h"
@@ -49,24 +50,46 @@ typedef struct {
     em_frame_output *output;
 } frame_loop;
 
-static void print_summary(const frame_loop *loop, double seconds, long culled)
+static void print_summary(const frame_loop *loop, long frames, double seconds, long culled)
 {
-    long frames = loop->frames->frame_count;
-    if (loop->request->verbose)
+    if (loop->request->verbose && frames > 0)
         fprintf(stderr, "emerald: %ld frames in %.2f s (%.3f s per frame); %.1f meshes culled "
                         "per frame\n",
                 frames, seconds, seconds / frames, (double)culled / frames);
 }
 
+/* Whether list position i is this process's to render (--shard, --skip-existing); a
+ * frame file exists only complete, since files are renamed into place. */
+static bool frame_selected(const frame_loop *loop, long i, long *frame)
+{
+    const em_render_request *r = loop->request;
+    if (r->shard_count && i % r->shard_count != r->shard_index - 1)
+        return false;
+    *frame = em_frame_spec_at(loop->frames, i);
+    char path[4096];
+    return !(r->skip_existing && em_output_path(r->output.pattern, *frame, path, sizeof path) == 0 &&
+             access(path, F_OK) == 0);
+}
+
+static long selected_count(const frame_loop *loop)
+{
+    long count = 0, frame;
+    for (long i = 0; i < loop->frames->frame_count; i++)
+        count += frame_selected(loop, i, &frame);
+    return count;
+}
+
 static int render_frames(frame_loop *loop)
 {
     em_progress progress;
-    em_progress_start(&progress, loop->frames->frame_count, loop->request->quiet);
+    long total = selected_count(loop), done = 0;
+    em_progress_start(&progress, total, loop->request->quiet);
     double start = em_now_seconds();
     long culled = 0;
     bool need_gbuffer = em_frame_output_needs_gbuffer(loop->output);
-    for (long i = 0; i < loop->frames->frame_count; i++) {
-        long frame = em_frame_spec_at(loop->frames, i);
+    for (long i = 0, frame; i < loop->frames->frame_count; i++) {
+        if (!frame_selected(loop, i, &frame))
+            continue;
         em_frame_evaluate(loop->state, loop->scene, loop->assets, loop->camera, loop->options,
                           frame);
         culled += loop->state->culled_count;
@@ -79,10 +102,10 @@ static int render_frames(frame_loop *loop)
             em_error_print(&err);
             return err.exit_code;
         }
-        em_progress_update(&progress, i + 1);
+        em_progress_update(&progress, ++done);
     }
     em_progress_finish(&progress);
-    print_summary(loop, em_now_seconds() - start, culled);
+    print_summary(loop, done, em_now_seconds() - start, culled);
     return 0;
 }
 
@@ -112,6 +135,24 @@ static int render_on_gpu(const em_render_request *r, frame_loop *loop)
     return status;
 }
 
+/* The scene, camera file, models and texture files of the job. */
+static int protect_inputs(em_frame_output *output, const em_job *job, em_error *err)
+{
+    int count = 2 + job->assets.model_count + job->assets.image_count, n = 0;
+    const char **paths = calloc((size_t)count, sizeof *paths);
+    if (!paths)
+        return em_error_set(err, EM_EXIT_OUTPUT, NULL, 0, 0, "out of memory");
+    paths[n++] = job->scene.file_path;
+    paths[n++] = job->camera_scene.file_path;
+    for (int i = 0; i < job->assets.model_count; i++)
+        paths[n++] = job->assets.models[i].path;
+    for (int i = 0; i < job->assets.image_count; i++)
+        paths[n++] = job->assets.images[i].name; /* embedded ones name no file */
+    int status = em_frame_output_protect(output, paths, n, err);
+    free(paths);
+    return status;
+}
+
 int em_command_render(int argc, char **argv)
 {
     em_render_request request;
@@ -123,7 +164,8 @@ int em_command_render(int argc, char **argv)
         return status;
     em_error err = {0};
     em_frame_output output;
-    if (em_frame_output_init(&output, &request.output, &job.options, &err)) {
+    if (em_frame_output_init(&output, &request.output, &job.options, &err) ||
+        protect_inputs(&output, &job, &err)) {
         em_error_print(&err);
         em_job_free(&job);
         return err.exit_code;

@@ -75,6 +75,9 @@ static const char RENDER_HELP[] =
     "      --exposure EV       scale the HDR image by 2^EV before tone mapping (default 0)\n"
     "      --exr-float         32-bit float EXR channels (default 16-bit half)\n"
     "      --exr-compression zip|piz|none  (default zip)\n"
+    "      --skip-existing     render only the frames whose file does not exist yet\n"
+    "      --shard K/N         render only the K-th of N shares of the frame list: the\n"
+    "                          frames at list positions K-1, K-1+N, K-1+2N, ...\n"
     "\n"
     "Shading (defaults are the original engine's, then the scene's [render] section):\n"
     "      --ssao on|off       screen-space ambient occlusion (default on)\n"
@@ -106,6 +109,7 @@ enum {
     OPT_BIT_DEPTH, OPT_TRANSFER, OPT_TONEMAP, OPT_EXPOSURE, OPT_EXR_FLOAT,
     OPT_EXR_COMPRESSION, OPT_ORBIT, OPT_ELEVATION, OPT_TURNS, OPT_CAMERA_POSITION,
     OPT_LOOK_AT, OPT_UP, OPT_LIGHT, OPT_PATH_PARAM, OPT_CONSTANT_SPEED, OPT_DUMP,
+    OPT_SHARD, OPT_SKIP_EXISTING,
 };
 
 static const struct option RENDER_OPTIONS[] = {
@@ -143,6 +147,8 @@ static const struct option RENDER_OPTIONS[] = {
     {"path-param", required_argument, 0, OPT_PATH_PARAM},
     {"constant-speed", no_argument, 0, OPT_CONSTANT_SPEED},
     {"dump", required_argument, 0, OPT_DUMP},
+    {"shard", required_argument, 0, OPT_SHARD},
+    {"skip-existing", no_argument, 0, OPT_SKIP_EXISTING},
     {"asset-root", required_argument, 0, OPT_ASSET_ROOT},
     {"gpu", required_argument, 0, OPT_GPU},
     {"quiet", no_argument, 0, 'q'},
@@ -309,6 +315,21 @@ static int parse_camera_option(int code, const char *value, em_render_request *r
 
 /* ---------------------------------------------------------------- other options */
 
+static int parse_shard(const char *value, em_render_request *r)
+{
+    char *slash, *end;
+    long k = strtol(value, &slash, 10), n = *slash == '/' ? strtol(slash + 1, &end, 10) : 0;
+    if (slash == value || *slash != '/' || end == slash + 1 || *end || n < 1 || n > 100000 ||
+        k < 1 || k > n) {
+        fprintf(stderr, "emerald: error: --shard: expected K/N with 1 <= K <= N <= 100000, "
+                        "found \"%s\"\n", value);
+        return -1;
+    }
+    r->shard_index = (int)k;
+    r->shard_count = (int)n;
+    return 0;
+}
+
 static int parse_request_option(int code, const char *value, em_render_request *r)
 {
     static const char *const compressions[] = {"zip", "piz", "none"};
@@ -342,6 +363,8 @@ static int parse_request_option(int code, const char *value, em_render_request *
     case 'q': r->quiet = true; return 0;
     case 'v': r->verbose = true; return 0;
     case OPT_DUMP: r->dump_path = value; return 0;
+    case OPT_SHARD: return parse_shard(value, r);
+    case OPT_SKIP_EXISTING: r->skip_existing = true; return 0;
     default: return parse_camera_option(code, value, r);
     }
 }
@@ -389,7 +412,8 @@ static bool option_belongs(const char *command, int code)
                                       OPT_TONEMAP, OPT_EXPOSURE, OPT_EXR_FLOAT,
                                       OPT_EXR_COMPRESSION, OPT_SSAO, OPT_SSAO_SAMPLES,
                                       OPT_SSAO_RADIUS, OPT_SSAO_BIAS, OPT_SSAO_BLUR,
-                                      OPT_AMBIENT, OPT_BACKGROUND, OPT_NO_CULL, OPT_GPU, 'v'};
+                                      OPT_AMBIENT, OPT_BACKGROUND, OPT_NO_CULL, OPT_GPU, 'v',
+                                      OPT_SHARD, OPT_SKIP_EXISTING};
     bool path = strcmp(command, "path") == 0;
     if (code == OPT_DUMP)
         return path;

@@ -42,6 +42,9 @@ typedef struct {
     int light_count;
     bool z_up; /* --up z: the model's +Z is turned to +Y */
     const char *dump_path; /* `emerald path --dump FILE` */
+    /* which of the listed frames this process renders */
+    int shard_index, shard_count; /* --shard K/N; shard_count 0: all */
+    bool skip_existing;
 } em_render_request;
 
 /* Returns -1 to go on, or an exit status to stop with (0 after --help, 2 after an error,

@@ -553,15 +553,19 @@ typedef struct {
     int line, column;
 } import_origin;
 
+/* where: the scene file the warnings point at, or NULL (a model from memory). */
 static void warn_about_content(const char *where, const em_model *model, long skipped)
 {
+    const char *separator = where ? ": " : "";
+    where = where ? where : "";
     if (skipped > 0)
-        em_warn("%s: model %s: %ld triangle%s skipped (a corner that is not a finite number "
-                "or lies beyond +-%g)",
-                where, model->path, skipped, skipped == 1 ? "" : "s",
+        em_warn("%s%smodel %s: %ld triangle%s skipped: a corner is not a finite number or "
+                "lies beyond %g on an axis",
+                where, separator, model->path, skipped, skipped == 1 ? "" : "s",
                 (double)EM_MAX_COORDINATE);
     if (model->mesh_count == 0)
-        em_warn("%s: model %s has no triangles; it draws nothing", where, model->path);
+        em_warn("%s%smodel %s has no triangles; it draws nothing", where, separator,
+                model->path);
 }
 
 /* What both import paths share: materials (decoding their textures), meshes baked with
@@ -600,8 +604,7 @@ static int finish_import(em_assets *assets, const struct aiScene *ai_scene,
         aiReleaseImport(ai_scene);
         return status;
     }
-    int failed = convert_scene(assets, ai_scene, origin->file ? origin->file : model->path,
-                               model);
+    int failed = convert_scene(assets, ai_scene, origin->file, model);
     aiReleaseImport(ai_scene);
     if (failed)
         return em_error_set(err, EM_EXIT_INPUT, origin->file, origin->line, origin->column,

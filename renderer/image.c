@@ -199,7 +199,9 @@ int em_image_load(const char *path, em_image *image, em_error *err)
     unsigned char head[8] = {0};
     size_t got = fread(head, 1, sizeof head, file);
     int rc;
-    if (got == sizeof head && png_sig_cmp(head, 0, sizeof head) == 0) {
+    if (ferror(file)) { /* a folder, say */
+        rc = em_error_set(err, EM_EXIT_INPUT, path, 0, 0, "cannot read: %s", strerror(errno));
+    } else if (got == sizeof head && png_sig_cmp(head, 0, sizeof head) == 0) {
         rewind(file);
         rc = load_png(path, file, image, err);
     } else if (got >= 4 && memcmp(head, EXR_MAGIC, 4) == 0) {

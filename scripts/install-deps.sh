@@ -4,7 +4,8 @@
 set -eu
 
 PACKAGES="build-essential pkg-config perl libegl-dev libegl-mesa0 libgl1-mesa-dri \
-libepoxy-dev libassimp-dev libcglm-dev libpng-dev libstb-dev libopenexr-dev openexr"
+libepoxy-dev libassimp-dev libcglm-dev libpng-dev libstb-dev libopenexr-dev openexr \
+parallel bsdutils"
 
 missing=""
 for p in $PACKAGES; do

@@ -141,6 +141,9 @@ compare 2 "usage errors come before reading the files" missing.png missing.png -
 # ------------------------------------------------------------------ bad input: exit 3
 compare 3 "a missing file" a.png missing.png
 like "$ERR" '^emerald: error: missing\.png: cannot read' "missing file: message names it"
+mkdir -p folder.png
+compare 3 "a folder instead of an image" a.png folder.png
+like "$ERR" 'folder\.png: cannot read: Is a directory' "a folder: message"
 compare 3 "a file that is not an image" a.png text.png
 like "$ERR" 'text\.png: not a PNG or OpenEXR file' "not an image: message"
 compare 3 "a size mismatch" a.png small.png

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # golden.t: the golden-image suite (golden/cases.txt) as part of `make check`: every case
 # renders and passes against golden/images/; a wrong approved image fails and writes
-# report.html with images that exist at the relative paths it names; update writes the
-# same bytes as the approved images; the case thresholds catch a changed pass (SSAO off
+# report.html with images that exist at the relative paths it names; update writes images
+# that the next check passes exactly; the case thresholds catch a changed pass (SSAO off
 # against on); and every approved image belongs to a case.
 source "$(dirname "$0")/tap.sh"
 
@@ -45,11 +45,14 @@ is_exit 0 "update writes the approved images of a case" \
     -- env GOLDEN_OUT="$tmp/up" GOLDEN_IMAGES="$tmp/new" sh "$GOLDEN" update crate-path
 is "$(cd "$tmp/new" && echo *)" "crate-path_0000.png crate-path_0010.png crate-path_0020.png" \
     "update: the three frames of crate-path"
-same=0
-for f in "$tmp/new"/*.png; do
-    cmp -s "$f" "$IMAGES/${f##*/}" || { same=1; diag "differs from the approved one: ${f##*/}"; }
+is_exit 0 "check against the updated images passes" \
+    -- env GOLDEN_OUT="$tmp/up2" GOLDEN_IMAGES="$tmp/new" sh "$GOLDEN" check crate-path
+like "$OUT" '^golden: all 3 images of 1 cases pass' "check after update: 3 images pass"
+exact=0
+for f in "$tmp/up2/compare"/*.txt; do
+    grep -q '^max abs error   0$' "$f" || { exact=1; diag "not exact: ${f##*/}"; }
 done
-ok $same "update: the same bytes as the approved images"
+ok $exact "check after update: the renders equal the updated images exactly (max error 0)"
 
 # ------------------------------------------------------------------ the manifest
 is_exit 0 "list prints the case names" -- sh "$GOLDEN" list

@@ -180,8 +180,8 @@ static void test_normal_map(void)
                 "newmtl surface\nKd 0.5 0.5 0.5\nNs 30\nmap_bump away.png\n");
     int flat[3], towards[3], away[3];
     int rc = render_centre("flat.txt", "plane.obj", "flat.png", flat) |
-             render_centre("towards.txt", "towards.obj", "towards.png", towards) |
-             render_centre("away.txt", "away.obj", "away.png", away);
+             render_centre("towards.txt", "towards.obj", "towards_frame.png", towards) |
+             render_centre("away.txt", "away.obj", "away_frame.png", away);
     TAP_OK(rc == 0, "the normal-mapped planes render");
     TAP_NEAR(towards[1], texel_normal_shade(204, 128, 230), 2.0,
              "a map tilted towards the light shades as its normal says");
