@@ -111,8 +111,8 @@ FUZZ_SECONDS ?= 60
 FUZZ_BUILD   := build-fuzz
 FUZZ_FLAGS   := -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
                 -fno-omit-frame-pointer
-FUZZ_LIB_SRC := renderer/error.c renderer/scene.c renderer/assets.c cli/framespec.c \
-                cli/sanitizer_options.c
+FUZZ_LIB_SRC := renderer/error.c renderer/scene.c renderer/assets.c renderer/model_guard.c \
+                cli/framespec.c cli/sanitizer_options.c
 FUZZ_LIB_OBJ := $(FUZZ_LIB_SRC:%.c=$(FUZZ_BUILD)/%.o)
 FUZZ_BIN     := $(FUZZ_TARGETS:%=$(FUZZ_BUILD)/fuzz_%)
 FUZZ_RUN     := -max_total_time=$(FUZZ_SECONDS) -timeout=10 -print_final_stats=1

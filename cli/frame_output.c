@@ -93,13 +93,50 @@ static bool sheet_due(const em_frame_output *output)
     return sheet && (em_output_pattern_has_number(sheet) || !output->sheet_written);
 }
 
-static int write_output_png(const em_frame_output *output, const char *path, bool srgb,
-                            const em_png_text *text, em_error *err)
+static void add_time(em_frame_output *output, em_pass pass, double since)
 {
+    if (output->timer)
+        em_timer_add_cpu(output->timer, pass, em_wall_seconds() - since);
+}
+
+/* Encodes and writes one PNG, timing the two apart. */
+static int write_png_timed(em_frame_output *output, const char *path, const em_png_image *image,
+                           const em_png_text *text, em_error *err)
+{
+    if (output->request.no_write)
+        return 0;
     if (refuse_input(output, path, err))
         return -1;
-    em_png_image image = {output->pixels, output->width, output->height, output->bit_depth, srgb};
-    return em_output_write_png(path, &image, text, err);
+    double start = em_wall_seconds();
+    if (em_output_encode_png(image, text, &output->encoded, err))
+        return -1;
+    add_time(output, EM_PASS_ENCODE, start);
+    start = em_wall_seconds();
+    int status = em_output_write_file(path, output->encoded.data, output->encoded.size, err);
+    add_time(output, EM_PASS_WRITE, start);
+    return status;
+}
+
+static int write_output_png(em_frame_output *output, const char *path, bool srgb,
+                            const em_png_text *text, em_error *err)
+{
+    em_png_image image = {output->pixels, output->width, output->height, output->bit_depth,
+                          srgb, output->request.png_level};
+    return write_png_timed(output, path, &image, text, err);
+}
+
+static void read_output(em_frame_output *output, em_pipeline *pipeline)
+{
+    double start = em_wall_seconds();
+    em_pipeline_read_output(pipeline, output->pixels);
+    add_time(output, EM_PASS_READBACK, start);
+}
+
+static void read_float(em_frame_output *output, em_pipeline *pipeline, bool hdr, float *values)
+{
+    double start = em_wall_seconds();
+    em_pipeline_read_float(pipeline, hdr, values);
+    add_time(output, EM_PASS_READBACK, start);
 }
 
 static const char *beauty_label(const em_render_options *options)
@@ -122,7 +159,7 @@ static int visualised_aovs(em_frame_output *output, em_pipeline *pipeline,
         if (!file && !sheet)
             continue;
         em_pipeline_draw_aov(pipeline, (em_aov)a, true, state, options);
-        em_pipeline_read_output(pipeline, output->pixels);
+        read_output(output, pipeline);
         char path[4200];
         if (file && em_output_aov_path(frame_path, info->name, path, sizeof path))
             return em_error_set(err, EM_EXIT_OUTPUT, frame_path, 0, 0, "the file name is too long");
@@ -141,9 +178,9 @@ static int write_sheet(em_frame_output *output, long frame, const em_png_text *t
     if (em_output_path(output->request.contact_sheet, frame, path, sizeof path))
         return em_error_set(err, EM_EXIT_OUTPUT, output->request.contact_sheet, 0, 0,
                             "the file name is too long");
-    em_png_image image = {output->sheet.rgba, output->sheet.width, output->sheet.height, 8, 1};
-    if (refuse_input(output, path, err) || em_output_make_parent_folders(path, err) ||
-        em_output_write_png(path, &image, text, err))
+    em_png_image image = {output->sheet.rgba, output->sheet.width, output->sheet.height, 8, 1,
+                          output->request.png_level};
+    if (em_output_make_parent_folders(path, err) || write_png_timed(output, path, &image, text, err))
         return -1;
     output->sheet_written = true;
     return 0;
@@ -167,7 +204,7 @@ static void add_aov_planes(em_frame_output *output, em_pipeline *pipeline,
             continue;
         const em_aov_info *info = em_aov_describe((em_aov)a);
         em_pipeline_draw_aov(pipeline, (em_aov)a, false, state, options);
-        em_pipeline_read_float(pipeline, false, output->aov_values[a]);
+        read_float(output, pipeline, false, output->aov_values[a]);
         for (int c = 0; c < info->channel_count; c++)
             planes[(*count)++] = (em_exr_plane){info->channels[c], output->aov_values[a] + c, 4};
     }
@@ -180,7 +217,7 @@ static void view_as_beauty(em_frame_output *output, em_pipeline *pipeline,
     em_aov view = (em_aov)options->view_aov;
     em_pipeline_draw_aov(pipeline, view, false, state, options);
     float *values = output->aov_values[view];
-    em_pipeline_read_float(pipeline, false, values);
+    read_float(output, pipeline, false, values);
     int channels = em_aov_describe(view)->channel_count;
     size_t pixels = (size_t)output->width * output->height;
     for (size_t i = 0; i < pixels; i++) {
@@ -198,7 +235,7 @@ static int write_exr_frame(em_frame_output *output, em_pipeline *pipeline,
     if (options->mode == EM_MODE_VIEW)
         view_as_beauty(output, pipeline, state, options);
     else
-        em_pipeline_read_float(pipeline, true, output->beauty);
+        read_float(output, pipeline, true, output->beauty);
     em_exr_plane planes[4 + 3 * EM_AOV_COUNT];
     int count = 0;
     add_rgba_planes(planes, &count, output->beauty);
@@ -209,9 +246,14 @@ static int write_exr_frame(em_frame_output *output, em_pipeline *pipeline,
     memcpy(metadata.world_to_ndc, state->camera.view_projection, sizeof metadata.world_to_ndc);
     em_exr_format format = {output->width, output->height, output->request.exr_half,
                             output->request.exr_compression};
+    if (output->request.no_write)
+        return 0;
     if (refuse_input(output, path, err))
         return -1;
-    return em_exr_write(path, &format, planes, count, &metadata, err);
+    double start = em_wall_seconds(); /* OpenEXRCore encodes as it writes: one figure */
+    int status = em_exr_write(path, &format, planes, count, &metadata, err);
+    add_time(output, EM_PASS_WRITE, start);
+    return status;
 }
 
 /* ---------------------------------------------------------------- a frame */
@@ -224,13 +266,13 @@ int em_frame_output_write(em_frame_output *output, em_pipeline *pipeline,
     if (em_output_path(output->request.pattern, frame, path, sizeof path))
         return em_error_set(err, EM_EXIT_OUTPUT, output->request.pattern, 0, 0,
                             "the file name is too long");
-    if (em_output_make_parent_folders(path, err))
+    if (!output->request.no_write && em_output_make_parent_folders(path, err))
         return -1;
     em_png_text text = {"emerald " EM_VERSION, scene->file_path, frame, state->time};
     bool sheet = sheet_due(output);
     /* The output target holds the beauty now: take it before AOVs overwrite it. */
     if (!output->request.exr || sheet)
-        em_pipeline_read_output(pipeline, output->pixels);
+        read_output(output, pipeline);
     bool beauty_is_colour = options->mode != EM_MODE_VIEW ||
                             em_aov_describe((em_aov)options->view_aov)->is_colour;
     if (!output->request.exr && write_output_png(output, path, beauty_is_colour && options->srgb, &text, err))
@@ -252,5 +294,6 @@ void em_frame_output_free(em_frame_output *output)
         free(output->aov_values[a]);
     em_contact_sheet_free(&output->sheet);
     free(output->inputs);
+    free(output->encoded.data);
     memset(output, 0, sizeof *output);
 }

@@ -11,6 +11,8 @@
 #include "error.h"
 #include "exr.h"
 #include "frame.h"
+#include "output.h"
+#include "timing.h"
 #include "options.h"
 #include "pipeline.h"
 #include "scene.h"
@@ -22,6 +24,8 @@ typedef struct {
     bool exr_half;
     em_exr_compression exr_compression;
     const char *contact_sheet; /* pattern or file; NULL for none */
+    int png_level;             /* zlib level of PNG files */
+    bool no_write;             /* render and read back, write nothing (benchmarks) */
 } em_output_request;
 
 typedef struct {
@@ -34,6 +38,8 @@ typedef struct {
     bool sheet_written;
     struct em_file_id *inputs; /* files the output must never replace */
     int input_count;
+    em_byte_buffer encoded;    /* a PNG's bytes between encoding and writing */
+    em_timer *timer;           /* read-back, encode and write times go here; may be NULL */
 } em_frame_output;
 
 int em_frame_output_init(em_frame_output *output, const em_output_request *request,

@@ -20,6 +20,7 @@
 #include "progress.h"
 #include "job.h"
 #include "render_args.h"
+#include "timing.h"
 
 static void print_settings(const em_render_request *r, const em_context *context,
                            const em_render_options *o, const em_scene *scene,
@@ -48,14 +49,36 @@ typedef struct {
     em_frame_state *state;
     em_pipeline *pipeline;
     em_frame_output *output;
+    em_timer *timer;
+    em_timing_log *log;
 } frame_loop;
 
-static void print_summary(const frame_loop *loop, long frames, double seconds, long culled)
+static void print_summary(const frame_loop *loop, long frames, double seconds, long culled,
+                          long drawn)
 {
     if (loop->request->verbose && frames > 0)
-        fprintf(stderr, "emerald: %ld frames in %.2f s (%.3f s per frame); %.1f meshes culled "
-                        "per frame\n",
-                frames, seconds, seconds / frames, (double)culled / frames);
+        fprintf(stderr, "emerald: %ld frames in %.2f s (%.3f s per frame); per frame %.1f meshes "
+                        "drawn, %.1f culled\n",
+                frames, seconds, seconds / frames, (double)drawn / frames,
+                (double)culled / frames);
+}
+
+/* One frame: place, render, write, and log its timings. */
+static int render_one(frame_loop *loop, long frame, bool need_gbuffer, em_error *err)
+{
+    em_frame_evaluate(loop->state, loop->scene, loop->assets, loop->camera, loop->options, frame);
+    em_timer_begin_frame(loop->timer, frame, loop->state->time);
+    em_pipeline_render(loop->pipeline, loop->scene, loop->assets, loop->state, loop->options,
+                       need_gbuffer, loop->timer);
+    if (em_frame_output_write(loop->output, loop->pipeline, loop->state, loop->scene,
+                              loop->options, frame, err))
+        return -1;
+    const em_frame_state *s = loop->state;
+    em_frame_timing counts = {.meshes_drawn = s->lit_draw_count + s->flat_draw_count,
+                              .meshes_culled = s->culled_count,
+                              .triangles_drawn = s->triangles_drawn,
+                              .lights_shaded = s->light_count};
+    return em_timer_end_frame(loop->timer, &counts, loop->log, err);
 }
 
 /* Whether list position i is this process's to render (--shard, --skip-existing); a
@@ -85,28 +108,53 @@ static int render_frames(frame_loop *loop)
     long total = selected_count(loop), done = 0;
     em_progress_start(&progress, total, loop->request->quiet);
     double start = em_now_seconds();
-    long culled = 0;
+    long culled = 0, drawn = 0;
     bool need_gbuffer = em_frame_output_needs_gbuffer(loop->output);
+    em_error err = {0};
     for (long i = 0, frame; i < loop->frames->frame_count; i++) {
         if (!frame_selected(loop, i, &frame))
             continue;
-        em_frame_evaluate(loop->state, loop->scene, loop->assets, loop->camera, loop->options,
-                          frame);
-        culled += loop->state->culled_count;
-        em_pipeline_render(loop->pipeline, loop->scene, loop->assets, loop->state, loop->options,
-                           need_gbuffer);
-        em_error err = {0};
-        if (em_frame_output_write(loop->output, loop->pipeline, loop->state, loop->scene,
-                                  loop->options, frame, &err)) {
+        if (render_one(loop, frame, need_gbuffer, &err)) {
             em_progress_finish(&progress);
             em_error_print(&err);
             return err.exit_code;
         }
+        culled += loop->state->culled_count;
+        drawn += loop->state->lit_draw_count + loop->state->flat_draw_count;
         em_progress_update(&progress, ++done);
     }
     em_progress_finish(&progress);
-    print_summary(loop, done, em_now_seconds() - start, culled);
+    if (em_timer_flush(loop->timer, loop->log, &err)) {
+        em_error_print(&err);
+        return err.exit_code;
+    }
+    print_summary(loop, done, em_now_seconds() - start, culled, drawn);
     return 0;
+}
+
+/* Runs the frames with the timer and logs of --timings / --trace. */
+static int render_logged(const em_render_request *r, frame_loop *loop, em_pipeline *pipeline)
+{
+    em_error err = {0};
+    em_timer timer;
+    em_timing_log log;
+    bool timed = r->timings_path || r->trace_path;
+    if (em_timing_log_open(&log, r->timings_path, r->trace_path, &err)) {
+        em_error_print(&err);
+        return err.exit_code;
+    }
+    em_timer_init(&timer, timed, r->timings_sync);
+    loop->pipeline = pipeline;
+    loop->timer = &timer;
+    loop->log = &log;
+    loop->output->timer = &timer;
+    int status = render_frames(loop);
+    em_timer_destroy(&timer);
+    if (em_timing_log_close(&log, status == 0, &err) && status == 0) {
+        em_error_print(&err);
+        status = err.exit_code;
+    }
+    return status;
 }
 
 /* Makes the context and pipeline and runs the frames; frees what it made. */
@@ -127,8 +175,7 @@ static int render_on_gpu(const em_render_request *r, frame_loop *loop)
         em_error_print(&err);
         status = err.exit_code;
     } else {
-        loop->pipeline = &pipeline;
-        status = render_frames(loop);
+        status = render_logged(r, loop, &pipeline);
     }
     em_pipeline_destroy(&pipeline);
     em_context_destroy(&context);
@@ -171,7 +218,7 @@ int em_command_render(int argc, char **argv)
         return err.exit_code;
     }
     frame_loop loop = {&request, &job.scene, &job.assets, &job.camera, &job.options,
-                       &job.frames, &job.state, NULL, &output};
+                       &job.frames, &job.state, NULL, &output, NULL, NULL};
     status = render_on_gpu(&request, &loop);
     em_frame_output_free(&output);
     em_job_free(&job);

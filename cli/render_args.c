@@ -75,6 +75,8 @@ static const char RENDER_HELP[] =
     "      --exposure EV       scale the HDR image by 2^EV before tone mapping (default 0)\n"
     "      --exr-float         32-bit float EXR channels (default 16-bit half)\n"
     "      --exr-compression zip|piz|none  (default zip)\n"
+    "      --png-level N       PNG zlib level 0-9 (default 1: fast, frames are many)\n"
+    "      --no-write          render and read back, write no file (for benchmarks)\n"
     "      --skip-existing     render only the frames whose file does not exist yet\n"
     "      --shard K/N         render only the K-th of N shares of the frame list: the\n"
     "                          frames at list positions K-1, K-1+N, K-1+2N, ...\n"
@@ -95,6 +97,13 @@ static const char RENDER_HELP[] =
     "      --asset-root DIR    another folder to look for model files in (repeatable)\n"
     "      --gpu N             use EGL device N (EGL_EXT_platform_device); also EMERALD_GPU\n"
     "\n"
+    "Timings:\n"
+    "      --timings FILE      one row per frame (.csv or .jsonl): ms per pass, total,\n"
+    "                          meshes drawn and culled, triangles, lights\n"
+    "      --timings-sync      time GPU passes by the CPU clock with a finish between\n"
+    "                          them (trust this on llvmpipe) instead of GPU timestamps\n"
+    "      --trace FILE        Chrome trace-event JSON of the passes (opens in Perfetto)\n"
+    "\n"
     "  -q, --quiet             no progress bar and no warnings\n"
     "  -v, --verbose           print the GL renderer, the settings and timings\n"
     "  -h, --help              show this help\n"
@@ -109,7 +118,8 @@ enum {
     OPT_BIT_DEPTH, OPT_TRANSFER, OPT_TONEMAP, OPT_EXPOSURE, OPT_EXR_FLOAT,
     OPT_EXR_COMPRESSION, OPT_ORBIT, OPT_ELEVATION, OPT_TURNS, OPT_CAMERA_POSITION,
     OPT_LOOK_AT, OPT_UP, OPT_LIGHT, OPT_PATH_PARAM, OPT_CONSTANT_SPEED, OPT_DUMP,
-    OPT_SHARD, OPT_SKIP_EXISTING,
+    OPT_SHARD, OPT_SKIP_EXISTING, OPT_TIMINGS, OPT_TIMINGS_SYNC, OPT_TRACE, OPT_PNG_LEVEL,
+    OPT_NO_WRITE,
 };
 
 static const struct option RENDER_OPTIONS[] = {
@@ -149,6 +159,11 @@ static const struct option RENDER_OPTIONS[] = {
     {"dump", required_argument, 0, OPT_DUMP},
     {"shard", required_argument, 0, OPT_SHARD},
     {"skip-existing", no_argument, 0, OPT_SKIP_EXISTING},
+    {"timings", required_argument, 0, OPT_TIMINGS},
+    {"timings-sync", no_argument, 0, OPT_TIMINGS_SYNC},
+    {"trace", required_argument, 0, OPT_TRACE},
+    {"png-level", required_argument, 0, OPT_PNG_LEVEL},
+    {"no-write", no_argument, 0, OPT_NO_WRITE},
     {"asset-root", required_argument, 0, OPT_ASSET_ROOT},
     {"gpu", required_argument, 0, OPT_GPU},
     {"quiet", no_argument, 0, 'q'},
@@ -315,6 +330,18 @@ static int parse_camera_option(int code, const char *value, em_render_request *r
 
 /* ---------------------------------------------------------------- other options */
 
+static int parse_timings_path(const char *value, em_render_request *r)
+{
+    const char *dot = strrchr(value, '.');
+    if (!dot || (strcmp(dot, ".csv") != 0 && strcmp(dot, ".jsonl") != 0)) {
+        fprintf(stderr, "emerald: error: --timings: the name must end in .csv or .jsonl, "
+                        "found \"%s\"\n", value);
+        return -1;
+    }
+    r->timings_path = value;
+    return 0;
+}
+
 static int parse_shard(const char *value, em_render_request *r)
 {
     char *slash, *end;
@@ -365,6 +392,11 @@ static int parse_request_option(int code, const char *value, em_render_request *
     case OPT_DUMP: r->dump_path = value; return 0;
     case OPT_SHARD: return parse_shard(value, r);
     case OPT_SKIP_EXISTING: r->skip_existing = true; return 0;
+    case OPT_TIMINGS: return parse_timings_path(value, r);
+    case OPT_TIMINGS_SYNC: r->timings_sync = true; return 0;
+    case OPT_TRACE: r->trace_path = value; return 0;
+    case OPT_PNG_LEVEL: return em_arg_int("--png-level", value, 0, 9, &r->output.png_level);
+    case OPT_NO_WRITE: r->output.no_write = true; return 0;
     default: return parse_camera_option(code, value, r);
     }
 }
@@ -399,6 +431,7 @@ static void set_defaults(const char *command, em_render_request *r)
     r->output.pattern = "frame_####.png";
     r->output.exr_half = true;
     r->output.exr_compression = EM_EXR_ZIP;
+    r->output.png_level = EM_PNG_DEFAULT_LEVEL;
     r->gpu_index = -1;
     r->orbit_elevation_degrees = 20.0f;
     r->orbit_turns = 1.0f;
@@ -413,7 +446,8 @@ static bool option_belongs(const char *command, int code)
                                       OPT_EXR_COMPRESSION, OPT_SSAO, OPT_SSAO_SAMPLES,
                                       OPT_SSAO_RADIUS, OPT_SSAO_BIAS, OPT_SSAO_BLUR,
                                       OPT_AMBIENT, OPT_BACKGROUND, OPT_NO_CULL, OPT_GPU, 'v',
-                                      OPT_SHARD, OPT_SKIP_EXISTING};
+                                      OPT_SHARD, OPT_SKIP_EXISTING, OPT_TIMINGS,
+                                      OPT_TIMINGS_SYNC, OPT_TRACE, OPT_PNG_LEVEL, OPT_NO_WRITE};
     bool path = strcmp(command, "path") == 0;
     if (code == OPT_DUMP)
         return path;

@@ -45,6 +45,10 @@ typedef struct {
     /* which of the listed frames this process renders */
     int shard_index, shard_count; /* --shard K/N; shard_count 0: all */
     bool skip_existing;
+    /* timing logs */
+    const char *timings_path; /* --timings FILE.csv|FILE.jsonl */
+    const char *trace_path;   /* --trace FILE.json */
+    bool timings_sync;
 } em_render_request;
 
 /* Returns -1 to go on, or an exit status to stop with (0 after --help, 2 after an error,

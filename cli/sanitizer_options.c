@@ -1,10 +1,12 @@
-/* sanitizer_options: AddressSanitizer's defaults for the SAN=1 build and the fuzz targets.
+/* sanitizer_options: what the SAN=1 build and the fuzz targets tell LeakSanitizer.
  *
- * Owns: allocator_may_return_null=1. Bad input can make a library ask for an impossible
- * amount of memory (a PLY header announcing 4e9 vertices makes Assimp reserve 48 GB).
- * Without the sanitizer the allocation fails, Assimp throws std::bad_alloc and emerald
- * reports the model (exit 3); ASan by default aborts instead. With this, a SAN=1 build
- * fails the same way as the normal one. ASAN_OPTIONS still overrides it. Nothing in the
+ * Owns: the leak suppressions compiled into sanitized binaries. Assimp leaks on some of
+ * its error paths (its STL importer, given a damaged file, never frees what it had read).
+ * That is Assimp's leak, not emerald's, and Debian's libassimp is not ours to fix; without
+ * this, every such model would end in a LeakSanitizer report instead of exit 3. The
+ * allocations come through C++ operator new, which emerald (C) never calls, and the
+ * unwinder usually stops at libstdc++ because libassimp has no frame pointers, so the
+ * suppressions name both libraries. Nothing else is suppressed, and nothing at all in the
  * normal build. */
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
@@ -16,11 +18,12 @@
 #endif
 
 #ifdef EM_ADDRESS_SANITIZER
-/* Called by the ASan runtime before main; the name is its interface. */
-const char *__asan_default_options(void);
-const char *__asan_default_options(void)
+/* Called by the sanitizer runtime at start-up; the name is its interface. */
+const char *__lsan_default_suppressions(void);
+const char *__lsan_default_suppressions(void)
 {
-    return "allocator_may_return_null=1";
+    return "leak:libassimp.so\n"
+           "leak:libstdc++.so\n";
 }
 #else
 typedef int em_no_sanitizer_options; /* ISO C wants at least one declaration */

@@ -12,6 +12,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "model_guard.h"
 #include "stb_image.h"
 
 /* The original's default when a material has no shininess (OBJ without Ns). */
@@ -612,6 +613,32 @@ static int finish_import(em_assets *assets, const struct aiScene *ai_scene,
     return 0;
 }
 
+static const char *extension_of(const char *path)
+{
+    const char *dot = strrchr(path, '.'), *slash = strrchr(path, '/');
+    return dot && (!slash || dot > slash) ? dot + 1 : NULL;
+}
+
+/* em_model_guard_check on the file's first bytes. A file that cannot be read here is left
+ * for Assimp to report. */
+static int guard_model_file(const char *path, char *why, size_t why_size)
+{
+    FILE *file = fopen(path, "rb");
+    if (!file)
+        return 0;
+    unsigned char *head = malloc(EM_MODEL_GUARD_HEAD);
+    struct stat info;
+    int status = 0;
+    if (head && fstat(fileno(file), &info) == 0 && S_ISREG(info.st_mode)) {
+        size_t got = fread(head, 1, EM_MODEL_GUARD_HEAD, file);
+        status = em_model_guard_check(head, got, (size_t)info.st_size, extension_of(path), why,
+                                      why_size);
+    }
+    free(head);
+    fclose(file);
+    return status;
+}
+
 static int import_model(em_assets *assets, const char *path, const em_instance_def *instance,
                         const char *scene_file, em_model *model, em_error *err)
 {
@@ -621,6 +648,10 @@ static int import_model(em_assets *assets, const char *path, const em_instance_d
     if (!model->path)
         return em_error_set(err, EM_EXIT_INPUT, scene_file, instance->line,
                             instance->path_column, "out of memory importing %s", path);
+    char why[256];
+    if (guard_model_file(path, why, sizeof why))
+        return em_error_set(err, EM_EXIT_INPUT, scene_file, instance->line,
+                            instance->path_column, "cannot import model %s: %s", path, why);
     return finish_import(assets, aiImportFile(path, IMPORT_FLAGS), &origin, model, err);
 }
 
@@ -640,6 +671,10 @@ int em_assets_import_memory(const void *data, size_t size, const char *format_hi
     if (size == 0 || size > UINT_MAX) /* Assimp takes an unsigned length, and not 0 */
         return em_error_set(err, EM_EXIT_INPUT, NULL, 0, 0, "cannot import model %s: %s",
                             name, size ? "too large" : "no data");
+    char why[256];
+    if (em_model_guard_check(data, size, size, format_hint, why, sizeof why))
+        return em_error_set(err, EM_EXIT_INPUT, NULL, 0, 0, "cannot import model %s: %s",
+                            name, why);
     const struct aiScene *ai_scene =
         aiImportFileFromMemory(data, (unsigned)size, IMPORT_FLAGS, format_hint);
     return finish_import(assets, ai_scene, &origin, model, err);

@@ -190,6 +190,7 @@ static void cull_meshes(em_frame_state *state, const em_scene *scene, const em_a
                         bool cull)
 {
     state->lit_draw_count = state->flat_draw_count = state->culled_count = 0;
+    state->triangles_drawn = 0;
     for (int i = 0; i < scene->instance_count; i++) {
         const em_model *model = &assets->models[assets->instance_model[i]];
         for (int m = 0; m < model->mesh_count; m++) {
@@ -201,6 +202,7 @@ static void cull_meshes(em_frame_state *state, const em_scene *scene, const em_a
                 continue;
             }
             em_draw_item item = {i, m};
+            state->triangles_drawn += model->meshes[m].index_count / 3;
             if (scene->instances[i].flat)
                 state->flat_draws[state->flat_draw_count++] = item;
             else

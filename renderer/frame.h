@@ -44,6 +44,7 @@ typedef struct {
     em_draw_item *flat_draws; /* visible meshes of [flat] instances */
     int flat_draw_count;
     int culled_count;
+    long triangles_drawn; /* of the visible meshes */
     float scene_center[3]; /* bounding sphere of all instances at time 0 */
     float scene_radius;
 } em_frame_state;

@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <png.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -109,7 +110,29 @@ static void set_text(png_structp png, png_infop info, const em_png_text *text)
 }
 
 /* Encodes into an open file; returns 0 or -1 with failure->message set. */
-static int encode_png(FILE *file, const em_png_image *image, const em_png_text *text,
+static void append_bytes(png_structp png, png_bytep data, png_size_t length)
+{
+    em_byte_buffer *buffer = png_get_io_ptr(png);
+    if (buffer->size + length > buffer->capacity) {
+        size_t capacity = buffer->capacity ? buffer->capacity : 1 << 16;
+        while (capacity < buffer->size + length)
+            capacity *= 2;
+        unsigned char *grown = realloc(buffer->data, capacity);
+        if (!grown)
+            png_error(png, "out of memory for the encoded image");
+        buffer->data = grown;
+        buffer->capacity = capacity;
+    }
+    memcpy(buffer->data + buffer->size, data, length);
+    buffer->size += length;
+}
+
+static void flush_nothing(png_structp png)
+{
+    (void)png;
+}
+
+static int encode_png(em_byte_buffer *buffer, const em_png_image *image, const em_png_text *text,
                       png_failure *failure)
 {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, failure, on_png_error,
@@ -124,8 +147,8 @@ static int encode_png(FILE *file, const em_png_image *image, const em_png_text *
         png_destroy_write_struct(&png, &info);
         return -1;
     }
-    png_init_io(png, file);
-    png_set_compression_level(png, 3); /* frames are many: favour speed over size */
+    png_set_write_fn(png, buffer, append_bytes, flush_nothing);
+    png_set_compression_level(png, image->level);
     png_set_IHDR(png, info, (png_uint_32)image->width, (png_uint_32)image->height,
                  image->bit_depth, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -148,27 +171,36 @@ static int encode_png(FILE *file, const em_png_image *image, const em_png_text *
     return 0;
 }
 
-int em_output_write_png(const char *path, const em_png_image *image, const em_png_text *text,
-                        em_error *err)
+int em_output_encode_png(const em_png_image *image, const em_png_text *text,
+                         em_byte_buffer *buffer, em_error *err)
+{
+    buffer->size = 0;
+    png_failure failure = {{0}};
+    if (encode_png(buffer, image, text, &failure))
+        return em_error_set(err, EM_EXIT_OUTPUT, NULL, 0, 0, "cannot encode a PNG: %s",
+                            failure.message);
+    return 0;
+}
+
+int em_output_write_file(const char *path, const void *data, size_t size, em_error *err)
 {
     char temporary[4200];
     snprintf(temporary, sizeof temporary, "%s.tmp%ld", path, (long)getpid());
     FILE *file = fopen(temporary, "wb");
     if (!file)
         return em_error_set(err, EM_EXIT_OUTPUT, path, 0, 0, "cannot write: %s", strerror(errno));
-    png_failure failure = {{0}};
-    int rc = encode_png(file, image, text, &failure);
-    int write_failed = ferror(file);
-    if (fclose(file) != 0)
-        write_failed = 1;
-    if (rc || write_failed) {
-        int saved = errno;
+    bool failed = fwrite(data, 1, size, file) != size;
+    int saved = errno;
+    if (fclose(file) != 0 && !failed) {
+        failed = true;
+        saved = errno;
+    }
+    if (failed) {
         remove(temporary);
-        return em_error_set(err, EM_EXIT_OUTPUT, path, 0, 0, "cannot write: %s",
-                            rc ? failure.message : strerror(saved));
+        return em_error_set(err, EM_EXIT_OUTPUT, path, 0, 0, "cannot write: %s", strerror(saved));
     }
     if (rename(temporary, path) != 0) {
-        int saved = errno;
+        saved = errno;
         remove(temporary);
         return em_error_set(err, EM_EXIT_OUTPUT, path, 0, 0, "cannot rename into place: %s",
                             strerror(saved));
@@ -176,9 +208,20 @@ int em_output_write_png(const char *path, const em_png_image *image, const em_pn
     return 0;
 }
 
+int em_output_write_png(const char *path, const em_png_image *image, const em_png_text *text,
+                        em_error *err)
+{
+    em_byte_buffer buffer = {0};
+    int status = em_output_encode_png(image, text, &buffer, err);
+    if (status == 0)
+        status = em_output_write_file(path, buffer.data, buffer.size, err);
+    free(buffer.data);
+    return status;
+}
+
 int em_output_write_png_rgb8(const char *path, const unsigned char *rgba, int width, int height,
                              const em_png_text *text, em_error *err)
 {
-    em_png_image image = {rgba, width, height, 8, 1};
+    em_png_image image = {rgba, width, height, 8, 1, EM_PNG_DEFAULT_LEVEL};
     return em_output_write_png(path, &image, text, err);
 }

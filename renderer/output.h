@@ -34,7 +34,24 @@ typedef struct {
     int width, height;
     int bit_depth;      /* 8 or 16 */
     int srgb;           /* values are sRGB-encoded (sRGB chunk) or linear (gAMA 1.0) */
+    int level;          /* zlib level 0-9 */
 } em_png_image;
+
+/* Frames are many: a fast zlib level by default (--png-level). */
+#define EM_PNG_DEFAULT_LEVEL 1
+
+/* A growing byte array, reused from frame to frame. */
+typedef struct {
+    unsigned char *data;
+    size_t size, capacity;
+} em_byte_buffer;
+
+/* Encodes an RGB PNG (alpha dropped) into buffer (replacing its contents). */
+int em_output_encode_png(const em_png_image *image, const em_png_text *text,
+                         em_byte_buffer *buffer, em_error *err);
+
+/* Writes bytes to path atomically: a temporary name in the same folder, then rename. */
+int em_output_write_file(const char *path, const void *data, size_t size, em_error *err);
 
 /* Writes an RGB PNG (alpha dropped), atomically. */
 int em_output_write_png(const char *path, const em_png_image *image, const em_png_text *text,

@@ -248,12 +248,14 @@ static GLuint ao_result(const em_pipeline *p, const em_render_options *options)
 }
 
 static void ssao_pass(em_pipeline *p, const em_frame_state *state,
-                      const em_render_options *options)
+                      const em_render_options *options, em_timer *timer)
 {
     if (!options->ssao) {
         static const float open[4] = {1, 1, 1, 1};
         glClearNamedFramebufferfv(p->ao_fbo, GL_COLOR, 0, open);
         glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, open);
+        em_timer_mark(timer, EM_PASS_SSAO);
+        em_timer_mark(timer, EM_PASS_BLUR);
         return;
     }
     const em_programs *g = &p->programs;
@@ -270,6 +272,7 @@ static void ssao_pass(em_pipeline *p, const em_frame_state *state,
     glBindTextureUnit(EM_UNIT_NORMAL, p->normal_texture);
     glBindTextureUnit(EM_UNIT_NOISE, p->noise_texture);
     fullscreen_pass(p->ao_fbo, g->ssao, p);
+    em_timer_mark(timer, EM_PASS_SSAO);
     if (options->ssao_blur) {
         glBindTextureUnit(EM_UNIT_AO, p->ao_texture);
         fullscreen_pass(p->blur_fbo, g->blur, p);
@@ -277,6 +280,7 @@ static void ssao_pass(em_pipeline *p, const em_frame_state *state,
         static const float open[4] = {1, 1, 1, 1};
         glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, open);
     }
+    em_timer_mark(timer, EM_PASS_BLUR);
 }
 
 static void bind_gbuffer(const em_pipeline *p, const em_render_options *options)
@@ -312,22 +316,31 @@ static void resolve_pass(em_pipeline *p, const em_render_options *options)
 
 void em_pipeline_render(em_pipeline *p, const em_scene *scene, const em_assets *assets,
                         const em_frame_state *state, const em_render_options *options,
-                        bool need_gbuffer)
+                        bool need_gbuffer, em_timer *timer)
 {
     bool forward = options->mode == EM_MODE_FORWARD;
-    if (!forward || need_gbuffer) {
+    bool gbuffer = !forward || need_gbuffer;
+    if (gbuffer)
         geometry_pass(p, assets, state);
-        ssao_pass(p, state, options);
+    em_timer_mark(timer, EM_PASS_GEOMETRY);
+    if (gbuffer) {
+        ssao_pass(p, state, options, timer);
+    } else {
+        em_timer_mark(timer, EM_PASS_SSAO);
+        em_timer_mark(timer, EM_PASS_BLUR);
     }
     if (forward)
         forward_pass(p, assets, state, options);
     else
         lighting_pass(p, state, options);
+    em_timer_mark(timer, EM_PASS_LIGHTING);
     flat_pass(p, scene, assets, state);
+    em_timer_mark(timer, EM_PASS_FLAT);
     if (options->mode == EM_MODE_VIEW)
         em_pipeline_draw_aov(p, (em_aov)options->view_aov, true, state, options);
     else
         resolve_pass(p, options);
+    em_timer_mark(timer, EM_PASS_RESOLVE);
 }
 
 void em_pipeline_draw_aov(em_pipeline *p, em_aov aov, bool visualise,

@@ -25,6 +25,7 @@
 #include "options.h"
 #include "programs.h"
 #include "scene.h"
+#include "timing.h"
 
 /* Shininess is shown as grey over 0..this in visualisations. */
 #define EM_SHININESS_VIEW_RANGE 100.0f
@@ -54,10 +55,11 @@ int em_pipeline_create(em_pipeline *pipeline, const em_render_options *options,
 
 /* Renders one frame: the beauty image in the HDR target and, resolved, in the output
  * target (or, in EM_MODE_VIEW, the chosen buffer's visualisation). need_gbuffer makes
- * the forward mode fill the G-buffer too, for AOVs. */
+ * the forward mode fill the G-buffer too, for AOVs. Every GPU pass is marked on timer
+ * (which may be disabled), skipped ones included, so that rows line up. */
 void em_pipeline_render(em_pipeline *pipeline, const em_scene *scene, const em_assets *assets,
                         const em_frame_state *state, const em_render_options *options,
-                        bool need_gbuffer);
+                        bool need_gbuffer, em_timer *timer);
 
 /* Draws one G-buffer quantity of the frame just rendered: visualised into the output
  * target (for PNG files), or raw into the AOV target (for EXR files). */

@@ -1,0 +1,176 @@
+/* model_guard: header counts of PLY, OFF and GLB data checked against the data's size.
+ *
+ * Each element a header announces takes at least one byte of the data, so a count larger
+ * than the size is a damaged or hostile header, whatever the format's encoding. The scan
+ * is deliberately small: it reads only what it needs and passes anything it does not
+ * recognise on to Assimp, which reports real syntax errors better. */
+#include "model_guard.h"
+
+#include <ctype.h>
+#include <stdbool.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+#include <strings.h>
+
+typedef struct {
+    const unsigned char *at, *end;
+} cursor;
+
+static bool starts_with(const cursor *c, const char *text)
+{
+    size_t length = strlen(text);
+    return (size_t)(c->end - c->at) >= length && memcmp(c->at, text, length) == 0;
+}
+
+static void skip_line(cursor *c)
+{
+    while (c->at < c->end && *c->at != '\n')
+        c->at++;
+    if (c->at < c->end)
+        c->at++;
+}
+
+static void skip_blanks(cursor *c)
+{
+    while (c->at < c->end && (*c->at == ' ' || *c->at == '\t'))
+        c->at++;
+}
+
+/* As Assimp's OFF reader: white space, line ends and '#' comment lines. */
+static void skip_space_and_comments(cursor *c)
+{
+    for (;;) {
+        while (c->at < c->end && isspace(*c->at))
+            c->at++;
+        if (c->at < c->end && *c->at == '#')
+            skip_line(c);
+        else
+            return;
+    }
+}
+
+/* A decimal number, saturated at UINT64_MAX; false when there is no digit. */
+static bool read_count(cursor *c, uint64_t *value)
+{
+    if (c->at >= c->end || !isdigit(*c->at))
+        return false;
+    *value = 0;
+    for (; c->at < c->end && isdigit(*c->at); c->at++)
+        *value = *value > (UINT64_MAX - 9) / 10 ? UINT64_MAX : *value * 10 + (*c->at - '0');
+    return true;
+}
+
+static int refuse(char *why, size_t why_size, uint64_t count, const char *what, size_t size)
+{
+    snprintf(why, why_size,
+             "its header announces %llu %s, more than its %zu bytes can hold (a damaged or "
+             "truncated file)",
+             (unsigned long long)count, what, size);
+    return -1;
+}
+
+/* ---- PLY: `element NAME COUNT` lines up to `end_header` ------------------------------ */
+
+static bool at_word(const cursor *c, const char *word)
+{
+    size_t length = strlen(word);
+    return starts_with(c, word) && c->at + length < c->end && isspace(c->at[length]);
+}
+
+static bool is_ply(const cursor *c)
+{
+    return at_word(c, "ply") || at_word(c, "PLY"); /* Assimp's magic test */
+}
+
+static int check_ply(cursor c, size_t size, char *why, size_t why_size)
+{
+    uint64_t total = 0;
+    for (; c.at < c.end; skip_line(&c)) {
+        skip_blanks(&c);
+        if (at_word(&c, "end_header"))
+            break;
+        if (!at_word(&c, "element"))
+            continue;
+        c.at += strlen("element");
+        skip_blanks(&c);
+        while (c.at < c.end && !isspace(*c.at))
+            c.at++; /* the element's name */
+        skip_blanks(&c);
+        uint64_t count;
+        if (read_count(&c, &count))
+            total = total > UINT64_MAX - count ? UINT64_MAX : total + count;
+    }
+    return total > size ? refuse(why, why_size, total, "elements", size) : 0;
+}
+
+/* ---- OFF: [ST][C][N][4][n]OFF [dimension] vertices faces edges ----------------------- */
+
+/* Follows Assimp's reader: the prefix letters, then "OFF" with nothing required after
+ * it, so that the numbers read here are the numbers it reads. */
+static bool skip_off_keyword(cursor *c, bool *has_dimension)
+{
+    static const char *const prefixes[] = {"ST", "C", "N", "4"};
+    for (size_t i = 0; i < sizeof prefixes / sizeof prefixes[0]; i++)
+        if (starts_with(c, prefixes[i]))
+            c->at += strlen(prefixes[i]);
+    *has_dimension = starts_with(c, "n");
+    if (*has_dimension)
+        c->at++;
+    if (!starts_with(c, "OFF"))
+        return false;
+    c->at += strlen("OFF");
+    return true;
+}
+
+static int check_off(cursor c, size_t size, bool by_name, char *why, size_t why_size)
+{
+    skip_space_and_comments(&c);
+    cursor start = c;
+    bool has_dimension;
+    if (!skip_off_keyword(&c, &has_dimension)) {
+        if (!by_name)
+            return 0; /* not OFF data: nothing to check */
+        c = start;    /* OFF allows leaving the keyword out */
+        has_dimension = false;
+    }
+    skip_space_and_comments(&c);
+    uint64_t dimension, vertices, faces;
+    if (has_dimension && read_count(&c, &dimension))
+        skip_space_and_comments(&c);
+    if (!read_count(&c, &vertices))
+        return 0;
+    skip_space_and_comments(&c);
+    if (!read_count(&c, &faces))
+        faces = 0;
+    if (vertices > size)
+        return refuse(why, why_size, vertices, "vertices", size);
+    return faces > size ? refuse(why, why_size, faces, "faces", size) : 0;
+}
+
+/* ---- GLB: the first chunk's length (the JSON of glTF 2, the scene of glTF 1) -------- */
+
+static int check_glb(const unsigned char *head, size_t head_size, size_t size, char *why,
+                     size_t why_size)
+{
+    enum { LENGTH_OFFSET = 12 }; /* after magic, version and total length */
+    if (head_size < LENGTH_OFFSET + 4)
+        return 0;
+    const unsigned char *field = head + LENGTH_OFFSET;
+    uint64_t length = (uint64_t)field[0] | (uint64_t)field[1] << 8 |
+                      (uint64_t)field[2] << 16 | (uint64_t)field[3] << 24;
+    if (length > size)
+        return refuse(why, why_size, length, "bytes of scene description", size);
+    return 0;
+}
+
+int em_model_guard_check(const unsigned char *head, size_t head_size, size_t size,
+                         const char *format, char *why, size_t why_size)
+{
+    cursor c = {head, head + head_size};
+    if (is_ply(&c))
+        return check_ply(c, size, why, why_size);
+    if (starts_with(&c, "glTF"))
+        return check_glb(head, head_size, size, why, why_size);
+    return check_off(c, size, format && strcasecmp(format, "off") == 0, why, why_size);
+}
