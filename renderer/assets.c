@@ -8,6 +8,7 @@
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -103,13 +104,11 @@ static bool texture_size_allowed(long width, long height)
            (size_t)width * (size_t)height * 4 <= EM_MAX_TEXTURE_BYTES;
 }
 
-static void warn_too_large(const char *model_path, const char *what, const char *name,
-                           long width, long height)
+static void warn_too_large(const char *model_path, const char *what, long width, long height)
 {
-    em_warn("%s: %s %s is %ldx%ld, over the limit of %d per side and %zu MiB decoded; "
-            "using the default",
-            model_path, what, name, width, height, EM_MAX_TEXTURE_SIDE,
-            EM_MAX_TEXTURE_BYTES >> 20);
+    em_warn("%s: %s is %ldx%ld, over the limit of %d per side and %zu MiB decoded; using the "
+            "default",
+            model_path, what, width, height, EM_MAX_TEXTURE_SIDE, EM_MAX_TEXTURE_BYTES >> 20);
 }
 
 static unsigned char *texels_to_rgba(const struct aiTexture *texture)
@@ -144,47 +143,84 @@ static const struct aiTexture *embedded_texture(const struct aiScene *ai_scene,
     return NULL;
 }
 
-/* A compressed embedded texture (PNG, JPEG, ... bytes): mHeight is 0, mWidth its size. */
-static unsigned char *decode_compressed(const char *model_path, const struct aiTexture *texture,
-                                        const char *reference, int *width, int *height)
+/* stb_image decodes a JPEG that ends early without a word, greying out the rest. A whole
+ * one has its end marker FF D9 (entropy-coded data never holds FF D9: a data byte FF is
+ * always followed by 00), perhaps followed by padding. */
+static bool jpeg_cut_short(const unsigned char *bytes, size_t size)
+{
+    if (size < 4 || bytes[0] != 0xFF || bytes[1] != 0xD8)
+        return false;
+    for (size_t i = size - 1; i >= 3; i--)
+        if (bytes[i - 1] == 0xFF && bytes[i] == 0xD9)
+            return false;
+    return true;
+}
+
+/* A PNG's size straight from its IHDR chunk: stb_image's own header check refuses a very
+ * large one as "unknown image type", which would hide the size limit from the message. */
+static bool png_header_size(const unsigned char *bytes, size_t size, long *width, long *height)
+{
+    static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    if (size < 24 || memcmp(bytes, signature, 8) != 0 || memcmp(bytes + 12, "IHDR", 4) != 0)
+        return false;
+    const unsigned char *field = bytes + 16;
+    *width = (long)((uint32_t)field[0] << 24 | (uint32_t)field[1] << 16 |
+                    (uint32_t)field[2] << 8 | field[3]);
+    *height = (long)((uint32_t)field[4] << 24 | (uint32_t)field[5] << 16 |
+                     (uint32_t)field[6] << 8 | field[7]);
+    return true;
+}
+
+/* Encoded image bytes (PNG, JPEG, TGA, BMP, ...) to RGBA8, top row first, after checking
+ * the header's size; NULL, with a warning naming what (e.g. "texture PATH"), when they
+ * cannot be used. */
+static unsigned char *decode_image(const char *model_path, const char *what,
+                                   const unsigned char *bytes, size_t size, int *width,
+                                   int *height)
 {
     int channels;
-    const unsigned char *bytes = (const unsigned char *)texture->pcData;
-    if (texture->mWidth > INT_MAX) {
-        em_warn("%s: embedded texture %s is too large; using the default", model_path,
-                reference);
+    long png_width, png_height;
+    if (size > INT_MAX) {
+        em_warn("%s: %s is too large (%zu bytes); using the default", model_path, what, size);
         return NULL;
     }
-    if (!stbi_info_from_memory(bytes, (int)texture->mWidth, width, height, &channels)) {
-        em_warn("%s: embedded texture %s cannot be decoded (%s); using the default",
-                model_path, reference, decode_failure());
+    if (png_header_size(bytes, size, &png_width, &png_height) &&
+        !texture_size_allowed(png_width, png_height)) {
+        warn_too_large(model_path, what, png_width, png_height);
+        return NULL;
+    }
+    if (!stbi_info_from_memory(bytes, (int)size, width, height, &channels)) {
+        em_warn("%s: %s cannot be decoded (%s); using the default", model_path, what,
+                decode_failure());
         return NULL;
     }
     if (!texture_size_allowed(*width, *height)) {
-        warn_too_large(model_path, "embedded texture", reference, *width, *height);
+        warn_too_large(model_path, what, *width, *height);
         return NULL;
     }
-    unsigned char *pixels =
-        stbi_load_from_memory(bytes, (int)texture->mWidth, width, height, &channels, 4);
+    if (jpeg_cut_short(bytes, size)) {
+        em_warn("%s: %s is cut short (a JPEG without its end marker); using the default",
+                model_path, what);
+        return NULL;
+    }
+    unsigned char *pixels = stbi_load_from_memory(bytes, (int)size, width, height, &channels, 4);
     if (!pixels)
-        em_warn("%s: embedded texture %s cannot be decoded (%s); using the default",
-                model_path, reference, decode_failure());
+        em_warn("%s: %s cannot be decoded (%s); using the default", model_path, what,
+                decode_failure());
     return pixels;
 }
 
 /* An uncompressed embedded texture: mWidth x mHeight texels. */
 static unsigned char *convert_texels(const char *model_path, const struct aiTexture *texture,
-                                     const char *reference, int *width, int *height)
+                                     const char *what, int *width, int *height)
 {
     if (!texture_size_allowed(texture->mWidth, texture->mHeight)) {
-        warn_too_large(model_path, "embedded texture", reference, (long)texture->mWidth,
-                       (long)texture->mHeight);
+        warn_too_large(model_path, what, (long)texture->mWidth, (long)texture->mHeight);
         return NULL;
     }
     unsigned char *pixels = texels_to_rgba(texture);
     if (!pixels)
-        em_warn("%s: embedded texture %s: out of memory; using the default", model_path,
-                reference);
+        em_warn("%s: %s: out of memory; using the default", model_path, what);
     *width = (int)texture->mWidth;
     *height = (int)texture->mHeight;
     return pixels;
@@ -193,22 +229,24 @@ static unsigned char *convert_texels(const char *model_path, const struct aiText
 static int load_embedded_image(em_assets *assets, const char *model_path,
                                const struct aiTexture *texture, const char *reference)
 {
-    char name[4096];
+    char name[4096], what[4200];
     snprintf(name, sizeof name, "%s%s%s", model_path, reference[0] == '*' ? "" : "*",
              reference);
     int found = find_image(assets, name);
     if (found != EM_NO_IMAGE)
         return found;
+    snprintf(what, sizeof what, "embedded texture %s", reference);
     if (!texture->pcData) {
-        em_warn("%s: embedded texture %s has no data; using the default", model_path,
-                reference);
+        em_warn("%s: %s has no data; using the default", model_path, what);
         return EM_NO_IMAGE;
     }
     int width, height;
+    /* mHeight 0: compressed bytes (PNG, JPEG, ...), mWidth of them */
     unsigned char *pixels =
         texture->mHeight == 0
-            ? decode_compressed(model_path, texture, reference, &width, &height)
-            : convert_texels(model_path, texture, reference, &width, &height);
+            ? decode_image(model_path, what, (const unsigned char *)texture->pcData,
+                           texture->mWidth, &width, &height)
+            : convert_texels(model_path, texture, what, &width, &height);
     if (!pixels)
         return EM_NO_IMAGE;
     return add_image(assets, name, pixels, width, height);
@@ -230,49 +268,55 @@ static void texture_file_path(const char *model_path, const char *reference, cha
         snprintf(out, size, "%.*s/%s", (int)(slash - model_path), model_path, relative);
 }
 
-/* Only regular files are opened: a FIFO or device named by a material would block the
- * decoder or feed it forever. Then the header's size is checked before decoding. */
-static bool texture_file_usable(const char *model_path, const char *path)
+/* Only regular files are opened: opening a FIFO named by a material would block, and a
+ * device could feed the read forever. NULL, with a warning, when the file cannot be read. */
+static unsigned char *read_texture_file(const char *model_path, const char *path,
+                                        size_t *size)
 {
     struct stat info;
-    int width, height, channels;
-    if (stat(path, &info) != 0) {
+    FILE *file = NULL;
+    const char *problem = NULL;
+    unsigned char *bytes = NULL;
+    if (stat(path, &info) != 0)
+        problem = strerror(errno);
+    else if (!S_ISREG(info.st_mode))
+        problem = "not a regular file";
+    else if (!(file = fopen(path, "rb")))
+        problem = strerror(errno);
+    else if ((uintmax_t)info.st_size > INT_MAX)
+        problem = "larger than 2 GiB";
+    else if (!(bytes = malloc(info.st_size ? (size_t)info.st_size : 1)))
+        problem = "out of memory";
+    else if ((*size = fread(bytes, 1, (size_t)info.st_size, file)) != (size_t)info.st_size)
+        problem = "read error";
+    if (file)
+        fclose(file);
+    if (problem) {
         em_warn("%s: texture %s cannot be read (%s); using the default", model_path, path,
-                strerror(errno));
-        return false;
+                problem);
+        free(bytes);
+        return NULL;
     }
-    if (!S_ISREG(info.st_mode)) {
-        em_warn("%s: texture %s is not a regular file; using the default", model_path, path);
-        return false;
-    }
-    if (!stbi_info(path, &width, &height, &channels)) {
-        em_warn("%s: texture %s cannot be read (%s); using the default", model_path, path,
-                decode_failure());
-        return false;
-    }
-    if (!texture_size_allowed(width, height)) {
-        warn_too_large(model_path, "texture", path, width, height);
-        return false;
-    }
-    return true;
+    return bytes;
 }
 
 static int load_file_image(em_assets *assets, const char *model_path, const char *reference)
 {
-    char path[8192];
+    char path[8192], what[8300];
     texture_file_path(model_path, reference, path, sizeof path);
     int found = find_image(assets, path);
     if (found != EM_NO_IMAGE)
         return found;
-    if (!texture_file_usable(model_path, path))
+    size_t size;
+    unsigned char *bytes = read_texture_file(model_path, path, &size);
+    if (!bytes)
         return EM_NO_IMAGE;
-    int width, height, channels;
-    unsigned char *pixels = stbi_load(path, &width, &height, &channels, 4);
-    if (!pixels) {
-        em_warn("%s: texture %s cannot be read (%s); using the default", model_path, path,
-                decode_failure());
+    snprintf(what, sizeof what, "texture %s", path);
+    int width, height;
+    unsigned char *pixels = decode_image(model_path, what, bytes, size, &width, &height);
+    free(bytes);
+    if (!pixels)
         return EM_NO_IMAGE;
-    }
     return add_image(assets, path, pixels, width, height);
 }
 

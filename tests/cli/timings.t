@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Timing logs and culling statistics: --timings CSV and JSON Lines rows, --trace JSON,
+# --no-write, --no-cull renders byte-identical frames, counts in -v.
+source "$(dirname "$0")/tap.sh"
+
+DEMO="$REPO_ROOT/scenes/demo.txt"
+PASSES='geometry_ms,ssao_ms,blur_ms,lighting_ms,flat_ms,resolve_ms,readback_ms,encode_ms,write_ms'
+
+is_exit 0 "--timings FILE.csv" \
+    -- "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-5 -o "$tmp/a/f_#.png" --timings "$tmp/log/t.csv"
+like "$tmp/log/t.csv" "^frame,time,clock,$PASSES,total_ms,meshes_drawn,meshes_culled,triangles_drawn,lights_shaded\$" \
+    "the CSV header names every pass and count"
+is "$(grep -c '^[0-9]' "$tmp/log/t.csv")" "6" "one row per frame, including the last 3 read back late"
+like "$tmp/log/t.csv" '^5,0\.5,gpu,' "rows say the frame, its time and the clock"
+like "$tmp/log/t.csv" ',28,0,3364,18$' "meshes drawn, culled, triangles and lights of the demo's frame 5"
+
+is_exit 0 "--timings FILE.jsonl --timings-sync --trace" \
+    -- "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 -o "$tmp/b/f_#.png" --timings "$tmp/t.jsonl" \
+    --timings-sync --trace "$tmp/trace.json"
+is "$(wc -l < "$tmp/t.jsonl" | tr -d ' ')" "3" "three JSON lines"
+like "$tmp/t.jsonl" '^\{"frame": 0, "time": 0, "clock": "cpu", "geometry_ms": [0-9.]+' "--timings-sync uses the CPU clock"
+if command -v python3 >/dev/null 2>&1; then
+    python3 -c 'import json,sys; [json.loads(l) for l in open(sys.argv[1])]' "$tmp/t.jsonl"
+    ok $? "every line is JSON"
+    python3 -c 'import json,sys; e=json.load(open(sys.argv[1]))["traceEvents"]; assert len(e)==27 and all(x["ph"]=="X" for x in e)' "$tmp/trace.json"
+    ok $? "the trace is Chrome trace-event JSON: 9 complete events per frame"
+else
+    skip "python3 is not installed" 2
+fi
+unlike <(ls -a "$tmp") '\.tmp' "no temporary log file is left"
+
+is_exit 0 "--no-write renders and writes nothing" \
+    -- "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 --aov all --no-write -o "$tmp/none/f_#.png" \
+    --timings "$tmp/nw.csv"
+ok $([ ! -e "$tmp/none" ] && echo 0 || echo 1) "--no-write: no frame, no AOV, no folder"
+like "$tmp/nw.csv" '^2,' "--no-write still logs the frames"
+
+is_exit 2 "--timings must be .csv or .jsonl" \
+    -- "$EMERALD" render "$DEMO" -q -o "$tmp/x.png" --timings "$tmp/t.txt"
+like "$ERR" '--timings: the name must end in \.csv or \.jsonl' "--timings: message"
+
+# a close-up of the wall sees a quarter of the meshes: culling changes nothing visible
+CLOSEUP="$REPO_ROOT/golden/cameras/wall-closeup.txt"
+is_exit 0 "frames with culling" \
+    -- "$EMERALD" render "$DEMO" -s 96x54 -f 0-20:5 --camera-path "$CLOSEUP" -o "$tmp/cull/f_###.png" -v
+like "$ERR" 'per frame [0-9.]+ meshes drawn, [1-9][0-9.]* culled' "-v reports meshes drawn and culled"
+is_exit 0 "the same frames with --no-cull" \
+    -- "$EMERALD" render "$DEMO" -q -s 96x54 -f 0-20:5 --camera-path "$CLOSEUP" -o "$tmp/nocull/f_###.png" --no-cull
+diff -r "$tmp/cull" "$tmp/nocull" >/dev/null
+ok $? "--no-cull renders byte-identical frames"
+
+done_testing
