@@ -5,6 +5,7 @@
 int em_command_render(int argc, char **argv);
 int em_command_info(int argc, char **argv);
 int em_command_path(int argc, char **argv);
+int em_command_sweep(int argc, char **argv);
 int em_command_compare(int argc, char **argv);
 
 #endif

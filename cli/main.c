@@ -16,6 +16,7 @@ static const char MAIN_HELP[] =
     "  render SCENE   render frames of a scene to image files\n"
     "  info SCENE     list what a scene holds: models, meshes, triangles, lights, paths\n"
     "  path SCENE     write the camera position and target of every frame as CSV\n"
+    "  sweep SCENE    time every combination of render option values (CSV)\n"
     "  compare A B    compare two images (PNG, EXR): error metrics, pass/fail thresholds\n"
     "\n"
     "  -h, --help     show this help ('emerald COMMAND --help' for a command's options)\n"
@@ -46,6 +47,8 @@ int main(int argc, char **argv)
         return em_command_info(argc - 1, argv + 1);
     if (strcmp(command, "path") == 0)
         return em_command_path(argc - 1, argv + 1);
+    if (strcmp(command, "sweep") == 0)
+        return em_command_sweep(argc - 1, argv + 1);
     if (strcmp(command, "compare") == 0)
         return em_command_compare(argc - 1, argv + 1);
     fprintf(stderr, "emerald: error: unknown command \"%s\"\n", command);

@@ -19,6 +19,7 @@
 #include "pipeline.h"
 #include "progress.h"
 #include "job.h"
+#include "render.h"
 #include "render_args.h"
 #include "timing.h"
 
@@ -35,6 +36,9 @@ static void print_settings(const em_render_request *r, const em_context *context
             scene->file_path, scene->instance_count, em_scene_light_count(scene), frame_count,
             o->width, o->height, o->ssao ? "on" : "off", o->ssao_samples, o->ssao_radius,
             o->ssao_bias, o->ssao_blur ? "on" : "off");
+    if (o->light_limit >= 0 && o->light_limit < em_scene_light_count(scene))
+        fprintf(stderr, "emerald: --lights %d: shading %d of the scene's %d lights\n",
+                o->light_limit, o->light_limit, em_scene_light_count(scene));
 }
 
 /* ---------------------------------------------------------------- frame loop */
@@ -198,6 +202,58 @@ static int protect_inputs(em_frame_output *output, const em_job *job, em_error *
     int status = em_frame_output_protect(output, paths, n, err);
     free(paths);
     return status;
+}
+
+/* Renders frames with timing on the CPU clock, writing nothing. */
+static int measured_frames(frame_loop *loop, long warmup, long repeat, em_error *err)
+{
+    bool need_gbuffer = em_frame_output_needs_gbuffer(loop->output);
+    em_timer *timer = loop->timer;
+    long first = em_frame_spec_at(loop->frames, 0);
+    loop->timer = loop->output->timer = NULL; /* warm-up frames are not timed */
+    for (long w = 0; w < warmup; w++)
+        if (render_one(loop, first, need_gbuffer, err))
+            return -1;
+    loop->timer = loop->output->timer = timer;
+    for (long r = 0; r < repeat; r++)
+        for (long i = 0; i < loop->frames->frame_count; i++)
+            if (render_one(loop, em_frame_spec_at(loop->frames, i), need_gbuffer, err))
+                return -1;
+    return em_timer_flush(timer, loop->log, err);
+}
+
+int em_render_measure(const em_render_request *request, em_job *job, long warmup, long repeat,
+                      em_timing_log *log)
+{
+    em_error err = {0};
+    em_output_request output_request = request->output;
+    output_request.no_write = true;
+    em_frame_output output;
+    em_pipeline pipeline;
+    memset(&pipeline, 0, sizeof pipeline);
+    em_timer timer;
+    int failed = em_timing_log_open(log, NULL, NULL, &err) ||
+                 em_timing_log_keep_rows(log, repeat * job->frames.frame_count, &err) ||
+                 em_frame_output_init(&output, &output_request, &job->options, &err);
+    if (!failed && em_pipeline_create(&pipeline, &job->options, &job->assets,
+                                      em_scene_light_count(&job->scene), &err) == 0) {
+        em_timer_init(&timer, true, true);
+        output.timer = &timer;
+        frame_loop loop = {request, &job->scene, &job->assets, &job->camera, &job->options,
+                           &job->frames, &job->state, &pipeline, &output, &timer, log};
+        failed = measured_frames(&loop, warmup, repeat, &err) != 0;
+        em_timer_destroy(&timer);
+        em_frame_output_free(&output);
+    } else if (!failed) {
+        failed = 1;
+        em_frame_output_free(&output);
+    }
+    em_pipeline_destroy(&pipeline);
+    if (failed) {
+        em_error_print(&err);
+        return err.exit_code ? err.exit_code : EM_EXIT_OUTPUT;
+    }
+    return 0;
 }
 
 int em_command_render(int argc, char **argv)

@@ -89,6 +89,11 @@ static const char RENDER_HELP[] =
     "      --ssao-blur on|off  the 4x4 blur of the SSAO term (default on)\n"
     "      --ambient K         ambient factor (default 0.05)\n"
     "      --background R,G,B  linear background colour (default 0,0,0)\n"
+    "      --light-cutoff C    a light stops where it adds less than C (linear) to a pixel\n"
+    "                          (default 7.6e-5, which changes no 8-bit pixel); larger is\n"
+    "                          faster with many lights\n"
+    "      --lights N          shade only the scene's first N lights (free lights first,\n"
+    "                          then attached ones in file order), for benchmarks\n"
     "\n"
     CAMERA_HELP
     "      --no-cull           draw every mesh, skipping frustum culling\n"
@@ -119,7 +124,7 @@ enum {
     OPT_EXR_COMPRESSION, OPT_ORBIT, OPT_ELEVATION, OPT_TURNS, OPT_CAMERA_POSITION,
     OPT_LOOK_AT, OPT_UP, OPT_LIGHT, OPT_PATH_PARAM, OPT_CONSTANT_SPEED, OPT_DUMP,
     OPT_SHARD, OPT_SKIP_EXISTING, OPT_TIMINGS, OPT_TIMINGS_SYNC, OPT_TRACE, OPT_PNG_LEVEL,
-    OPT_NO_WRITE,
+    OPT_NO_WRITE, OPT_LIGHT_CUTOFF, OPT_LIGHTS,
 };
 
 static const struct option RENDER_OPTIONS[] = {
@@ -164,6 +169,8 @@ static const struct option RENDER_OPTIONS[] = {
     {"trace", required_argument, 0, OPT_TRACE},
     {"png-level", required_argument, 0, OPT_PNG_LEVEL},
     {"no-write", no_argument, 0, OPT_NO_WRITE},
+    {"light-cutoff", required_argument, 0, OPT_LIGHT_CUTOFF},
+    {"lights", required_argument, 0, OPT_LIGHTS},
     {"asset-root", required_argument, 0, OPT_ASSET_ROOT},
     {"gpu", required_argument, 0, OPT_GPU},
     {"quiet", no_argument, 0, 'q'},
@@ -264,6 +271,8 @@ static int apply_setting(int code, const char *value, em_render_options *o)
     case OPT_FOV: return em_arg_float("--fov", value, 1, 179, &o->fov_degrees);
     case OPT_TIME_STEP: return em_arg_float("--time-step", value, 1e-9, 1e9, &o->time_step);
     case OPT_NO_CULL: o->cull = false; return 0;
+    case OPT_LIGHT_CUTOFF: return em_arg_float("--light-cutoff", value, 1e-9, 1, &o->light_cutoff);
+    case OPT_LIGHTS: return em_arg_int("--lights", value, 0, 100000000, &o->light_limit);
     default: return parse_output_setting(code, value, o);
     }
 }
@@ -446,6 +455,7 @@ static bool option_belongs(const char *command, int code)
                                       OPT_EXR_COMPRESSION, OPT_SSAO, OPT_SSAO_SAMPLES,
                                       OPT_SSAO_RADIUS, OPT_SSAO_BIAS, OPT_SSAO_BLUR,
                                       OPT_AMBIENT, OPT_BACKGROUND, OPT_NO_CULL, OPT_GPU, 'v',
+                                      OPT_LIGHT_CUTOFF, OPT_LIGHTS,
                                       OPT_SHARD, OPT_SKIP_EXISTING, OPT_TIMINGS,
                                       OPT_TIMINGS_SYNC, OPT_TRACE, OPT_PNG_LEVEL, OPT_NO_WRITE};
     bool path = strcmp(command, "path") == 0;
@@ -517,4 +527,16 @@ int em_render_check_output(const em_render_request *r, long frame_count)
     if (sheet && (!sheet_dot || strcmp(sheet_dot, ".png") != 0))
         return em_usage_error("render", "--contact-sheet %s: the name must end in .png", sheet);
     return 0;
+}
+
+bool em_render_option_takes_value(const char *arg)
+{
+    if (arg[0] == '-' && arg[1] && arg[1] != '-' && !arg[2])
+        return strchr("ofs", arg[1]) != NULL;
+    if (strncmp(arg, "--", 2) != 0 || strchr(arg, '='))
+        return false;
+    for (const struct option *o = RENDER_OPTIONS; o->name; o++)
+        if (strcmp(o->name, arg + 2) == 0)
+            return o->has_arg == required_argument;
+    return false;
 }

@@ -59,6 +59,9 @@ int em_render_parse_arguments(const char *command, int argc, char **argv,
 /* Checks what depends on the frame count: the output name. Returns 0 or 2 (printed). */
 int em_render_check_output(const em_render_request *request, long frame_count);
 
+/* Whether ARG ("--size", "-s", ...) is an option of render followed by a value. */
+bool em_render_option_takes_value(const char *arg);
+
 /* Applies the command line's render settings over options (already validated). */
 void em_render_apply_settings(const em_render_request *request, em_render_options *options);
 

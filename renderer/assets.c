@@ -19,11 +19,14 @@
 /* The original's default when a material has no shininess (OBJ without Ns). */
 #define EM_DEFAULT_SHININESS 86.0f
 
+/* A model is read and validated first (READ_FLAGS), checked (raw_scene_problem), and only
+ * then post-processed (POST_FLAGS): some of Assimp's steps abort the whole process, by an
+ * assertion, on what a damaged file made its importer produce. */
+static const unsigned READ_FLAGS = aiProcess_ValidateDataStructure;
 /* As the original: flat normals where a file has none (a cube stays a cube), tangents
  * for normal maps; vertices are not joined, so flat normals stay flat. */
-static const unsigned IMPORT_FLAGS = aiProcess_Triangulate | aiProcess_GenNormals |
-                                     aiProcess_CalcTangentSpace | aiProcess_SortByPType |
-                                     aiProcess_ValidateDataStructure;
+static const unsigned POST_FLAGS = aiProcess_Triangulate | aiProcess_GenNormals |
+                                   aiProcess_CalcTangentSpace | aiProcess_SortByPType;
 
 /* ---------------------------------------------------------------- small helpers */
 
@@ -639,16 +642,53 @@ static int convert_scene(em_assets *assets, const struct aiScene *ai_scene, cons
 }
 
 /* Converts what Assimp returned, or reports why it returned nothing; releases it. */
-static int finish_import(em_assets *assets, const struct aiScene *ai_scene,
+/* Assimp 5.2's Triangulate asserts (and so aborts) when a mesh is marked as holding
+ * polygons but has none: its PLY importer does that for some damaged files. */
+static const char *raw_scene_problem(const struct aiScene *ai_scene)
+{
+    for (unsigned m = 0; m < ai_scene->mNumMeshes; m++) {
+        const struct aiMesh *mesh = ai_scene->mMeshes[m];
+        if (!(mesh->mPrimitiveTypes & aiPrimitiveType_POLYGON))
+            continue;
+        bool polygon = false;
+        for (unsigned f = 0; f < mesh->mNumFaces && !polygon; f++)
+            polygon = mesh->mFaces[f].mNumIndices > 3;
+        if (!polygon)
+            return "its faces do not match the face types its importer gave them (a damaged "
+                   "file)";
+    }
+    return NULL;
+}
+
+/* Checks and post-processes what Assimp read (releasing it on a failure); NULL, with the
+ * reason in err, when there is nothing to convert. */
+static const struct aiScene *post_process(const struct aiScene *ai_scene,
+                                          const import_origin *origin, const em_model *model,
+                                          em_error *err)
+{
+    const char *problem = ai_scene && ai_scene->mRootNode ? raw_scene_problem(ai_scene) : NULL;
+    const struct aiScene *processed = NULL;
+    if (ai_scene && ai_scene->mRootNode && !problem)
+        processed = aiApplyPostProcessing(ai_scene, POST_FLAGS); /* releases on a failure */
+    else
+        aiReleaseImport(ai_scene);
+    if (!processed || !processed->mRootNode) {
+        em_error_set(err, EM_EXIT_INPUT, origin->file, origin->line, origin->column,
+                     "cannot import model %s: %s", model->path,
+                     problem ? problem : aiGetErrorString());
+        if (processed)
+            aiReleaseImport(processed);
+        return NULL;
+    }
+    return processed;
+}
+
+static int finish_import(em_assets *assets, const struct aiScene *read,
                          const import_origin *origin, em_model *model, em_error *err)
 {
-    if (!ai_scene || !ai_scene->mRootNode) {
-        int status = em_error_set(err, EM_EXIT_INPUT, origin->file, origin->line,
-                                  origin->column, "cannot import model %s: %s", model->path,
-                                  aiGetErrorString());
-        aiReleaseImport(ai_scene);
-        return status;
-    }
+    const struct aiScene *ai_scene = post_process(read, origin, model, err);
+    if (!ai_scene)
+        return -1;
     int failed = convert_scene(assets, ai_scene, origin->file, model);
     aiReleaseImport(ai_scene);
     if (failed)
@@ -696,7 +736,7 @@ static int import_model(em_assets *assets, const char *path, const em_instance_d
     if (guard_model_file(path, why, sizeof why))
         return em_error_set(err, EM_EXIT_INPUT, scene_file, instance->line,
                             instance->path_column, "cannot import model %s: %s", path, why);
-    return finish_import(assets, aiImportFile(path, IMPORT_FLAGS), &origin, model, err);
+    return finish_import(assets, aiImportFile(path, READ_FLAGS), &origin, model, err);
 }
 
 int em_assets_import_memory(const void *data, size_t size, const char *format_hint,
@@ -720,7 +760,7 @@ int em_assets_import_memory(const void *data, size_t size, const char *format_hi
         return em_error_set(err, EM_EXIT_INPUT, NULL, 0, 0, "cannot import model %s: %s",
                             name, why);
     const struct aiScene *ai_scene =
-        aiImportFileFromMemory(data, (unsigned)size, IMPORT_FLAGS, format_hint);
+        aiImportFileFromMemory(data, (unsigned)size, READ_FLAGS, format_hint);
     return finish_import(assets, ai_scene, &origin, model, err);
 }
 

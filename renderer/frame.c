@@ -117,17 +117,34 @@ void em_camera_source_from_scene(const em_scene *scene, em_camera_source *source
     source->fixed = scene->camera;
 }
 
-static void set_light(em_light *light, const float position[3], const float color[3])
+float em_light_radius(const float color[3], const float attenuation[3], float cutoff)
 {
-    *light = (em_light){{position[0], position[1], position[2], 1.0f},
+    float brightest = fmaxf(color[0], fmaxf(color[1], color[2]));
+    /* diffuse + specular of a white surface reach at most 2 * colour * attenuation */
+    double needed = 2.0 * brightest / cutoff; /* c + l d + q d^2 beyond which */
+    double c = attenuation[0], l = attenuation[1], q = attenuation[2];
+    if (needed <= c)
+        return 0.0f;
+    if (q > 0)
+        return (float)((-l + sqrt(l * l + 4.0 * q * (needed - c))) / (2.0 * q));
+    return l > 0 ? (float)((needed - c) / l) : INFINITY;
+}
+
+static void set_light(em_light *light, const float position[3], const float color[3],
+                      const em_render_options *options)
+{
+    float radius = em_light_radius(color, options->attenuation, options->light_cutoff);
+    *light = (em_light){{position[0], position[1], position[2], radius},
                         {color[0], color[1], color[2], 1.0f}};
 }
 
-static void place_lights(em_frame_state *state, const em_scene *scene)
+static void place_lights(em_frame_state *state, const em_scene *scene,
+                         const em_render_options *options)
 {
     int count = 0;
     for (int i = 0; i < scene->light_count; i++)
-        set_light(&state->lights[count++], scene->lights[i].position, scene->lights[i].color);
+        set_light(&state->lights[count++], scene->lights[i].position, scene->lights[i].color,
+                  options);
     for (int i = 0; i < scene->instance_count; i++) {
         const em_instance_def *instance = &scene->instances[i];
         for (int l = 0; l < instance->light_count; l++) {
@@ -135,10 +152,12 @@ static void place_lights(em_frame_state *state, const em_scene *scene)
             vec4 offset = {def->position[0], def->position[1], def->position[2], 1.0f};
             vec4 world;
             glm_mat4_mulv(state->instance_matrices[i], offset, world);
-            set_light(&state->lights[count++], world, def->color);
+            set_light(&state->lights[count++], world, def->color, options);
         }
     }
-    state->light_count = count;
+    /* --lights N: an explicit request (benchmarks, sweeps), never a silent cap */
+    state->light_count = options->light_limit >= 0 && options->light_limit < count
+                             ? options->light_limit : count;
 }
 
 /* Automatic framing: the whole bounding sphere fits the vertical field of view, seen from
@@ -218,7 +237,7 @@ void em_frame_evaluate(em_frame_state *state, const em_scene *scene, const em_as
     state->time = (double)frame * options->time_step;
     for (int i = 0; i < scene->instance_count; i++)
         instance_matrix(scene, &scene->instances[i], state->time, state->instance_matrices[i]);
-    place_lights(state, scene);
+    place_lights(state, scene, options);
     place_camera(state, camera_source, options);
     cull_meshes(state, scene, assets, options->cull);
 }

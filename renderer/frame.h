@@ -15,9 +15,15 @@
 #include "scene.h"
 
 typedef struct {
-    float position[4]; /* world; w unused (std430 padding) */
+    float position[4]; /* world xyz; w: the radius of influence */
     float color[4];
 } em_light;
+
+/* The distance at which a light of this colour adds less than `cutoff` (linear) to any
+ * pixel under the attenuation 1 / (c + l d + q d^2) (infinite when it never does).
+ * Lights are cut off there, so that the tiled lighting pass can skip them where they
+ * cannot reach. */
+float em_light_radius(const float color[3], const float attenuation[3], float cutoff);
 
 /* Where the camera comes from: a scene's (or --camera-path file's) paths and
  * [camera_animation], and a static [camera] fallback. */

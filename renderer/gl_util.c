@@ -104,3 +104,24 @@ int em_gl_check_errors(const char *what, em_error *err)
     return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "OpenGL error 0x%x during %s", code,
                         what);
 }
+
+GLuint em_gl_compute_program(const char *name, const char *const *libraries, em_error *err)
+{
+    GLuint shader = compile_shader(GL_COMPUTE_SHADER, name, libraries, err);
+    if (!shader)
+        return 0;
+    GLuint program = glCreateProgram();
+    glAttachShader(program, shader);
+    glLinkProgram(program);
+    glDeleteShader(shader);
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[768];
+        glGetProgramInfoLog(program, sizeof log, NULL, log);
+        em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "shader %s does not link: %s", name, log);
+        glDeleteProgram(program);
+        return 0;
+    }
+    return program;
+}

@@ -14,6 +14,9 @@
 GLuint em_gl_program(const char *vertex_name, const char *fragment_name,
                      const char *const *fragment_libraries, em_error *err);
 
+/* The same for a compute shader. */
+GLuint em_gl_compute_program(const char *name, const char *const *libraries, em_error *err);
+
 /* A 2D texture with storage for one level, linear filtering, clamped to the edge. */
 GLuint em_gl_texture(GLenum internal_format, int width, int height);
 

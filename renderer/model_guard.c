@@ -83,12 +83,18 @@ static bool is_ply(const cursor *c)
     return at_word(c, "ply") || at_word(c, "PLY"); /* Assimp's magic test */
 }
 
-static int check_ply(cursor c, size_t size, char *why, size_t why_size)
+/* Assimp 5.2 loops forever on a header that ends before its end_header line (a file cut
+ * short in its header), so that line must be there. A header longer than the head that
+ * files are read to is passed on unchecked. */
+static int check_ply(cursor c, size_t head_size, size_t size, char *why, size_t why_size)
 {
     uint64_t total = 0;
+    bool ended = false;
     for (; c.at < c.end; skip_line(&c)) {
         skip_blanks(&c);
-        if (at_word(&c, "end_header"))
+        ended = at_word(&c, "end_header") ||
+                (starts_with(&c, "end_header") && c.at + strlen("end_header") == c.end);
+        if (ended)
             break;
         if (!at_word(&c, "element"))
             continue;
@@ -100,6 +106,10 @@ static int check_ply(cursor c, size_t size, char *why, size_t why_size)
         uint64_t count;
         if (read_count(&c, &count))
             total = total > UINT64_MAX - count ? UINT64_MAX : total + count;
+    }
+    if (!ended && head_size == size) {
+        snprintf(why, why_size, "its PLY header has no end_header line (a truncated file)");
+        return -1;
     }
     return total > size ? refuse(why, why_size, total, "elements", size) : 0;
 }
@@ -169,7 +179,7 @@ int em_model_guard_check(const unsigned char *head, size_t head_size, size_t siz
 {
     cursor c = {head, head + head_size};
     if (is_ply(&c))
-        return check_ply(c, size, why, why_size);
+        return check_ply(c, head_size, size, why, why_size);
     if (starts_with(&c, "glTF"))
         return check_glb(head, head_size, size, why, why_size);
     return check_off(c, size, format && strcasecmp(format, "off") == 0, why, why_size);

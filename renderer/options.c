@@ -17,6 +17,8 @@ void em_render_options_defaults(em_render_options *options)
         .ssao_bias = EM_DEFAULT_SSAO_BIAS,
         .ambient = EM_DEFAULT_AMBIENT,
         .attenuation = {1.0f, 0.001f, 0.0008f},
+        .light_cutoff = EM_DEFAULT_LIGHT_CUTOFF,
+        .light_limit = -1,
         .background = {0, 0, 0},
         .time_step = EM_DEFAULT_TIME_STEP,
         .cull = true,

@@ -13,6 +13,9 @@
 #define EM_DEFAULT_SSAO_BIAS 0.025f
 #define EM_DEFAULT_AMBIENT 0.05f
 #define EM_DEFAULT_TIME_STEP 0.1f
+/* A quarter of the smallest step of an 8-bit sRGB code near black: cutting lights off
+ * there changes no 8-bit pixel. */
+#define EM_DEFAULT_LIGHT_CUTOFF (1.0f / (4.0f * 255.0f * 12.92f))
 
 typedef enum {
     EM_MODE_DEFERRED, /* the G-buffer pipeline with SSAO */
@@ -33,6 +36,8 @@ typedef struct {
     float ssao_bias;
     float ambient;
     float attenuation[3]; /* constant, linear, quadratic */
+    float light_cutoff;   /* linear contribution below which a light is cut off */
+    int light_limit;      /* --lights N: shade only the first N lights; -1: all */
     float background[3];  /* linear */
     float time_step;
     bool cull;

@@ -292,15 +292,24 @@ static void bind_gbuffer(const em_pipeline *p, const em_render_options *options)
     glBindTextureUnit(EM_UNIT_AO_RAW, p->ao_texture);
 }
 
+/* A compute pass over 16x16 tiles, writing the HDR target as an image. */
 static void lighting_pass(em_pipeline *p, const em_frame_state *state,
                           const em_render_options *options)
 {
+    const em_programs *g = &p->programs;
     upload_lights(p, state);
-    glUseProgram(p->programs.lighting);
-    set_shading(&p->programs.lighting_shading, state, options);
-    glUniform3fv(p->programs.lighting_background, 1, options->background);
+    glUseProgram(g->lighting);
+    set_shading(&g->lighting_shading, state, options);
+    glUniform3fv(g->lighting_background, 1, options->background);
+    glUniformMatrix4fv(g->lighting_view, 1, GL_FALSE, (const float *)state->camera.view);
+    glUniform2f(g->lighting_focal, state->camera.projection[0][0], state->camera.projection[1][1]);
+    glUniform2i(g->lighting_size, p->width, p->height);
+    glUniform1i(g->lighting_cull, options->cull);
     bind_gbuffer(p, options);
-    fullscreen_pass(p->hdr_fbo, p->programs.lighting, p);
+    glBindImageTexture(0, p->hdr_texture, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glDispatchCompute((GLuint)(p->width + 15) / 16, (GLuint)(p->height + 15) / 16, 1);
+    /* the flat pass draws into the same texture, the resolve pass samples it */
+    glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
 }
 
 static void resolve_pass(em_pipeline *p, const em_render_options *options)

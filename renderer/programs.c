@@ -71,10 +71,14 @@ static int build_screen_programs(em_programs *p, em_error *err)
     p->ssao_noise_scale = uniform(p->ssao, "u_noise_scale");
     if (!(p->blur = em_gl_program(screen, "blur.frag.glsl", NULL, err)))
         return -1;
-    if (!(p->lighting = em_gl_program(screen, "lighting.frag.glsl", SHADING_LIBRARY, err)))
+    if (!(p->lighting = em_gl_compute_program("lighting.comp.glsl", SHADING_LIBRARY, err)))
         return -1;
     shading_uniforms(p->lighting, &p->lighting_shading);
     p->lighting_background = uniform(p->lighting, "u_background");
+    p->lighting_view = uniform(p->lighting, "u_view");
+    p->lighting_focal = uniform(p->lighting, "u_focal");
+    p->lighting_size = uniform(p->lighting, "u_size");
+    p->lighting_cull = uniform(p->lighting, "u_cull");
     if (!(p->resolve = em_gl_program(screen, "resolve.frag.glsl", NULL, err)))
         return -1;
     p->resolve_exposure_scale = uniform(p->resolve, "u_exposure_scale");

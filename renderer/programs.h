@@ -32,9 +32,9 @@ typedef struct {
 
     GLuint blur;
 
-    GLuint lighting;
+    GLuint lighting; /* compute: tiled */
     em_shading_uniforms lighting_shading;
-    GLint lighting_background;
+    GLint lighting_background, lighting_view, lighting_focal, lighting_size, lighting_cull;
 
     GLuint flat;
     GLint flat_model, flat_view_projection, flat_color;

@@ -4,6 +4,7 @@
 #include "output.h"
 
 #include <errno.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
@@ -101,7 +102,7 @@ static int log_slot(em_timer *timer, int slot, em_timing_log *log, em_error *err
 int em_timer_end_frame(em_timer *timer, const em_frame_timing *counts, em_timing_log *log,
                        em_error *err)
 {
-    if (!timer->enabled)
+    if (!timer || !timer->enabled)
         return 0;
     em_frame_timing *row = &timer->pending[timer->current_slot];
     row->total_ms = (em_wall_seconds() - timer->origin - row->start_seconds) * 1e3;
@@ -120,7 +121,7 @@ int em_timer_end_frame(em_timer *timer, const em_frame_timing *counts, em_timing
 
 int em_timer_flush(em_timer *timer, em_timing_log *log, em_error *err)
 {
-    while (timer->enabled && timer->frames_done < timer->frames_begun)
+    while (timer && timer->enabled && timer->frames_done < timer->frames_begun)
         if (log_slot(timer, (int)(timer->frames_done % (EM_TIMER_LATENCY + 1)), log, err))
             return -1;
     return 0;
@@ -209,8 +210,18 @@ static void write_trace_events(em_timing_log *log, const em_frame_timing *row)
     }
 }
 
+int em_timing_log_keep_rows(em_timing_log *log, long capacity, em_error *err)
+{
+    log->rows = calloc((size_t)(capacity > 0 ? capacity : 1), sizeof *log->rows);
+    log->row_capacity = capacity;
+    log->row_count = 0;
+    return log->rows ? 0 : em_error_set(err, EM_EXIT_OUTPUT, NULL, 0, 0, "out of memory for timings");
+}
+
 int em_timing_log_row(em_timing_log *log, const em_frame_timing *row, bool sync, em_error *err)
 {
+    if (log->rows && log->row_count < log->row_capacity)
+        log->rows[log->row_count++] = *row;
     if (log->table)
         (log->jsonl ? write_json_row : write_csv_row)(log->table, row, sync);
     if (log->trace)
@@ -243,6 +254,7 @@ int em_timing_log_close(em_timing_log *log, bool keep, em_error *err)
         fputs("\n]}\n", log->trace);
         status |= finish_file(log->trace, log->trace_temporary, log->trace_path, keep, err);
     }
+    free(log->rows);
     memset(log, 0, sizeof *log);
     return status ? -1 : 0;
 }

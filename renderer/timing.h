@@ -66,6 +66,8 @@ typedef struct {
     bool trace_has_events;
     char table_path[4096], table_temporary[4200];
     char trace_path[4096], trace_temporary[4200];
+    em_frame_timing *rows; /* rows kept in memory (em_timing_log_keep_rows), or NULL */
+    long row_count, row_capacity;
 } em_timing_log;
 
 double em_wall_seconds(void);
@@ -92,6 +94,8 @@ int em_timer_flush(em_timer *timer, em_timing_log *log, em_error *err);
  * (.csv or .jsonl). Files are written under temporary names and renamed by close. */
 int em_timing_log_open(em_timing_log *log, const char *table_path, const char *trace_path,
                        em_error *err);
+/* Also keeps up to capacity rows in log->rows (freed by close). */
+int em_timing_log_keep_rows(em_timing_log *log, long capacity, em_error *err);
 int em_timing_log_row(em_timing_log *log, const em_frame_timing *row, bool sync, em_error *err);
 int em_timing_log_close(em_timing_log *log, bool keep, em_error *err);
 

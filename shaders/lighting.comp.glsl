@@ -1,0 +1,105 @@
+// lighting.comp: the deferred lighting pass, tiled: each 16x16 tile finds the depth range
+// of its pixels and which lights' spheres of influence reach its part of the view, then
+// shades its pixels with those lights only, so the cost per pixel follows the lights
+// near it, not every light of the scene. Lights are kept in a bit mask and shaded in
+// ascending order, as the untiled loop would: the result does not depend on the tiling
+// or on the order threads run in. Alpha is coverage (0 where only background is seen).
+layout(local_size_x = 16, local_size_y = 16) in;
+
+layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
+layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
+layout(binding = EM_UNIT_ALBEDO) uniform sampler2D g_albedo_specular;
+layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
+layout(rgba16f, binding = 0) uniform writeonly image2D u_output;
+
+uniform vec3 u_background;
+uniform mat4 u_view;
+uniform vec2 u_focal;  // projection[0][0], projection[1][1]
+uniform ivec2 u_size;
+uniform bool u_cull;   // false: every light is tested at every pixel (--no-cull)
+
+#define CHUNK 4096
+shared uint s_min_depth;
+shared uint s_max_depth;
+shared uint s_mask[CHUNK / 32];
+
+vec4 g_side_planes[4]; // view space, through the eye, inside where dot >= 0
+
+void make_side_planes()
+{
+    vec2 low = vec2(gl_WorkGroupID.xy * gl_WorkGroupSize.xy) / vec2(u_size) * 2.0 - 1.0;
+    vec2 high = vec2((gl_WorkGroupID.xy + 1u) * gl_WorkGroupSize.xy) / vec2(u_size) * 2.0 - 1.0;
+    g_side_planes[0] = vec4(normalize(vec3(u_focal.x, 0.0, low.x)), 0.0);
+    g_side_planes[1] = vec4(normalize(vec3(-u_focal.x, 0.0, -high.x)), 0.0);
+    g_side_planes[2] = vec4(normalize(vec3(0.0, u_focal.y, low.y)), 0.0);
+    g_side_planes[3] = vec4(normalize(vec3(0.0, -u_focal.y, -high.y)), 0.0);
+}
+
+bool light_reaches_tile(int i, float near_depth, float far_depth)
+{
+    if (!u_cull)
+        return true;
+    vec3 center = (u_view * vec4(lights[i].position.xyz, 1.0)).xyz;
+    float radius = lights[i].position.w;
+    float depth = -center.z;
+    if (depth + radius < near_depth || depth - radius > far_depth)
+        return false;
+    for (int p = 0; p < 4; p++)
+        if (dot(g_side_planes[p].xyz, center) < -radius)
+            return false;
+    return true;
+}
+
+void main()
+{
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    bool inside = all(lessThan(pixel, u_size));
+    uint local = gl_LocalInvocationIndex;
+    if (local == 0u) {
+        s_min_depth = 0x7f7fffffu;
+        s_max_depth = 0u;
+    }
+    barrier();
+
+    vec4 world = inside ? texelFetch(g_position, pixel, 0) : vec4(0.0);
+    bool covered = world.w != 0.0;
+    if (covered) {
+        float depth = max(-(u_view * vec4(world.xyz, 1.0)).z, 0.0);
+        atomicMin(s_min_depth, floatBitsToUint(depth)); // positive floats sort as uints
+        atomicMax(s_max_depth, floatBitsToUint(depth));
+    }
+    barrier();
+    bool tile_has_geometry = s_max_depth != 0u || s_min_depth != 0x7f7fffffu;
+    float near_depth = uintBitsToFloat(s_min_depth), far_depth = uintBitsToFloat(s_max_depth);
+    make_side_planes();
+
+    vec4 normal_shininess = covered ? texelFetch(g_normal_shininess, pixel, 0) : vec4(0.0);
+    vec4 albedo_specular = covered ? texelFetch(g_albedo_specular, pixel, 0) : vec4(0.0);
+    float occlusion = covered ? texelFetch(u_occlusion, pixel, 0).r : 1.0;
+    vec3 view_direction = normalize(u_camera_position - world.xyz);
+    vec3 color = covered ? em_ambient(albedo_specular.rgb, occlusion) : u_background;
+
+    for (int base = 0; base < u_light_count; base += CHUNK) {
+        int count = min(CHUNK, u_light_count - base);
+        if (local < uint(CHUNK / 32))
+            s_mask[local] = 0u;
+        barrier();
+        for (int i = int(local); tile_has_geometry && i < count; i += 256)
+            if (light_reaches_tile(base + i, near_depth, far_depth))
+                atomicOr(s_mask[i >> 5], 1u << uint(i & 31));
+        barrier();
+        for (int w = 0; covered && w < (count + 31) / 32; w++) {
+            uint bits = s_mask[w];
+            while (bits != 0u) {
+                int b = findLSB(bits);
+                bits &= bits - 1u;
+                color += em_shade_light(base + w * 32 + b, world.xyz, normal_shininess.xyz,
+                                        view_direction, albedo_specular.rgb, albedo_specular.a,
+                                        normal_shininess.w, occlusion);
+            }
+        }
+        barrier();
+    }
+    if (inside)
+        imageStore(u_output, pixel, vec4(color, covered ? 1.0 : 0.0));
+}
