@@ -51,7 +51,7 @@ else
 TARGET := emerald
 endif
 
-.PHONY: all check unit install clean deps demo golden-check golden-update fuzz valgrind
+.PHONY: all check unit install clean deps demo golden-check golden-update bench fuzz valgrind
 all: $(TARGET)
 
 $(TARGET): $(BUILD)/cli/main.o $(CLI_LIB_OBJ) $(LIB)
@@ -96,6 +96,10 @@ unit: $(TEST_BIN)
 # The test command of the README. EMERALD names the binary under test for tests/cli.
 check: $(TARGET) $(TEST_BIN)
 	EMERALD=$(abspath $(TARGET)) BUILD=$(abspath $(BUILD)) prove -f $(TEST_BIN) tests/cli/*.t
+
+# Speed ratios measured in one run (bench/run.sh), kept in bench/results/.
+bench: $(TARGET)
+	EMERALD=$(abspath $(TARGET)) sh bench/run.sh
 
 deps:
 	sh scripts/install-deps.sh

@@ -60,7 +60,8 @@ static const char RENDER_HELP[] =
     "  -f, --frames SPEC       frames to render: 7, 0-99, 0-99:2, 1,5,9-12 (default 0)\n"
     "  -s, --size WxH          image size in pixels (default 1280x720)\n"
     "      --mode MODE         deferred (default), forward (no G-buffer, no SSAO), or one\n"
-    "                          buffer as the frame: position, normal, albedo, specular, ssao\n"
+    "                          buffer as the frame: position, normal, albedo, specular, ssao;\n"
+    "                          or floor: one trivial full-screen pass (benchmark reference)\n"
     "      --aov LIST          also write G-buffer AOVs: position, normal, albedo, specular,\n"
     "                          shininess, depth, ssao, ssao-raw, or all; PNG output writes\n"
     "                          frame_0007.normal.png beside the frame, EXR output adds\n"
@@ -200,11 +201,14 @@ static int parse_choice(const char *option, const char *value, const char *const
 static int parse_mode(const char *value, em_render_options *o)
 {
     static const char *const names[] = {"deferred", "forward", "position", "normal",
-                                        "albedo", "specular", "ssao"};
+                                        "albedo", "specular", "ssao", "floor"};
     int choice;
-    if (parse_choice("--mode", value, names, 7, &choice))
+    if (parse_choice("--mode", value, names, 8, &choice))
         return -1;
-    o->mode = choice == 0 ? EM_MODE_DEFERRED : choice == 1 ? EM_MODE_FORWARD : EM_MODE_VIEW;
+    o->mode = choice == 0   ? EM_MODE_DEFERRED
+              : choice == 1 ? EM_MODE_FORWARD
+              : choice == 7 ? EM_MODE_FLOOR
+                            : EM_MODE_VIEW;
     if (o->mode == EM_MODE_VIEW)
         o->view_aov = em_aov_for_mode_name(value);
     return 0;

@@ -21,6 +21,7 @@ typedef enum {
     EM_MODE_DEFERRED, /* the G-buffer pipeline with SSAO */
     EM_MODE_FORWARD,  /* one pass per mesh, no G-buffer, no SSAO: the original's comparison */
     EM_MODE_VIEW,     /* one G-buffer quantity (view_aov) shown as the frame */
+    EM_MODE_FLOOR,    /* one trivial full-screen pass into the G-buffer: benchmark reference */
 } em_render_mode;
 
 typedef enum { EM_TONEMAP_NONE, EM_TONEMAP_REINHARD, EM_TONEMAP_ACES } em_tonemap;

@@ -323,10 +323,33 @@ static void resolve_pass(em_pipeline *p, const em_render_options *options)
     fullscreen_pass(p->output_fbo, g->resolve, p);
 }
 
+/* The benchmark's floor: a full-screen pass into the G-buffer targets, the output
+ * target cleared so that read-back has its usual work. */
+static void floor_pass(em_pipeline *p, em_timer *timer)
+{
+    static const float zero[4] = {0, 0, 0, 0};
+    begin_surface_pass(p, p->gbuffer_fbo, 3, zero);
+    glDepthFunc(GL_ALWAYS);
+    glUseProgram(p->programs.floor);
+    glBindVertexArray(p->empty_vertex_array);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthFunc(GL_LESS);
+    static const em_pass passes[] = {EM_PASS_GEOMETRY, EM_PASS_SSAO, EM_PASS_BLUR,
+                                     EM_PASS_LIGHTING, EM_PASS_FLAT};
+    for (size_t i = 0; i < sizeof passes / sizeof passes[0]; i++)
+        em_timer_mark(timer, passes[i]);
+    glClearNamedFramebufferfv(p->output_fbo, GL_COLOR, 0, zero);
+    em_timer_mark(timer, EM_PASS_RESOLVE);
+}
+
 void em_pipeline_render(em_pipeline *p, const em_scene *scene, const em_assets *assets,
                         const em_frame_state *state, const em_render_options *options,
                         bool need_gbuffer, em_timer *timer)
 {
+    if (options->mode == EM_MODE_FLOOR) {
+        floor_pass(p, timer);
+        return;
+    }
     bool forward = options->mode == EM_MODE_FORWARD;
     bool gbuffer = !forward || need_gbuffer;
     if (gbuffer)

@@ -84,6 +84,8 @@ static int build_screen_programs(em_programs *p, em_error *err)
     p->resolve_exposure_scale = uniform(p->resolve, "u_exposure_scale");
     p->resolve_tonemap = uniform(p->resolve, "u_tonemap");
     p->resolve_srgb = uniform(p->resolve, "u_srgb");
+    if (!(p->floor = em_gl_program(screen, "floor.frag.glsl", NULL, err)))
+        return -1;
     if (!(p->buffer = em_gl_program(screen, "buffer.frag.glsl", NULL, err)))
         return -1;
     p->buffer_which = uniform(p->buffer, "u_buffer");
@@ -108,7 +110,7 @@ int em_programs_build(em_programs *programs, em_error *err)
 void em_programs_destroy(em_programs *p)
 {
     GLuint all[] = {p->geometry, p->forward, p->ssao, p->blur, p->lighting, p->flat,
-                    p->resolve, p->buffer};
+                    p->resolve, p->floor, p->buffer};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
         glDeleteProgram(all[i]);
     memset(p, 0, sizeof *p);

@@ -42,6 +42,8 @@ typedef struct {
     GLuint resolve;
     GLint resolve_exposure_scale, resolve_tonemap, resolve_srgb;
 
+    GLuint floor; /* --mode floor, the benchmark's reference */
+
     GLuint buffer;
     GLint buffer_which, buffer_visualise, buffer_srgb, buffer_view, buffer_bounds,
         buffer_depth_range, buffer_far, buffer_shininess_range;

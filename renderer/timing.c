@@ -27,6 +27,19 @@ double em_wall_seconds(void)
 
 /* ---------------------------------------------------------------- timer */
 
+/* Resident set size from /proc (Linux); 0 where it cannot be read. */
+static long resident_kb(void)
+{
+    FILE *file = fopen("/proc/self/statm", "r");
+    long pages = 0, resident = 0;
+    if (!file)
+        return 0;
+    if (fscanf(file, "%ld %ld", &pages, &resident) != 2)
+        resident = 0;
+    fclose(file);
+    return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
 void em_timer_init(em_timer *timer, bool enabled, bool sync)
 {
     memset(timer, 0, sizeof *timer);
@@ -110,6 +123,7 @@ int em_timer_end_frame(em_timer *timer, const em_frame_timing *counts, em_timing
     row->meshes_culled = counts->meshes_culled;
     row->triangles_drawn = counts->triangles_drawn;
     row->lights_shaded = counts->lights_shaded;
+    row->resident_kb = resident_kb();
     timer->frames_begun++;
     /* GPU clock: log the frame begun EM_TIMER_LATENCY frames ago, surely finished now */
     long due = timer->sync ? timer->frames_begun : timer->frames_begun - EM_TIMER_LATENCY;
@@ -146,7 +160,7 @@ static void write_table_header(FILE *file)
     fputs("frame,time,clock", file);
     for (int p = 0; p < EM_PASS_COUNT; p++)
         fprintf(file, ",%s_ms", PASS_NAMES[p]);
-    fputs(",total_ms,meshes_drawn,meshes_culled,triangles_drawn,lights_shaded\n", file);
+    fputs(",total_ms,meshes_drawn,meshes_culled,triangles_drawn,lights_shaded,resident_kb\n", file);
 }
 
 int em_timing_log_open(em_timing_log *log, const char *table_path, const char *trace_path,
@@ -176,8 +190,8 @@ static void write_csv_row(FILE *file, const em_frame_timing *row, bool sync)
     fprintf(file, "%ld,%.6g,%s", row->frame, row->time, sync ? "cpu" : "gpu");
     for (int p = 0; p < EM_PASS_COUNT; p++)
         fprintf(file, ",%.4f", row->pass_ms[p]);
-    fprintf(file, ",%.4f,%d,%d,%ld,%d\n", row->total_ms, row->meshes_drawn, row->meshes_culled,
-            row->triangles_drawn, row->lights_shaded);
+    fprintf(file, ",%.4f,%d,%d,%ld,%d,%ld\n", row->total_ms, row->meshes_drawn,
+            row->meshes_culled, row->triangles_drawn, row->lights_shaded, row->resident_kb);
 }
 
 static void write_json_row(FILE *file, const em_frame_timing *row, bool sync)
@@ -187,9 +201,9 @@ static void write_json_row(FILE *file, const em_frame_timing *row, bool sync)
     for (int p = 0; p < EM_PASS_COUNT; p++)
         fprintf(file, ", \"%s_ms\": %.4f", PASS_NAMES[p], row->pass_ms[p]);
     fprintf(file, ", \"total_ms\": %.4f, \"meshes_drawn\": %d, \"meshes_culled\": %d, "
-                  "\"triangles_drawn\": %ld, \"lights_shaded\": %d}\n",
+                  "\"triangles_drawn\": %ld, \"lights_shaded\": %d, \"resident_kb\": %ld}\n",
             row->total_ms, row->meshes_drawn, row->meshes_culled, row->triangles_drawn,
-            row->lights_shaded);
+            row->lights_shaded, row->resident_kb);
 }
 
 /* Chrome trace "complete" events: one per pass, laid end to end from the frame's start

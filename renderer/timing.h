@@ -44,6 +44,7 @@ typedef struct {
     int meshes_drawn, meshes_culled;
     long triangles_drawn;
     int lights_shaded;
+    long resident_kb;     /* the process's resident memory after the frame */
 } em_frame_timing;
 
 typedef struct {

@@ -70,7 +70,7 @@ usage_error "--output not ending in .png" '--output .*a\.jpg: the name must end 
     -- "$EMERALD" render "$SCENE" -o "$U/a.jpg"
 usage_error "--output .exr is accepted, .tiff is not" '--output .*a\.tiff: the name must end in \.png or \.exr' \
     -- "$EMERALD" render "$SCENE" -o "$U/a.tiff"
-usage_error "--mode bogus" '--mode: expected one of deferred, forward, position, normal, albedo, specular, ssao, found "bogus"' \
+usage_error "--mode bogus" '--mode: expected one of deferred, forward, position, normal, albedo, specular, ssao, floor, found "bogus"' \
     -- "$EMERALD" render "$SCENE" --mode bogus -o "$U/a.png"
 usage_error "--aov with an unknown AOV" '--aov: unknown AOV "colour"' \
     -- "$EMERALD" render "$SCENE" --aov normal,colour -o "$U/a.png"
@@ -256,6 +256,139 @@ like "$ERR" '^emerald: error: no usable OpenGL context: tried .*EGL device 9' \
     "EMERALD_GPU=9: the message says what was tried"
 [ ! -e "$tmp/gpu" ]
 ok $? "no GL context: no output file or folder"
+
+# ------------------------------------------------------------------ bad input never crashes
+# Damaged models and textures, made here: a model is refused with exit 3 naming it, or
+# what is valid is rendered with a warning naming it; a bad texture is a warning and the
+# material's default. Never a crash (is_exit fails on a signal), a hang or, under
+# `make check SAN=1`, a sanitizer report (which would change the exit status).
+B="$tmp/bad-input"
+BO="$tmp/bad-out"   # only the renders that are meant to succeed write here
+mkdir -p "$B"
+cp "$tmp/quad/quad.obj" "$B/quad.obj"
+cat >"$B/quad.mtl" <<'MTL'
+newmtl grey
+Kd 0.7 0.6 0.5
+MTL
+
+# bad_model_scene MODEL: a scene with one light and one instance of MODEL.
+bad_model_scene() {
+    printf '[lights]\n0 0 5 | 1 1 1\n[models]\n%s 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n[camera]\nposition 0 0 4\nlook_at 0 0 0\n' \
+        "$1" >"$B/$1.txt"
+}
+
+# refused MODEL REGEX: `info` exits 3 with the scene line, the model and REGEX as reason.
+refused() {
+    local model=$1 regex=$2
+    bad_model_scene "$model"
+    is_exit 3 "bad model $model is refused" -- "$EMERALD" info "$B/$model.txt"
+    like "$ERR" "^emerald: error: $B/$model\\.txt:4(:[0-9]+)?: cannot import model $B/${model//./\\.}: .*$regex" \
+        "bad model $model: the message names the scene line, the model and why"
+}
+
+# kept MODEL REGEX: `render` exits 0, writes the frame and warns about MODEL with REGEX.
+kept() {
+    local model=$1 regex=$2
+    bad_model_scene "$model"
+    is_exit 0 "model $model: what is valid is rendered" \
+        -- "$EMERALD" render "$B/$model.txt" -s 32x24 -o "$BO/$model.png"
+    is_png "$BO/$model.png" 32x24 "model $model: the frame is written"
+    like "$ERR" "^emerald: warning: .*${model//./\\.}.*$regex" "model $model: a warning says what was left out"
+}
+
+: >"$B/empty.obj"
+refused empty.obj 'empty'
+head -c 40 "$B/quad.obj" >"$B/truncated.obj"   # cut inside the vertex list, before any face
+refused truncated.obj 'no faces'
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n' >"$B/index-out-of-range.obj"
+refused index-out-of-range.obj 'out of range'
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -9\n' >"$B/negative-index.obj"
+refused negative-index.obj 'out of range'
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\n' >"$B/no-faces.obj"
+refused no-faces.obj 'no faces'
+cp "$B/quad.obj" "$B/obj-named.ply"
+refused obj-named.ply 'magic'
+"$EMERALD" render "$SCENE" -q -s 8x8 -o "$B/picture.png" && cp "$B/picture.png" "$B/png-named.obj"
+refused png-named.obj '.'
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n' >"$B/header-cut.ply"
+refused header-cut.ply 'no end_header line'
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n' \
+    >"$B/index-out-of-range.ply"
+refused index-out-of-range.ply 'out of range'
+printf 'ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nend_header\n0\n' >"$B/count-4e9.ply"
+refused count-4e9.ply 'announces 4000000000 elements'
+printf 'OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$B/faces-1e9.off"
+refused faces-1e9.off 'announces 1000000000 faces'
+head -c 3000 /dev/zero | tr '\0' '\377' >"$B/garbage.glb"
+refused garbage.glb '.'
+
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv nan 0 0\nv inf 0 0\nv 0 -inf 0\nv 1e30 0 0\nf 1 2 3\nf 1 2 4\nf 1 5 3\nf 6 2 3\nf 1 2 7\n' \
+    >"$B/non-finite.obj"
+kept non-finite.obj '4 triangles skipped: a corner is not a finite number'
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\np 1 2 3\n' >"$B/points.obj"
+kept points.obj 'has no triangles'
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2 3\n' >"$B/lines.obj"
+kept lines.obj 'has no triangles'
+printf 'v nan nan nan\nv inf 0 0\nv 0 -inf 0\nf 1 2 3\n' >"$B/all-nan.obj"
+kept all-nan.obj 'has no triangles'
+
+# A model given to `render` on its own goes through the same checks.
+is_exit 3 "render MODEL: a damaged model on its own is refused" \
+    -- "$EMERALD" render "$B/header-cut.ply" -s 32x24 -o "$B/x.png"
+like "$ERR" "^emerald: error: .*header-cut\\.ply.*no end_header line" "render MODEL: the message names the model"
+
+# Textures: a warning naming the texture, and the default; the frame is still rendered.
+# png_header W H: a PNG signature and IHDR chunk claiming W x H, nothing more.
+png_header() {
+    printf '\211PNG\r\n\032\n\000\000\000\rIHDR'
+    printf "\\$(printf %03o $(($1 >> 24 & 255)))\\$(printf %03o $(($1 >> 16 & 255)))\\$(printf %03o $(($1 >> 8 & 255)))\\$(printf %03o $(($1 & 255)))"
+    printf "\\$(printf %03o $(($2 >> 24 & 255)))\\$(printf %03o $(($2 >> 16 & 255)))\\$(printf %03o $(($2 >> 8 & 255)))\\$(printf %03o $(($2 & 255)))"
+    printf '\010\006\000\000\000\000\000\000\000'
+}
+png_header 100000 100000 >"$B/claims-100000.png"
+png_header 9000 9000 >"$B/claims-9000.png"
+head -c 100 "$B/picture.png" >"$B/cut.png"
+printf '\377\330\377\340\000\020JFIF\000\001\001\000\000\001\000\001\000\000\377\333\000\103\000' >"$B/cut.jpg"
+mkdir -p "$B/folder.png"
+mkfifo "$B/fifo.png" 2>/dev/null || : >"$B/fifo.png"
+# bad_texture FILE REGEX: quad.obj with FILE as its diffuse map renders, with a warning.
+bad_texture() {
+    local texture=$1 regex=$2 name=${1%.*}-${1##*.}
+    sed "s/^usemtl grey/usemtl textured/; s/^mtllib quad.mtl/mtllib $name.mtl/" "$B/quad.obj" >"$B/$name.obj"
+    printf 'newmtl textured\nmap_Kd %s\n' "$texture" >"$B/$name.mtl"
+    bad_model_scene "$name.obj"
+    is_exit 0 "texture $texture: the frame is rendered" \
+        -- "$EMERALD" render "$B/$name.obj.txt" -s 32x24 -o "$BO/$name.png"
+    like "$ERR" "^emerald: warning: .*texture $B/${texture//./\\.} $regex.*using the default" \
+        "texture $texture: a warning names it and says why"
+}
+bad_texture missing.png 'cannot be read \(No such file or directory\)'
+bad_texture claims-100000.png 'is 100000x100000, over the limit of 16384 per side and 256 MiB decoded'
+bad_texture claims-9000.png 'is 9000x9000, over the limit of 16384 per side and 256 MiB decoded'
+bad_texture cut.png 'cannot be decoded'
+bad_texture cut.jpg 'cannot be decoded'
+bad_texture folder.png 'cannot be read \(not a regular file\)'
+bad_texture fifo.png 'cannot be read \(not a regular file\)'
+
+# Absurd options beyond those above: exit 2.
+usage_error "--time-step nan" '--time-step: expected a number from .*found "nan"' \
+    -- "$EMERALD" render "$SCENE" --time-step nan -o "$U/a.png"
+usage_error "--time-step 0" '--time-step: expected a number from .*found "0"' \
+    -- "$EMERALD" render "$SCENE" --time-step 0 -o "$U/a.png"
+usage_error "--size 64x0" '--size: expected each side from 1 to 16384, found "64x0"' \
+    -- "$EMERALD" render "$SCENE" -s 64x0 -o "$U/a.png"
+usage_error "--size -5x5" '--size: expected WIDTHxHEIGHT.*found "-5x5"' \
+    -- "$EMERALD" render "$SCENE" -s -5x5 -o "$U/a.png"
+usage_error "--frames ''" '--frames : the frame list is empty' \
+    -- "$EMERALD" render "$SCENE" -f "" -o "$U/a_#.png"
+usage_error "--frames 99999999999" '--frames 99999999999: expected a frame number \(0 to 100000000\)' \
+    -- "$EMERALD" render "$SCENE" -f 99999999999 -o "$U/a_#.png"
+usage_error "--frames 1-2-3" '--frames 1-2-3: unexpected "-3"' \
+    -- "$EMERALD" render "$SCENE" -f 1-2-3 -o "$U/a_#.png"
+usage_error "--aov ''" '--aov: unknown AOV ""' -- "$EMERALD" render "$SCENE" --aov "" -o "$U/a.png"
+usage_error "--shard 0/0" '--shard: expected K/N' -- "$EMERALD" render "$SCENE" --shard 0/0 -o "$U/a.png"
+[ ! -e "$U" ]
+ok $? "the absurd options leave no output file or folder behind"
 
 tmpfiles=$(find "$tmp" -name '*.tmp*')
 is "$tmpfiles" "" "no temporary file left anywhere"

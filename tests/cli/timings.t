@@ -8,11 +8,11 @@ PASSES='geometry_ms,ssao_ms,blur_ms,lighting_ms,flat_ms,resolve_ms,readback_ms,e
 
 is_exit 0 "--timings FILE.csv" \
     -- "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-5 -o "$tmp/a/f_#.png" --timings "$tmp/log/t.csv"
-like "$tmp/log/t.csv" "^frame,time,clock,$PASSES,total_ms,meshes_drawn,meshes_culled,triangles_drawn,lights_shaded\$" \
+like "$tmp/log/t.csv" "^frame,time,clock,$PASSES,total_ms,meshes_drawn,meshes_culled,triangles_drawn,lights_shaded,resident_kb\$" \
     "the CSV header names every pass and count"
 is "$(grep -c '^[0-9]' "$tmp/log/t.csv")" "6" "one row per frame, including the last 3 read back late"
 like "$tmp/log/t.csv" '^5,0\.5,gpu,' "rows say the frame, its time and the clock"
-like "$tmp/log/t.csv" ',28,0,3364,18$' "meshes drawn, culled, triangles and lights of the demo's frame 5"
+like "$tmp/log/t.csv" ',28,0,3364,18,[1-9][0-9]*$' "meshes drawn, culled, triangles and lights of the demo's frame 5"
 
 is_exit 0 "--timings FILE.jsonl --timings-sync --trace" \
     -- "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 -o "$tmp/b/f_#.png" --timings "$tmp/t.jsonl" \
@@ -48,5 +48,29 @@ is_exit 0 "the same frames with --no-cull" \
     -- "$EMERALD" render "$DEMO" -q -s 96x54 -f 0-20:5 --camera-path "$CLOSEUP" -o "$tmp/nocull/f_###.png" --no-cull
 diff -r "$tmp/cull" "$tmp/nocull" >/dev/null
 ok $? "--no-cull renders byte-identical frames"
+
+# tiled lighting: lights are culled per tile, and that changes no byte
+MANY="$REPO_ROOT/golden/scenes/many-lights.txt"
+is_exit 0 "300 lights, tiled" -- "$EMERALD" render "$MANY" -q -s 96x54 -o "$tmp/many/tiled.png"
+is_exit 0 "300 lights, every light at every pixel" \
+    -- "$EMERALD" render "$MANY" -q -s 96x54 --no-cull -o "$tmp/many/all.png"
+cmp -s "$tmp/many/tiled.png" "$tmp/many/all.png"
+ok $? "tile light culling renders byte-identical frames"
+is_exit 0 "--lights 1 shades one light" \
+    -- "$EMERALD" render "$MANY" -v -s 32x18 --lights 1 --no-write -o "$tmp/x.png"
+like "$ERR" 'shading 1 of the scene.s 300 lights' "-v says how many lights are shaded"
+
+# sweeps
+is_exit 0 "emerald sweep over two options" \
+    -- "$EMERALD" sweep "$DEMO" -s 48x27 --repeat 2 --warmup 0 --set ssao=on,off --set ssao-samples=4,8
+like "$OUT" '^ssao,ssao-samples,frames,median_ms,min_ms,max_ms,geometry_median_ms,' "sweep: CSV header"
+is "$(grep -c '^o' "$OUT")" "4" "sweep: one row per combination (2 x 2)"
+like "$OUT" '^off,8,2,[0-9.]+,[0-9.]+,[0-9.]+,' "sweep: the values, frames timed, median, min, max"
+usage_check() { is_exit 2 "$1" -- "$EMERALD" sweep "$DEMO" "${@:2}"; }
+usage_check "sweep without --set"
+usage_check "sweep with a bad value is refused before any render" --set ssao-samples=8,999
+like "$ERR" '--ssao-samples: expected a whole number from 1 to 256, found "999"' "sweep: the bad value's message"
+is_exit 0 "sweep --csv FILE" -- "$EMERALD" sweep "$DEMO" -s 32x18 --repeat 1 --set mode=deferred,floor --csv "$tmp/sweep.csv"
+is "$(wc -l < "$tmp/sweep.csv" | tr -d ' ')" "3" "sweep --csv: header and two rows"
 
 done_testing

@@ -6,6 +6,7 @@
  * the same runs. EM_FUZZ_DIR names the folder when the test does not run from the
  * repository root. */
 #include <dirent.h>
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -94,7 +95,10 @@ static void replay_folder(const char *root, int target, const char *kind)
         free(names[i]);
     }
     free(names);
-    TAP_OK(count > 0 && replayed == count, "fuzz_%s: all %d files of %s replay without a crash",
+    /* The seeds must be there; a target whose fuzzing never found anything has an empty
+     * regressions folder (kept by a .gitkeep). */
+    bool expected = strcmp(kind, "corpus") == 0 ? count > 0 : count >= 0;
+    TAP_OK(expected && replayed == count, "fuzz_%s: all %d files of %s replay without a crash",
            TARGETS[target].name, count, folder);
 }
 

@@ -1,0 +1,88 @@
+#!/bin/sh
+# bench/run.sh: the speed figures of `make bench`, each a ratio of two timings taken in
+# the same run on the same machine, printed and kept in bench/results/ with a
+# description of the machine.
+#   (a) render-only frame time (deferred + SSAO, nothing written) / the floor pass
+#       (one trivial full-screen pass into the same G-buffer targets, same size)
+#   (b) frame time writing PNG files / render-only
+#   (c) 1024 lights / 1 light (bench/lights.txt, --light-cutoff 0.004)
+#   (d) resident memory after 1000 frames / after 10
+# at 1280x720 on the demo and on bench/spider.txt (../shared/models). Targets:
+# (a) <= 4, (b) <= 1.25, (c) <= 3, (d) <= 1.05.
+# BENCH_MEMORY_SIZE (default 1280x720) and BENCH_MEMORY_FRAMES (default 1000) size (d).
+set -eu
+cd "$(dirname "$0")/.."
+EMERALD=${EMERALD:-./emerald}
+SIZE=1280x720
+MEMORY_SIZE=${BENCH_MEMORY_SIZE:-$SIZE}
+MEMORY_FRAMES=${BENCH_MEMORY_FRAMES:-1000}
+work=$(mktemp -d "${TMPDIR:-/tmp}/emerald-bench.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+stamp=$(date -u +%Y%m%dT%H%M%SZ)
+result="bench/results/$stamp-$(hostname 2>/dev/null || echo host).txt"
+
+# median of one CSV column (by header name) of a timings file
+median() {
+    awk -F, -v name="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) c = i; next }
+        { print $c }' "$1" | sort -g |
+        awk '{ v[n++] = $1 } END { print (n % 2) ? v[int(n / 2)] : (v[n / 2 - 1] + v[n / 2]) / 2 }'
+}
+# the median_ms of the row whose first cell is $2 in a sweep table
+sweep_median() {
+    awk -F, -v key="$2" 'NR > 1 && $1 == key { print $3 }' "$1"
+}
+ratio() {
+    awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", (b > 0) ? a / b : 0 }'
+}
+verdict() {
+    awk -v r="$1" -v t="$2" 'BEGIN { print (r <= t) ? "meets" : "misses" }'
+}
+
+describe_machine() {
+    echo "date: $stamp"
+    echo "cpu: $(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2 | sed 's/^ //') x $(nproc)"
+    echo "memory: $(awk '/MemTotal/ { printf "%.1f GiB", $2 / 1048576 }' /proc/meminfo)"
+    "$EMERALD" render scenes/demo.txt -s 16x16 --no-write -v -o "$work/probe.png" 2>&1 | sed -n 1p |
+        sed 's/^emerald: /gl: /'
+    echo "emerald: $("$EMERALD" --version)"
+}
+
+bench_scene() {
+    scene=$1
+    name=$2
+    "$EMERALD" sweep "$scene" -s $SIZE -f 0-4 --repeat 2 --set mode=deferred,floor \
+        --csv "$work/$name-floor.csv" -q
+    a=$(ratio "$(sweep_median "$work/$name-floor.csv" deferred)" "$(sweep_median "$work/$name-floor.csv" floor)")
+    "$EMERALD" render "$scene" -q -s $SIZE -f 0-9 --no-write -o "$work/$name/f_#.png" --timings "$work/$name-nowrite.csv"
+    "$EMERALD" render "$scene" -q -s $SIZE -f 0-9 -o "$work/$name/f_#.png" --timings "$work/$name-write.csv"
+    b=$(ratio "$(median "$work/$name-write.csv" total_ms)" "$(median "$work/$name-nowrite.csv" total_ms)")
+    "$EMERALD" render "$scene" -q -s "$MEMORY_SIZE" -f "0-$((MEMORY_FRAMES - 1))" --no-write \
+        -o "$work/$name/m_#.png" --timings "$work/$name-memory.csv"
+    early=$(awk -F, 'NR == 11 { print $NF }' "$work/$name-memory.csv")
+    late=$(awk -F, 'END { print $NF }' "$work/$name-memory.csv")
+    d=$(ratio "$late" "$early")
+    echo "$name (a) render-only / floor pass:   $a ($(verdict "$a" 4) <= 4)"
+    echo "$name (b) with PNG files / render-only: $b ($(verdict "$b" 1.25) <= 1.25)"
+    echo "$name (d) memory after $MEMORY_FRAMES / after 10 frames ($MEMORY_SIZE): $d ($early kB -> $late kB; $(verdict "$d" 1.05) <= 1.05)"
+}
+
+{
+    describe_machine
+    echo
+    bench_scene scenes/demo.txt demo
+    if [ -d ../shared/models ]; then
+        bench_scene bench/spider.txt spider
+    else
+        echo "spider: skipped, ../shared/models is absent"
+    fi
+    "$EMERALD" sweep bench/lights.txt -s $SIZE -f 0-2 --repeat 2 --light-cutoff 0.004 \
+        --set lights=1,1024 --csv "$work/lights.csv" -q
+    c=$(ratio "$(sweep_median "$work/lights.csv" 1024)" "$(sweep_median "$work/lights.csv" 1)")
+    echo "lights (c) 1024 lights / 1 light:       $c ($(verdict "$c" 3) <= 3)"
+    echo
+    echo "per-pass medians (ms) of the demo, render-only:"
+    cat "$work/demo-floor.csv"
+    echo "lights sweep:"
+    cat "$work/lights.csv"
+} | tee "$result"
+echo "kept in $result"
