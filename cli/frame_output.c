@@ -73,12 +73,30 @@ int em_frame_output_init(em_frame_output *output, const em_output_request *reque
                             "out of memory for %dx%d frame buffers", options->width,
                             options->height);
     }
-    if (request->contact_sheet &&
-        em_contact_sheet_init(&output->sheet, options->width, options->height, 1 + EM_AOV_COUNT, err)) {
+    if ((request->contact_sheet &&
+         em_contact_sheet_init(&output->sheet, options->width, options->height, 1 + EM_AOV_COUNT, err)) ||
+        em_writer_start(&output->writer, err)) {
         em_frame_output_free(output);
         return -1;
     }
     return 0;
+}
+
+/* Hands the writer's report of an earlier frame to the timer. */
+static void report_to_timer(em_frame_output *output, const em_batch_report *report)
+{
+    if (output->timer && report->row >= 0)
+        em_timer_written(output->timer, report->row, report->encode_seconds, report->write_seconds);
+}
+
+int em_frame_output_finish(em_frame_output *output, em_error *err)
+{
+    em_batch_report reports[2];
+    int count;
+    int status = em_writer_finish(&output->writer, reports, &count, err);
+    for (int i = 0; i < count; i++)
+        report_to_timer(output, &reports[i]);
+    return status;
 }
 
 bool em_frame_output_needs_gbuffer(const em_frame_output *output)
@@ -99,7 +117,7 @@ static void add_time(em_frame_output *output, em_pass pass, double since)
         em_timer_add_cpu(output->timer, pass, em_wall_seconds() - since);
 }
 
-/* Encodes and writes one PNG, timing the two apart. */
+/* Hands one PNG to the writer thread (which encodes and writes it). */
 static int write_png_timed(em_frame_output *output, const char *path, const em_png_image *image,
                            const em_png_text *text, em_error *err)
 {
@@ -107,14 +125,7 @@ static int write_png_timed(em_frame_output *output, const char *path, const em_p
         return 0;
     if (refuse_input(output, path, err))
         return -1;
-    double start = em_wall_seconds();
-    if (em_output_encode_png(image, text, &output->encoded, err))
-        return -1;
-    add_time(output, EM_PASS_ENCODE, start);
-    start = em_wall_seconds();
-    int status = em_output_write_file(path, output->encoded.data, output->encoded.size, err);
-    add_time(output, EM_PASS_WRITE, start);
-    return status;
+    return em_batch_add_png(output->batch, path, image, text, err);
 }
 
 static int write_output_png(em_frame_output *output, const char *path, bool srgb,
@@ -250,13 +261,15 @@ static int write_exr_frame(em_frame_output *output, em_pipeline *pipeline,
         return 0;
     if (refuse_input(output, path, err))
         return -1;
-    double start = em_wall_seconds(); /* OpenEXRCore encodes as it writes: one figure */
-    int status = em_exr_write(path, &format, planes, count, &metadata, err);
-    add_time(output, EM_PASS_WRITE, start);
-    return status;
+    return em_batch_add_exr(output->batch, path, &format, planes, count, &metadata, err);
 }
 
 /* ---------------------------------------------------------------- a frame */
+
+static int write_frame_files(em_frame_output *output, em_pipeline *pipeline,
+                             const em_frame_state *state, const em_scene *scene,
+                             const em_render_options *options, long frame, const char *path,
+                             const em_png_text *given_text, em_error *err);
 
 int em_frame_output_write(em_frame_output *output, em_pipeline *pipeline,
                           const em_frame_state *state, const em_scene *scene,
@@ -269,6 +282,23 @@ int em_frame_output_write(em_frame_output *output, em_pipeline *pipeline,
     if (!output->request.no_write && em_output_make_parent_folders(path, err))
         return -1;
     em_png_text text = {"emerald " EM_VERSION, scene->file_path, frame, state->time};
+    em_batch_report report;
+    if (!(output->batch = em_writer_acquire(&output->writer, &report, err)))
+        return -1;
+    report_to_timer(output, &report);
+    output->batch->row = output->timer ? em_timer_next_row(output->timer) : -1;
+    int status = write_frame_files(output, pipeline, state, scene, options, frame, path, &text, err);
+    em_writer_submit(&output->writer, output->batch); /* even empty: it carries the row */
+    output->batch = NULL;
+    return status;
+}
+
+static int write_frame_files(em_frame_output *output, em_pipeline *pipeline,
+                             const em_frame_state *state, const em_scene *scene,
+                             const em_render_options *options, long frame, const char *path,
+                             const em_png_text *given_text, em_error *err)
+{
+    em_png_text text = *given_text;
     bool sheet = sheet_due(output);
     /* The output target holds the beauty now: take it before AOVs overwrite it. */
     if (!output->request.exr || sheet)
@@ -294,6 +324,6 @@ void em_frame_output_free(em_frame_output *output)
         free(output->aov_values[a]);
     em_contact_sheet_free(&output->sheet);
     free(output->inputs);
-    free(output->encoded.data);
+    em_writer_stop(&output->writer);
     memset(output, 0, sizeof *output);
 }

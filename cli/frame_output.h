@@ -13,6 +13,7 @@
 #include "frame.h"
 #include "output.h"
 #include "timing.h"
+#include "writer.h"
 #include "options.h"
 #include "pipeline.h"
 #include "scene.h"
@@ -38,7 +39,8 @@ typedef struct {
     bool sheet_written;
     struct em_file_id *inputs; /* files the output must never replace */
     int input_count;
-    em_byte_buffer encoded;    /* a PNG's bytes between encoding and writing */
+    em_writer writer;          /* encodes and writes on its own thread */
+    em_batch *batch;           /* the batch of the frame being written */
     em_timer *timer;           /* read-back, encode and write times go here; may be NULL */
 } em_frame_output;
 
@@ -53,10 +55,14 @@ int em_frame_output_protect(em_frame_output *output, const char *const *paths, i
 /* Whether the frame needs the G-buffer for what it writes (AOVs or a contact sheet). */
 bool em_frame_output_needs_gbuffer(const em_frame_output *output);
 
-/* Writes the files of the frame the pipeline just rendered. */
+/* Reads back the frame the pipeline just rendered and hands its files to the writer
+ * thread; an error of an earlier frame's writing may come back here. */
 int em_frame_output_write(em_frame_output *output, em_pipeline *pipeline,
                           const em_frame_state *state, const em_scene *scene,
                           const em_render_options *options, long frame, em_error *err);
+
+/* Waits until every frame handed over is written; returns the first write error. */
+int em_frame_output_finish(em_frame_output *output, em_error *err);
 
 void em_frame_output_free(em_frame_output *output);
 

@@ -82,7 +82,8 @@ static int render_one(frame_loop *loop, long frame, bool need_gbuffer, em_error 
                               .meshes_culled = s->culled_count,
                               .triangles_drawn = s->triangles_drawn,
                               .lights_shaded = s->light_count};
-    return em_timer_end_frame(loop->timer, &counts, loop->log, err);
+    em_timer_end_frame(loop->timer, &counts);
+    return em_timer_log_ready(loop->timer, loop->log, false, err);
 }
 
 /* Whether list position i is this process's to render (--shard, --skip-existing); a
@@ -121,6 +122,7 @@ static int render_frames(frame_loop *loop)
         if (render_one(loop, frame, need_gbuffer, &err)) {
             em_progress_finish(&progress);
             em_error_print(&err);
+            em_frame_output_finish(loop->output, &err); /* nothing half-written is left */
             return err.exit_code;
         }
         culled += loop->state->culled_count;
@@ -128,7 +130,8 @@ static int render_frames(frame_loop *loop)
         em_progress_update(&progress, ++done);
     }
     em_progress_finish(&progress);
-    if (em_timer_flush(loop->timer, loop->log, &err)) {
+    if (em_frame_output_finish(loop->output, &err) ||
+        em_timer_log_ready(loop->timer, loop->log, true, &err)) {
         em_error_print(&err);
         return err.exit_code;
     }
@@ -219,7 +222,9 @@ static int measured_frames(frame_loop *loop, long warmup, long repeat, em_error 
         for (long i = 0; i < loop->frames->frame_count; i++)
             if (render_one(loop, em_frame_spec_at(loop->frames, i), need_gbuffer, err))
                 return -1;
-    return em_timer_flush(timer, loop->log, err);
+    if (em_frame_output_finish(loop->output, err))
+        return -1;
+    return em_timer_log_ready(timer, loop->log, true, err);
 }
 
 int em_render_measure(const em_render_request *request, em_job *job, long warmup, long repeat,

@@ -47,13 +47,13 @@ void em_timer_init(em_timer *timer, bool enabled, bool sync)
     timer->sync = sync;
     timer->origin = em_wall_seconds();
     if (enabled && !sync)
-        glGenQueries((EM_TIMER_LATENCY + 1) * (EM_GPU_PASS_COUNT + 1), &timer->queries[0][0]);
+        glGenQueries(EM_TIMER_SLOTS * (EM_GPU_PASS_COUNT + 1), &timer->queries[0][0]);
 }
 
 void em_timer_destroy(em_timer *timer)
 {
     if (timer->enabled && !timer->sync)
-        glDeleteQueries((EM_TIMER_LATENCY + 1) * (EM_GPU_PASS_COUNT + 1), &timer->queries[0][0]);
+        glDeleteQueries(EM_TIMER_SLOTS * (EM_GPU_PASS_COUNT + 1), &timer->queries[0][0]);
     memset(timer, 0, sizeof *timer);
 }
 
@@ -61,7 +61,8 @@ void em_timer_begin_frame(em_timer *timer, long frame, double time)
 {
     if (!timer || !timer->enabled)
         return;
-    timer->current_slot = (int)(timer->frames_begun % (EM_TIMER_LATENCY + 1));
+    timer->current_slot = (int)(timer->frames_begun % EM_TIMER_SLOTS);
+    timer->written[timer->current_slot] = false;
     em_frame_timing *row = &timer->pending[timer->current_slot];
     memset(row, 0, sizeof *row);
     row->frame = frame;
@@ -112,11 +113,15 @@ static int log_slot(em_timer *timer, int slot, em_timing_log *log, em_error *err
     return em_timing_log_row(log, &timer->pending[slot], timer->sync, err);
 }
 
-int em_timer_end_frame(em_timer *timer, const em_frame_timing *counts, em_timing_log *log,
-                       em_error *err)
+long em_timer_next_row(const em_timer *timer)
+{
+    return timer->frames_begun;
+}
+
+void em_timer_end_frame(em_timer *timer, const em_frame_timing *counts)
 {
     if (!timer || !timer->enabled)
-        return 0;
+        return;
     em_frame_timing *row = &timer->pending[timer->current_slot];
     row->total_ms = (em_wall_seconds() - timer->origin - row->start_seconds) * 1e3;
     row->meshes_drawn = counts->meshes_drawn;
@@ -125,19 +130,29 @@ int em_timer_end_frame(em_timer *timer, const em_frame_timing *counts, em_timing
     row->lights_shaded = counts->lights_shaded;
     row->resident_kb = resident_kb();
     timer->frames_begun++;
-    /* GPU clock: log the frame begun EM_TIMER_LATENCY frames ago, surely finished now */
-    long due = timer->sync ? timer->frames_begun : timer->frames_begun - EM_TIMER_LATENCY;
-    while (timer->frames_done < due)
-        if (log_slot(timer, (int)(timer->frames_done % (EM_TIMER_LATENCY + 1)), log, err))
-            return -1;
-    return 0;
 }
 
-int em_timer_flush(em_timer *timer, em_timing_log *log, em_error *err)
+void em_timer_written(em_timer *timer, long row, double encode_seconds, double write_seconds)
 {
-    while (timer && timer->enabled && timer->frames_done < timer->frames_begun)
-        if (log_slot(timer, (int)(timer->frames_done % (EM_TIMER_LATENCY + 1)), log, err))
+    if (!timer || !timer->enabled || row < timer->frames_done || row >= timer->frames_begun)
+        return;
+    int slot = (int)(row % EM_TIMER_SLOTS);
+    timer->pending[slot].pass_ms[EM_PASS_ENCODE] += encode_seconds * 1e3;
+    timer->pending[slot].pass_ms[EM_PASS_WRITE] += write_seconds * 1e3;
+    timer->written[slot] = true;
+}
+
+int em_timer_log_ready(em_timer *timer, em_timing_log *log, bool final, em_error *err)
+{
+    while (timer && timer->enabled && timer->frames_done < timer->frames_begun) {
+        int slot = (int)(timer->frames_done % EM_TIMER_SLOTS);
+        bool gpu_due = timer->sync || final ||
+                       timer->frames_done < timer->frames_begun - EM_TIMER_LATENCY;
+        if (!timer->written[slot] || !gpu_due)
+            break;
+        if (log_slot(timer, slot, log, err))
             return -1;
+    }
     return 0;
 }
 

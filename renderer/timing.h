@@ -33,6 +33,7 @@ typedef enum {
 } em_pass;
 
 #define EM_TIMER_LATENCY 3 /* frames between a timestamp and its read-back */
+#define EM_TIMER_SLOTS 8   /* rows in flight: latency, frames being written, margin */
 
 /* One frame's row of the log. */
 typedef struct {
@@ -51,8 +52,9 @@ typedef struct {
     bool enabled;
     bool sync;      /* CPU clock with a glFinish per pass */
     double origin;  /* wall clock when the render began */
-    GLuint queries[EM_TIMER_LATENCY + 1][EM_GPU_PASS_COUNT + 1];
-    em_frame_timing pending[EM_TIMER_LATENCY + 1];
+    GLuint queries[EM_TIMER_SLOTS][EM_GPU_PASS_COUNT + 1];
+    em_frame_timing pending[EM_TIMER_SLOTS];
+    bool written[EM_TIMER_SLOTS]; /* its files are written (or there are none) */
     long frames_begun; /* frames whose GPU passes were recorded */
     long frames_done;  /* rows handed to the log */
     double mark_seconds;
@@ -84,12 +86,18 @@ void em_timer_begin_frame(em_timer *timer, long frame, double time);
 void em_timer_mark(em_timer *timer, em_pass pass);
 void em_timer_add_cpu(em_timer *timer, em_pass pass, double seconds);
 
-/* Ends the frame; hands any row whose GPU timestamps are now due to the log. */
-int em_timer_end_frame(em_timer *timer, const em_frame_timing *counts, em_timing_log *log,
-                       em_error *err);
+/* The row index the frame being rendered will get. */
+long em_timer_next_row(const em_timer *timer);
 
-/* Waits for and logs the rows still in flight. */
-int em_timer_flush(em_timer *timer, em_timing_log *log, em_error *err);
+/* Ends the frame's GPU and read-back part. */
+void em_timer_end_frame(em_timer *timer, const em_frame_timing *counts);
+
+/* The writer thread has written the files of row `row`, taking these times. */
+void em_timer_written(em_timer *timer, long row, double encode_seconds, double write_seconds);
+
+/* Logs, in order, the rows that are written and whose GPU timestamps are due (all
+ * written ones when final). */
+int em_timer_log_ready(em_timer *timer, em_timing_log *log, bool final, em_error *err);
 
 /* Opens the files (either path may be NULL); the table's format follows its extension
  * (.csv or .jsonl). Files are written under temporary names and renamed by close. */

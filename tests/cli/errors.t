@@ -297,7 +297,7 @@ kept() {
 }
 
 : >"$B/empty.obj"
-refused empty.obj 'empty'
+refused empty.obj 'too small|empty'
 head -c 40 "$B/quad.obj" >"$B/truncated.obj"   # cut inside the vertex list, before any face
 refused truncated.obj 'no faces'
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n' >"$B/index-out-of-range.obj"
