@@ -89,11 +89,18 @@ static void report_to_timer(em_frame_output *output, const em_batch_report *repo
         em_timer_written(output->timer, report->row, report->encode_seconds, report->write_seconds);
 }
 
-int em_frame_output_finish(em_frame_output *output, em_error *err)
+static int commit_pending(em_frame_output *output, em_pipeline *pipeline, em_error *err);
+
+int em_frame_output_finish(em_frame_output *output, em_pipeline *pipeline, em_error *err)
 {
     em_batch_report reports[2];
     int count;
-    int status = em_writer_finish(&output->writer, reports, &count, err);
+    int committed = commit_pending(output, pipeline, err);
+    em_error writer_err = {0};
+    int status = em_writer_finish(&output->writer, reports, &count, &writer_err);
+    if (status && committed == 0)
+        *err = writer_err;
+    status |= committed;
     for (int i = 0; i < count; i++)
         report_to_timer(output, &reports[i]);
     return status;
@@ -125,7 +132,7 @@ static int write_png_timed(em_frame_output *output, const char *path, const em_p
         return 0;
     if (refuse_input(output, path, err))
         return -1;
-    return em_batch_add_png(output->batch, path, image, text, err);
+    return em_batch_add_png(output->batch, path, image, false, text, err);
 }
 
 static int write_output_png(em_frame_output *output, const char *path, bool srgb,
@@ -261,7 +268,7 @@ static int write_exr_frame(em_frame_output *output, em_pipeline *pipeline,
         return 0;
     if (refuse_input(output, path, err))
         return -1;
-    return em_batch_add_exr(output->batch, path, &format, planes, count, &metadata, err);
+    return em_batch_add_exr(output->batch, path, &format, planes, count, false, &metadata, err);
 }
 
 /* ---------------------------------------------------------------- a frame */
@@ -270,6 +277,89 @@ static int write_frame_files(em_frame_output *output, em_pipeline *pipeline,
                              const em_frame_state *state, const em_scene *scene,
                              const em_render_options *options, long frame, const char *path,
                              const em_png_text *given_text, em_error *err);
+
+/* ---------------------------------------------------------------- asynchronous frames */
+
+/* Frames of the beauty image alone go through pixel buffers: read back while the next
+ * frame renders. AOVs, contact sheets and buffer views take the direct path. */
+static bool plain_frame(const em_frame_output *output, const em_render_options *options)
+{
+    return output->request.aovs == 0 && !output->request.contact_sheet &&
+           options->mode != EM_MODE_VIEW;
+}
+
+static int add_pending_file(em_frame_output *output, const void *pixels, em_error *err)
+{
+    if (output->request.no_write)
+        return 0;
+    if (!output->request.exr) {
+        em_png_image image = {pixels, output->width, output->height, output->bit_depth,
+                              output->pending.srgb, output->request.png_level};
+        return em_batch_add_png(output->batch, output->pending.path, &image, true,
+                                &output->pending.text, err);
+    }
+    static const char *const names[4] = {"R", "G", "B", "A"};
+    em_exr_plane planes[4];
+    for (int c = 0; c < 4; c++)
+        planes[c] = (em_exr_plane){names[c], (const float *)pixels + c, 4};
+    em_exr_format format = {output->width, output->height, output->request.exr_half,
+                            output->request.exr_compression};
+    return em_batch_add_exr(output->batch, output->pending.path, &format, planes, 4, true,
+                            &output->pending.metadata, err);
+}
+
+/* Maps the pending frame's pixel buffer and hands its file to the writer. */
+static int commit_pending(em_frame_output *output, em_pipeline *pipeline, em_error *err)
+{
+    if (!output->pending.active)
+        return 0;
+    output->pending.active = false;
+    em_batch_report report;
+    if (!(output->batch = em_writer_acquire(&output->writer, &report, err)))
+        return -1;
+    report_to_timer(output, &report);
+    output->batch->row = output->pending.row;
+    double start = em_wall_seconds();
+    const void *pixels = em_pipeline_map_capture(pipeline, output->pending.set);
+    int status = pixels ? add_pending_file(output, pixels, err)
+                        : em_error_set(err, EM_EXIT_OUTPUT, output->pending.path, 0, 0,
+                                       "cannot map the read-back buffer");
+    if (pixels)
+        em_pipeline_unmap_capture(pipeline, output->pending.set);
+    em_timer_add_cpu_row(output->timer, output->pending.row, EM_PASS_READBACK,
+                         em_wall_seconds() - start);
+    em_writer_submit(&output->writer, output->batch);
+    output->batch = NULL;
+    return status;
+}
+
+static int capture_plain_frame(em_frame_output *output, em_pipeline *pipeline,
+                               const em_frame_state *state, const em_scene *scene,
+                               const em_render_options *options, long frame, const char *path,
+                               const em_png_text *text, em_error *err)
+{
+    if (!output->request.no_write && refuse_input(output, path, err))
+        return -1;
+    int set = output->next_set;
+    double start = em_wall_seconds();
+    em_pipeline_capture(pipeline, set, output->request.exr);
+    if (output->timer)
+        em_timer_add_cpu(output->timer, EM_PASS_READBACK, em_wall_seconds() - start);
+    if (commit_pending(output, pipeline, err)) /* the frame before, finished meanwhile */
+        return -1;
+    output->pending.active = true;
+    output->pending.set = set;
+    output->pending.row = output->timer ? em_timer_next_row(output->timer) : -1;
+    snprintf(output->pending.path, sizeof output->pending.path, "%s", path);
+    output->pending.text = *text;
+    output->pending.srgb = options->srgb;
+    output->pending.metadata = (em_exr_metadata){"emerald " EM_VERSION, scene->file_path, frame,
+                                                 state->time, {0}, {0}};
+    memcpy(output->pending.metadata.world_to_camera, state->camera.view, sizeof(float) * 16);
+    memcpy(output->pending.metadata.world_to_ndc, state->camera.view_projection, sizeof(float) * 16);
+    output->next_set ^= 1;
+    return 0;
+}
 
 int em_frame_output_write(em_frame_output *output, em_pipeline *pipeline,
                           const em_frame_state *state, const em_scene *scene,
@@ -282,6 +372,10 @@ int em_frame_output_write(em_frame_output *output, em_pipeline *pipeline,
     if (!output->request.no_write && em_output_make_parent_folders(path, err))
         return -1;
     em_png_text text = {"emerald " EM_VERSION, scene->file_path, frame, state->time};
+    if (plain_frame(output, options))
+        return capture_plain_frame(output, pipeline, state, scene, options, frame, path, &text, err);
+    if (commit_pending(output, pipeline, err)) /* keep frames in order */
+        return -1;
     em_batch_report report;
     if (!(output->batch = em_writer_acquire(&output->writer, &report, err)))
         return -1;

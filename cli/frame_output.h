@@ -41,6 +41,18 @@ typedef struct {
     int input_count;
     em_writer writer;          /* encodes and writes on its own thread */
     em_batch *batch;           /* the batch of the frame being written */
+    /* a plain frame (no AOV, no sheet) read back asynchronously, committed to the writer
+     * once the next frame is submitted */
+    struct {
+        bool active;
+        int set;
+        long row;
+        char path[4096];
+        em_png_text text;
+        em_exr_metadata metadata;
+        bool srgb;
+    } pending;
+    int next_set;
     em_timer *timer;           /* read-back, encode and write times go here; may be NULL */
 } em_frame_output;
 
@@ -62,7 +74,7 @@ int em_frame_output_write(em_frame_output *output, em_pipeline *pipeline,
                           const em_render_options *options, long frame, em_error *err);
 
 /* Waits until every frame handed over is written; returns the first write error. */
-int em_frame_output_finish(em_frame_output *output, em_error *err);
+int em_frame_output_finish(em_frame_output *output, em_pipeline *pipeline, em_error *err);
 
 void em_frame_output_free(em_frame_output *output);
 

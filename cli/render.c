@@ -60,6 +60,8 @@ typedef struct {
 static void print_summary(const frame_loop *loop, long frames, double seconds, long culled,
                           long drawn)
 {
+    if (loop->request->verbose && frames == 0)
+        fprintf(stderr, "emerald: 0 frames to render (every frame file exists)\n");
     if (loop->request->verbose && frames > 0)
         fprintf(stderr, "emerald: %ld frames in %.2f s (%.3f s per frame); per frame %.1f meshes "
                         "drawn, %.1f culled\n",
@@ -122,7 +124,7 @@ static int render_frames(frame_loop *loop)
         if (render_one(loop, frame, need_gbuffer, &err)) {
             em_progress_finish(&progress);
             em_error_print(&err);
-            em_frame_output_finish(loop->output, &err); /* nothing half-written is left */
+            em_frame_output_finish(loop->output, loop->pipeline, &err); /* nothing half-written is left */
             return err.exit_code;
         }
         culled += loop->state->culled_count;
@@ -130,7 +132,7 @@ static int render_frames(frame_loop *loop)
         em_progress_update(&progress, ++done);
     }
     em_progress_finish(&progress);
-    if (em_frame_output_finish(loop->output, &err) ||
+    if (em_frame_output_finish(loop->output, loop->pipeline, &err) ||
         em_timer_log_ready(loop->timer, loop->log, true, &err)) {
         em_error_print(&err);
         return err.exit_code;
@@ -222,7 +224,7 @@ static int measured_frames(frame_loop *loop, long warmup, long repeat, em_error 
         for (long i = 0; i < loop->frames->frame_count; i++)
             if (render_one(loop, em_frame_spec_at(loop->frames, i), need_gbuffer, err))
                 return -1;
-    if (em_frame_output_finish(loop->output, err))
+    if (em_frame_output_finish(loop->output, loop->pipeline, err))
         return -1;
     return em_timer_log_ready(timer, loop->log, true, err);
 }

@@ -129,7 +129,7 @@ static em_batch_file *next_file(em_batch *batch, const char *path, em_error *err
 }
 
 int em_batch_add_png(em_batch *batch, const char *path, const em_png_image *image,
-                     const em_png_text *text, em_error *err)
+                     bool bottom_up, const em_png_text *text, em_error *err)
 {
     em_batch_file *file = next_file(batch, path, err);
     if (!file)
@@ -138,7 +138,12 @@ int em_batch_add_png(em_batch *batch, const char *path, const em_png_image *imag
     void *pixels = file_buffer(file, bytes);
     if (!pixels)
         return em_error_set(err, EM_EXIT_OUTPUT, path, 0, 0, "out of memory");
-    memcpy(pixels, image->pixels, bytes);
+    size_t row = bytes / (size_t)image->height;
+    for (int y = 0; y < image->height; y++)
+        memcpy((unsigned char *)pixels + (size_t)y * row,
+               (const unsigned char *)image->pixels +
+                   (size_t)(bottom_up ? image->height - 1 - y : y) * row,
+               row);
     file->exr = false;
     file->png = *image;
     file->png.pixels = pixels;
@@ -148,7 +153,7 @@ int em_batch_add_png(em_batch *batch, const char *path, const em_png_image *imag
 }
 
 int em_batch_add_exr(em_batch *batch, const char *path, const em_exr_format *format,
-                     const em_exr_plane *planes, int plane_count,
+                     const em_exr_plane *planes, int plane_count, bool bottom_up,
                      const em_exr_metadata *metadata, em_error *err)
 {
     em_batch_file *file = next_file(batch, path, err);
@@ -160,10 +165,14 @@ int em_batch_add_exr(em_batch *batch, const char *path, const em_exr_format *for
     float *values = file_buffer(file, pixels * sizeof(float) * (size_t)plane_count);
     if (!values)
         return em_error_set(err, EM_EXIT_OUTPUT, path, 0, 0, "out of memory");
+    size_t width = (size_t)format->width;
     for (int p = 0; p < plane_count; p++) { /* each channel packed on its own */
         float *plane = values + pixels * (size_t)p;
-        for (size_t i = 0; i < pixels; i++)
-            plane[i] = planes[p].values[i * (size_t)planes[p].stride];
+        for (int y = 0; y < format->height; y++) {
+            size_t from = (size_t)(bottom_up ? format->height - 1 - y : y) * width;
+            for (size_t x = 0; x < width; x++)
+                plane[(size_t)y * width + x] = planes[p].values[(from + x) * (size_t)planes[p].stride];
+        }
         file->planes[p] = (em_exr_plane){planes[p].name, plane, 1};
     }
     file->exr = true;

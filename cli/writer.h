@@ -62,11 +62,12 @@ int em_writer_start(em_writer *writer, em_error *err);
  * written before, *report says so (report->row >= 0); its error, if any, is returned. */
 em_batch *em_writer_acquire(em_writer *writer, em_batch_report *report, em_error *err);
 
-/* Adds a PNG or EXR file to the batch, copying the pixels. */
+/* Adds a PNG or EXR file to the batch, copying the pixels (turned upright when the
+ * rows come bottom first, as from a GL read-back). */
 int em_batch_add_png(em_batch *batch, const char *path, const em_png_image *image,
-                     const em_png_text *text, em_error *err);
+                     bool bottom_up, const em_png_text *text, em_error *err);
 int em_batch_add_exr(em_batch *batch, const char *path, const em_exr_format *format,
-                     const em_exr_plane *planes, int plane_count,
+                     const em_exr_plane *planes, int plane_count, bool bottom_up,
                      const em_exr_metadata *metadata, em_error *err);
 
 void em_writer_submit(em_writer *writer, em_batch *batch);

@@ -434,6 +434,35 @@ void em_pipeline_read_float(em_pipeline *p, bool hdr, float *rgba)
     read_target(p, hdr ? p->hdr_fbo : p->aov_fbo, GL_FLOAT, sizeof(float), rgba);
 }
 
+void em_pipeline_capture(em_pipeline *p, int set, bool hdr)
+{
+    size_t sample_bytes = hdr ? sizeof(float) : (p->bit_depth == 16 ? 2 : 1);
+    GLsizeiptr bytes = (GLsizeiptr)((size_t)p->width * p->height * 4 * sample_bytes);
+    if (!p->pack_buffers[set])
+        glCreateBuffers(1, &p->pack_buffers[set]);
+    if (p->pack_sizes[set] < bytes) { /* once: frames keep their size */
+        glNamedBufferData(p->pack_buffers[set], bytes, NULL, GL_STREAM_READ);
+        p->pack_sizes[set] = bytes;
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, hdr ? p->hdr_fbo : p->output_fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, p->pack_buffers[set]);
+    GLenum type = hdr ? GL_FLOAT : (p->bit_depth == 16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE);
+    glReadPixels(0, 0, p->width, p->height, GL_RGBA, type, NULL);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+}
+
+const void *em_pipeline_map_capture(em_pipeline *p, int set)
+{
+    return glMapNamedBufferRange(p->pack_buffers[set], 0, p->pack_sizes[set], GL_MAP_READ_BIT);
+}
+
+void em_pipeline_unmap_capture(em_pipeline *p, int set)
+{
+    glUnmapNamedBuffer(p->pack_buffers[set]);
+}
+
 void em_pipeline_destroy(em_pipeline *p)
 {
     em_gpu_scene_free(&p->gpu);
@@ -445,6 +474,7 @@ void em_pipeline_destroy(em_pipeline *p)
                              p->output_fbo, p->aov_fbo};
     glDeleteFramebuffers(sizeof framebuffers / sizeof framebuffers[0], framebuffers);
     glDeleteBuffers(1, &p->light_buffer);
+    glDeleteBuffers(2, p->pack_buffers);
     glDeleteVertexArrays(1, &p->empty_vertex_array);
     em_programs_destroy(&p->programs);
     memset(p, 0, sizeof *p);

@@ -39,6 +39,8 @@ typedef struct {
     GLuint output_fbo, output_texture;
     GLuint aov_fbo, aov_texture;
     GLuint noise_texture;
+    GLuint pack_buffers[2];           /* asynchronous read-back, two frames alternating */
+    GLsizeiptr pack_sizes[2];
     GLuint light_buffer;
     GLsizeiptr light_buffer_capacity; /* bytes */
     GLuint empty_vertex_array;        /* full-screen passes take no attributes */
@@ -73,6 +75,14 @@ void em_pipeline_read_output(em_pipeline *pipeline, void *pixels);
 /* Reads the HDR beauty (hdr = true) or the AOV target as width*height RGBA floats, top
  * row first. */
 void em_pipeline_read_float(em_pipeline *pipeline, bool hdr, float *rgba);
+
+/* Asynchronous read-back: starts copying the output target (or, hdr, the HDR beauty as
+ * floats) into pixel buffer `set` (0 or 1) and returns at once; map it after the next
+ * frame has been submitted, so that the copy overlaps with rendering. The mapped rows
+ * are bottom row first, as GL keeps them. */
+void em_pipeline_capture(em_pipeline *pipeline, int set, bool hdr);
+const void *em_pipeline_map_capture(em_pipeline *pipeline, int set);
+void em_pipeline_unmap_capture(em_pipeline *pipeline, int set);
 
 void em_pipeline_destroy(em_pipeline *pipeline);
 

@@ -132,6 +132,12 @@ void em_timer_end_frame(em_timer *timer, const em_frame_timing *counts)
     timer->frames_begun++;
 }
 
+void em_timer_add_cpu_row(em_timer *timer, long row, em_pass pass, double seconds)
+{
+    if (timer && timer->enabled && row >= timer->frames_done && row <= timer->frames_begun)
+        timer->pending[row % EM_TIMER_SLOTS].pass_ms[pass] += seconds * 1e3;
+}
+
 void em_timer_written(em_timer *timer, long row, double encode_seconds, double write_seconds)
 {
     if (!timer || !timer->enabled || row < timer->frames_done || row >= timer->frames_begun)

@@ -92,6 +92,9 @@ long em_timer_next_row(const em_timer *timer);
 /* Ends the frame's GPU and read-back part. */
 void em_timer_end_frame(em_timer *timer, const em_frame_timing *counts);
 
+/* CPU time of an earlier frame's row, not yet logged (asynchronous read-back). */
+void em_timer_add_cpu_row(em_timer *timer, long row, em_pass pass, double seconds);
+
 /* The writer thread has written the files of row `row`, taking these times. */
 void em_timer_written(em_timer *timer, long row, double encode_seconds, double write_seconds);
 

@@ -6,7 +6,7 @@
 source "$(dirname "$0")/tap.sh"
 
 DEMO="$REPO_ROOT/scenes/demo.txt"
-SIZE=160x90
+SIZE=320x180
 
 # decodable PNG: emerald compare reads it (exit 3 when it cannot)
 decodes() {
