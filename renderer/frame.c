@@ -138,6 +138,19 @@ static void set_light(em_light *light, const float position[3], const float colo
                         {color[0], color[1], color[2], 1.0f}};
 }
 
+/* A light whose sphere of influence misses the view frustum lights nothing visible:
+ * dropping it changes no pixel. The order of the others is kept, and with it the order
+ * in which the shader adds them up, so frames stay byte-identical to --no-cull. */
+static void keep_lights_in_view(em_frame_state *state)
+{
+    int kept = 0;
+    for (int i = 0; i < state->light_count; i++)
+        if (em_frustum_sphere_visible(&state->camera, state->lights[i].position,
+                                      state->lights[i].position[3]))
+            state->lights[kept++] = state->lights[i];
+    state->light_count = kept;
+}
+
 static void place_lights(em_frame_state *state, const em_scene *scene,
                          const em_render_options *options)
 {
@@ -158,6 +171,8 @@ static void place_lights(em_frame_state *state, const em_scene *scene,
     /* --lights N: an explicit request (benchmarks, sweeps), never a silent cap */
     state->light_count = options->light_limit >= 0 && options->light_limit < count
                              ? options->light_limit : count;
+    if (options->cull)
+        keep_lights_in_view(state);
 }
 
 /* Automatic framing: the whole bounding sphere fits the vertical field of view, seen from
@@ -237,7 +252,7 @@ void em_frame_evaluate(em_frame_state *state, const em_scene *scene, const em_as
     state->time = (double)frame * options->time_step;
     for (int i = 0; i < scene->instance_count; i++)
         instance_matrix(scene, &scene->instances[i], state->time, state->instance_matrices[i]);
-    place_lights(state, scene, options);
     place_camera(state, camera_source, options);
+    place_lights(state, scene, options);
     cull_meshes(state, scene, assets, options->cull);
 }

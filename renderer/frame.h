@@ -44,7 +44,7 @@ typedef struct {
     em_camera camera;
     mat4 *instance_matrices;
     em_light *lights;
-    int light_count;
+    int light_count; /* the lights that reach the view (all of them with --no-cull) */
     em_draw_item *lit_draws;  /* visible meshes of [models] instances */
     int lit_draw_count;
     em_draw_item *flat_draws; /* visible meshes of [flat] instances */
