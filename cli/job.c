@@ -25,14 +25,6 @@ static bool is_model_file(const char *path)
     return aiIsExtensionSupported(dot) == AI_TRUE;
 }
 
-static char *copy_text(const char *text)
-{
-    size_t length = strlen(text) + 1;
-    char *copy = malloc(length);
-    if (copy)
-        memcpy(copy, text, length);
-    return copy;
-}
 
 /* A scene of one static instance of the model, at the origin for now. */
 static int model_scene(const char *path, bool z_up, em_scene *scene)
@@ -42,8 +34,8 @@ static int model_scene(const char *path, bool z_up, em_scene *scene)
         fprintf(stderr, "emerald: error: %s: cannot read the model file\n", path);
         return EM_EXIT_INPUT;
     }
-    scene->file_path = copy_text(path);
-    scene->folder = copy_text(".");
+    scene->file_path = strdup(path);
+    scene->folder = strdup(".");
     scene->instances = calloc(1, sizeof *scene->instances);
     if (!scene->file_path || !scene->folder || !scene->instances) {
         em_scene_free(scene);
@@ -52,8 +44,8 @@ static int model_scene(const char *path, bool z_up, em_scene *scene)
     }
     scene->instance_count = 1;
     em_instance_def *instance = scene->instances;
-    instance->model_path = copy_text(path);
-    instance->resolved_path = copy_text(path);
+    instance->model_path = strdup(path);
+    instance->resolved_path = strdup(path);
     instance->scale = 1.0f;
     instance->anim_id = -1;
     /* Rx(-rx) with rx = pi/2 turns +Z to +Y */

@@ -30,14 +30,6 @@ static const unsigned POST_FLAGS = aiProcess_Triangulate | aiProcess_GenNormals 
 
 /* ---------------------------------------------------------------- small helpers */
 
-static char *copy_string(const char *text)
-{
-    size_t length = strlen(text) + 1;
-    char *copy = malloc(length);
-    if (copy)
-        memcpy(copy, text, length);
-    return copy;
-}
 
 static void *grow(void *array, int count, size_t element_size)
 {
@@ -79,7 +71,7 @@ static int add_image(em_assets *assets, const char *name, unsigned char *pixels,
                      int height)
 {
     em_texture *images = grow(assets->images, assets->image_count, sizeof *images);
-    char *name_copy = copy_string(name);
+    char *name_copy = strdup(name);
     if (images)
         assets->images = images;
     if (!images || !name_copy) {
@@ -728,7 +720,7 @@ static int import_model(em_assets *assets, const char *path, const em_instance_d
 {
     import_origin origin = {scene_file, instance->line, instance->path_column};
     memset(model, 0, sizeof *model);
-    model->path = copy_string(path);
+    model->path = strdup(path);
     if (!model->path)
         return em_error_set(err, EM_EXIT_INPUT, scene_file, instance->line,
                             instance->path_column, "out of memory importing %s", path);
@@ -749,7 +741,7 @@ int em_assets_import_memory(const void *data, size_t size, const char *format_hi
         return em_error_set(err, EM_EXIT_INPUT, NULL, 0, 0, "out of memory importing %s", name);
     assets->model_count = 1;
     em_model *model = &assets->models[0];
-    model->path = copy_string(name);
+    model->path = strdup(name);
     if (!model->path)
         return em_error_set(err, EM_EXIT_INPUT, NULL, 0, 0, "out of memory importing %s", name);
     if (size == 0 || size > UINT_MAX) /* Assimp takes an unsigned length, and not 0 */

@@ -65,22 +65,6 @@ static int prefix_path(em_error *err, const char *path)
 
 /* ------------------------------------------------------------------ PNG */
 
-typedef struct {
-    char message[256];
-} png_failure;
-
-static void on_png_error(png_structp png, png_const_charp message)
-{
-    png_failure *failure = png_get_error_ptr(png);
-    snprintf(failure->message, sizeof failure->message, "%s", message);
-    png_longjmp(png, 1);
-}
-
-static void on_png_warning(png_structp png, png_const_charp message)
-{
-    (void)png;
-    (void)message;
-}
 
 /* What decode_png fills; the caller's object, so that nothing it needs after a longjmp
  * lives in the function that called setjmp. */
@@ -147,9 +131,9 @@ static int png_to_image(const png_pixels *pixels, em_image *image, const char *p
 
 static int load_png(const char *path, FILE *file, em_image *image, em_error *err)
 {
-    png_failure failure = {{0}};
-    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &failure, on_png_error,
-                                             on_png_warning);
+    em_png_failure failure = {{0}};
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &failure, em_png_on_error,
+                                             em_png_on_warning);
     png_infop info = png ? png_create_info_struct(png) : NULL;
     png_pixels pixels = {0};
     int rc;

@@ -72,18 +72,14 @@ int em_output_make_parent_folders(const char *path, em_error *err)
     return 0;
 }
 
-typedef struct {
-    char message[256];
-} png_failure;
-
-static void on_png_error(png_structp png, png_const_charp message)
+void em_png_on_error(png_structp png, png_const_charp message)
 {
-    png_failure *failure = png_get_error_ptr(png);
+    em_png_failure *failure = png_get_error_ptr(png);
     snprintf(failure->message, sizeof failure->message, "%s", message);
     png_longjmp(png, 1);
 }
 
-static void on_png_warning(png_structp png, png_const_charp message)
+void em_png_on_warning(png_structp png, png_const_charp message)
 {
     (void)png;
     (void)message;
@@ -133,10 +129,10 @@ static void flush_nothing(png_structp png)
 }
 
 static int encode_png(em_byte_buffer *buffer, const em_png_image *image, const em_png_text *text,
-                      png_failure *failure)
+                      em_png_failure *failure)
 {
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, failure, on_png_error,
-                                              on_png_warning);
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, failure, em_png_on_error,
+                                              em_png_on_warning);
     png_infop info = png ? png_create_info_struct(png) : NULL;
     if (!png || !info) {
         png_destroy_write_struct(&png, &info);
@@ -175,7 +171,7 @@ int em_output_encode_png(const em_png_image *image, const em_png_text *text,
                          em_byte_buffer *buffer, em_error *err)
 {
     buffer->size = 0;
-    png_failure failure = {{0}};
+    em_png_failure failure = {{0}};
     if (encode_png(buffer, image, text, &failure))
         return em_error_set(err, EM_EXIT_OUTPUT, NULL, 0, 0, "cannot encode a PNG: %s",
                             failure.message);

@@ -3,9 +3,18 @@
 #ifndef EM_OUTPUT_H
 #define EM_OUTPUT_H
 
+#include <png.h>
 #include <stddef.h>
 
 #include "error.h"
+
+/* libpng reports errors by longjmp: its handlers keep the message here (the error
+ * pointer of png_create_*_struct). Shared by every module that reads or writes PNG. */
+typedef struct {
+    char message[256];
+} em_png_failure;
+void em_png_on_error(png_structp png, png_const_charp message);
+void em_png_on_warning(png_structp png, png_const_charp message);
 
 /* Text stored in each PNG's tEXt chunks. */
 typedef struct {
