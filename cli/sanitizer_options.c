@@ -18,12 +18,20 @@
 #endif
 
 #ifdef EM_ADDRESS_SANITIZER
-/* Called by the sanitizer runtime at start-up; the name is its interface. */
+/* Called by the sanitizer runtime at start-up; the names are its interface. */
 const char *__lsan_default_suppressions(void);
 const char *__lsan_default_suppressions(void)
 {
     return "leak:libassimp.so\n"
            "leak:libstdc++.so\n";
+}
+
+/* The table of suppressions used, printed at exit, would only add noise to stderr,
+ * which the CLI tests read. */
+const char *__lsan_default_options(void);
+const char *__lsan_default_options(void)
+{
+    return "print_suppressions=0";
 }
 #else
 typedef int em_no_sanitizer_options; /* ISO C wants at least one declaration */

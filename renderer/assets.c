@@ -138,19 +138,6 @@ static const struct aiTexture *embedded_texture(const struct aiScene *ai_scene,
     return NULL;
 }
 
-/* stb_image decodes a JPEG that ends early without a word, greying out the rest. A whole
- * one has its end marker FF D9 (entropy-coded data never holds FF D9: a data byte FF is
- * always followed by 00), perhaps followed by padding. */
-static bool jpeg_cut_short(const unsigned char *bytes, size_t size)
-{
-    if (size < 4 || bytes[0] != 0xFF || bytes[1] != 0xD8)
-        return false;
-    for (size_t i = size - 1; i >= 3; i--)
-        if (bytes[i - 1] == 0xFF && bytes[i] == 0xD9)
-            return false;
-    return true;
-}
-
 /* A PNG's size straight from its IHDR chunk: stb_image's own header check refuses a very
  * large one as "unknown image type", which would hide the size limit from the message. */
 static bool png_header_size(const unsigned char *bytes, size_t size, long *width, long *height)
@@ -191,11 +178,6 @@ static unsigned char *decode_image(const char *model_path, const char *what,
     }
     if (!texture_size_allowed(*width, *height)) {
         warn_too_large(model_path, what, *width, *height);
-        return NULL;
-    }
-    if (jpeg_cut_short(bytes, size)) {
-        em_warn("%s: %s is cut short (a JPEG without its end marker); using the default",
-                model_path, what);
         return NULL;
     }
     unsigned char *pixels = stbi_load_from_memory(bytes, (int)size, width, height, &channels, 4);
@@ -633,7 +615,6 @@ static int convert_scene(em_assets *assets, const struct aiScene *ai_scene, cons
     return 0;
 }
 
-/* Converts what Assimp returned, or reports why it returned nothing; releases it. */
 /* Assimp 5.2's Triangulate asserts (and so aborts) when a mesh is marked as holding
  * polygons but has none: its PLY importer does that for some damaged files. */
 static const char *raw_scene_problem(const struct aiScene *ai_scene)
@@ -675,6 +656,7 @@ static const struct aiScene *post_process(const struct aiScene *ai_scene,
     return processed;
 }
 
+/* Converts what Assimp read, or reports why there is nothing; releases it. */
 static int finish_import(em_assets *assets, const struct aiScene *read,
                          const import_origin *origin, em_model *model, em_error *err)
 {
@@ -695,17 +677,24 @@ static const char *extension_of(const char *path)
     return dot && (!slash || dot > slash) ? dot + 1 : NULL;
 }
 
-/* em_model_guard_check on the file's first bytes. A file that cannot be read here is left
- * for Assimp to report. */
+/* Only a regular file is opened (opening a FIFO would block; Assimp would read a device
+ * forever), and em_model_guard_check judges its first bytes. A file that cannot be opened
+ * is left for Assimp to report. */
 static int guard_model_file(const char *path, char *why, size_t why_size)
 {
+    struct stat info;
+    if (stat(path, &info) != 0)
+        return 0;
+    if (!S_ISREG(info.st_mode)) {
+        snprintf(why, why_size, "not a regular file");
+        return -1;
+    }
     FILE *file = fopen(path, "rb");
     if (!file)
         return 0;
     unsigned char *head = malloc(EM_MODEL_GUARD_HEAD);
-    struct stat info;
     int status = 0;
-    if (head && fstat(fileno(file), &info) == 0 && S_ISREG(info.st_mode)) {
+    if (head) {
         size_t got = fread(head, 1, EM_MODEL_GUARD_HEAD, file);
         status = em_model_guard_check(head, got, (size_t)info.st_size, extension_of(path), why,
                                       why_size);

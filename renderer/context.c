@@ -59,6 +59,30 @@ static int query_devices(EGLDeviceEXT *devices, EGLint *count)
     return eglQueryDevicesEXT(EM_MAX_EGL_DEVICES, devices, count) ? 0 : -1;
 }
 
+static int create_current_context(EGLDisplay display, EGLConfig config,
+                                  const em_context_options *options, em_context *context)
+{
+    static const EGLint versions[][2] = {{4, 6}, {4, 5}};
+    for (size_t i = 0; i < sizeof versions / sizeof versions[0]; i++) {
+        EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, versions[i][0],
+                               EGL_CONTEXT_MINOR_VERSION, versions[i][1],
+                               EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                               EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                               EGL_CONTEXT_OPENGL_DEBUG, options->debug ? EGL_TRUE : EGL_FALSE,
+                               EGL_NONE};
+        EGLContext egl_context = eglCreateContext(display, config, EGL_NO_CONTEXT, attributes);
+        if (egl_context == EGL_NO_CONTEXT)
+            continue;
+        if (eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, egl_context)) {
+            context->display = display;
+            context->context = egl_context;
+            return 0;
+        }
+        eglDestroyContext(display, egl_context);
+    }
+    return -1;
+}
+
 /* Initialises the display and creates a current core context on it. */
 static int make_context(EGLDisplay display, const em_context_options *options,
                         em_context *context, attempt_log *log, const char *what)
@@ -73,25 +97,17 @@ static int make_context(EGLDisplay display, const em_context_options *options,
         eglTerminate(display);
         return -1;
     }
-    static const EGLint versions[][2] = {{4, 6}, {4, 5}};
-    for (size_t i = 0; i < sizeof versions / sizeof versions[0]; i++) {
-        EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, versions[i][0],
-                               EGL_CONTEXT_MINOR_VERSION, versions[i][1],
-                               EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                               EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                               EGL_CONTEXT_OPENGL_DEBUG, options->debug ? EGL_TRUE : EGL_FALSE,
-                               EGL_NONE};
-        EGLContext egl_context =
-            eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
-        if (egl_context == EGL_NO_CONTEXT)
-            continue;
-        if (eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, egl_context)) {
-            context->display = display;
-            context->context = egl_context;
+    /* EGL_KHR_no_config_context where the driver has it; else any OpenGL config */
+    EGLConfig configs[2] = {EGL_NO_CONFIG_KHR, NULL};
+    EGLint config_count = 0;
+    static const EGLint wanted[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    if (eglChooseConfig(display, wanted, &configs[1], 1, &config_count) && config_count == 1)
+        config_count = 2;
+    else
+        config_count = 1;
+    for (EGLint c = 0; c < config_count; c++)
+        if (create_current_context(display, configs[c], options, context) == 0)
             return 0;
-        }
-        eglDestroyContext(display, egl_context);
-    }
     log_attempt(log, what, "no OpenGL 4.5 core context without a surface");
     eglTerminate(display);
     return -1;

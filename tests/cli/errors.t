@@ -321,6 +321,11 @@ printf 'OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$B/faces-1e9.off"
 refused faces-1e9.off 'announces 1000000000 faces'
 head -c 3000 /dev/zero | tr '\0' '\377' >"$B/garbage.glb"
 refused garbage.glb '.'
+# Assimp leaks what it had read of this one (a facet of two vertices); under SAN=1 the
+# leak is suppressed as Assimp's (cli/sanitizer_options.c) and the exit status stays 3.
+printf 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid t\n' \
+    >"$B/two-vertex-facet.stl"
+refused two-vertex-facet.stl 'Invalid number of vertices'
 
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv nan 0 0\nv inf 0 0\nv 0 -inf 0\nv 1e30 0 0\nf 1 2 3\nf 1 2 4\nf 1 5 3\nf 6 2 3\nf 1 2 7\n' \
     >"$B/non-finite.obj"
@@ -336,6 +341,10 @@ kept all-nan.obj 'has no triangles'
 is_exit 3 "render MODEL: a damaged model on its own is refused" \
     -- "$EMERALD" render "$B/header-cut.ply" -s 32x24 -o "$B/x.png"
 like "$ERR" "^emerald: error: .*header-cut\\.ply.*no end_header line" "render MODEL: the message names the model"
+mkfifo "$B/fifo.obj" 2>/dev/null || mkdir -p "$B/fifo.obj"
+is_exit 3 "render MODEL: a FIFO as the model is refused, not opened (no hang)" \
+    -- timeout 60 "$EMERALD" render "$B/fifo.obj" -s 32x24 -o "$B/x.png"
+like "$ERR" "^emerald: error: .*fifo\\.obj.*not a regular file" "render MODEL: a FIFO: the message says why"
 
 # Textures: a warning naming the texture, and the default; the frame is still rendered.
 # png_header W H: a PNG signature and IHDR chunk claiming W x H, nothing more.

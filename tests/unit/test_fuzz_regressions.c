@@ -71,7 +71,8 @@ static int list_files(const char *folder, char ***names)
         (*names)[count++] = strdup(entry->d_name);
     }
     closedir(dir);
-    qsort(*names, (size_t)count, sizeof **names, compare_names);
+    if (count > 1) /* qsort wants a non-NULL array even for nothing */
+        qsort(*names, (size_t)count, sizeof **names, compare_names);
     return count;
 }
 
