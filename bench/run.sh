@@ -4,7 +4,7 @@
 # description of the machine.
 #   (a) render-only frame time (deferred + SSAO, nothing written) / the floor pass
 #       (one trivial full-screen pass into the same G-buffer targets, same size)
-#   (b) frame time writing PNG files / render-only
+#   (b) frame time writing PNG files / render-only (wall time of 20 frames each)
 #   (c) 1024 lights / 1 light (bench/lights.txt, --light-cutoff 0.004)
 #   (d) resident memory after 1000 frames / after 10
 # at 1280x720 on the demo and on bench/spider.txt (../shared/models). Targets:
@@ -31,6 +31,13 @@ median() {
 sweep_median() {
     awk -F, -v key="$2" 'NR > 1 && $1 == key { print $3 }' "$1"
 }
+# seconds of the frame loop of 20 frames, as `render -v` reports it
+loop_seconds() {
+    scene=$1
+    shift
+    "$EMERALD" render "$scene" -v -s $SIZE -f 0-19 "$@" 2>&1 |
+        sed -n 's/^emerald: 20 frames in \([0-9.]*\) s.*/\1/p'
+}
 ratio() {
     awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", (b > 0) ? a / b : 0 }'
 }
@@ -53,9 +60,10 @@ bench_scene() {
     "$EMERALD" sweep "$scene" -s $SIZE -f 0-4 --repeat 2 --set mode=deferred,floor \
         --csv "$work/$name-floor.csv" -q
     a=$(ratio "$(sweep_median "$work/$name-floor.csv" deferred)" "$(sweep_median "$work/$name-floor.csv" floor)")
-    "$EMERALD" render "$scene" -q -s $SIZE -f 0-9 --no-write -o "$work/$name/f_#.png" --timings "$work/$name-nowrite.csv"
-    "$EMERALD" render "$scene" -q -s $SIZE -f 0-9 -o "$work/$name/f_#.png" --timings "$work/$name-write.csv"
-    b=$(ratio "$(median "$work/$name-write.csv" total_ms)" "$(median "$work/$name-nowrite.csv" total_ms)")
+    # wall time of the whole frame loop (-v), the writer thread's last frame included
+    render_only=$(loop_seconds "$scene" --no-write -o "$work/$name/f_##.png")
+    with_png=$(loop_seconds "$scene" -o "$work/$name/f_##.png")
+    b=$(ratio "$with_png" "$render_only")
     "$EMERALD" render "$scene" -q -s "$MEMORY_SIZE" -f "0-$((MEMORY_FRAMES - 1))" --no-write \
         -o "$work/$name/m_#.png" --timings "$work/$name-memory.csv"
     early=$(awk -F, 'NR == 11 { print $NF }' "$work/$name-memory.csv")

@@ -1,4 +1,5 @@
-/* model_guard: header counts of PLY, OFF and GLB data checked against the data's size.
+/* model_guard: header counts of PLY, OFF and GLB data checked against the data's size,
+ * and a PLY header checked for its end.
  *
  * Each element a header announces takes at least one byte of the data, so a count larger
  * than the size is a damaged or hostile header, whatever the format's encoding. The scan

@@ -4,8 +4,9 @@
  * Assimp (5.2) trusts such numbers and allocates or loops over them before it reads any
  * further: an OFF header announcing 1e9 faces makes it construct 1e9 faces (minutes, and
  * gigabytes of memory, for a 30-byte file), a PLY element count of 4e9 makes it reserve
- * 48 GB, a GLB chunk length of 3.8e9 makes it zero-fill 3.8 GB. Later Assimp versions
- * check some of these themselves. No Assimp, no GL: plain bytes in, a verdict out. */
+ * 48 GB, a GLB chunk length of 3.8e9 makes it zero-fill 3.8 GB; and a PLY file cut short
+ * inside its header makes it loop forever. Later Assimp versions check some of these
+ * themselves. No Assimp, no GL: plain bytes in, a verdict out. */
 #ifndef EM_MODEL_GUARD_H
 #define EM_MODEL_GUARD_H
 
