@@ -692,13 +692,19 @@ static int guard_model_file(const char *path, char *why, size_t why_size)
     FILE *file = fopen(path, "rb");
     if (!file)
         return 0;
+    size_t size = (size_t)info.st_size;
     unsigned char *head = malloc(EM_MODEL_GUARD_HEAD);
-    int status = 0;
-    if (head) {
-        size_t got = fread(head, 1, EM_MODEL_GUARD_HEAD, file);
-        status = em_model_guard_check(head, got, (size_t)info.st_size, extension_of(path), why,
-                                      why_size);
+    size_t got = head ? fread(head, 1, EM_MODEL_GUARD_HEAD, file) : 0;
+    size_t wanted = head ? em_model_guard_wanted(head, got, size, extension_of(path)) : 0;
+    if (wanted > got) { /* a glTF's JSON, which goes on past the head */
+        unsigned char *more = realloc(head, wanted);
+        if (more)
+            got += fread(more + got, 1, wanted - got, file);
+        head = more ? more : head;
     }
+    int status = head ? em_model_guard_check(head, got, size, extension_of(path), why,
+                                             why_size)
+                      : 0;
     free(head);
     fclose(file);
     return status;

@@ -1,5 +1,5 @@
-/* model_guard: header counts of PLY, OFF and GLB data checked against the data's size,
- * and a PLY header checked for its end.
+/* model_guard: header counts of PLY, OFF and GLB data checked against the data's size, a
+ * PLY header checked for its end, and the MIME types of a glTF's JSON for their '/'.
  *
  * Each element a header announces takes at least one byte of the data, so a count larger
  * than the size is a damaged or hostile header, whatever the format's encoding. The scan
@@ -35,6 +35,12 @@ static void skip_line(cursor *c)
 static void skip_blanks(cursor *c)
 {
     while (c->at < c->end && (*c->at == ' ' || *c->at == '\t'))
+        c->at++;
+}
+
+static void skip_space(cursor *c)
+{
+    while (c->at < c->end && isspace(*c->at))
         c->at++;
 }
 
@@ -79,9 +85,13 @@ static bool at_word(const cursor *c, const char *word)
     return starts_with(c, word) && c->at + length < c->end && isspace(c->at[length]);
 }
 
-static bool is_ply(const cursor *c)
+/* Assimp's PLY reader takes any line starting with "ply", in any case, as its magic; it
+ * is picked by a .ply name, or else by the word "ply" in the data. */
+static bool is_ply(const cursor *c, bool by_name)
 {
-    return at_word(c, "ply") || at_word(c, "PLY"); /* Assimp's magic test */
+    if (c->end - c->at < 3 || strncasecmp((const char *)c->at, "ply", 3) != 0)
+        return false;
+    return by_name || c->end - c->at == 3 || !isalnum(c->at[3]);
 }
 
 /* Assimp 5.2 loops forever on a header that ends before its end_header line (a file cut
@@ -159,29 +169,114 @@ static int check_off(cursor c, size_t size, bool by_name, char *why, size_t why_
     return faces > size ? refuse(why, why_size, faces, "faces", size) : 0;
 }
 
-/* ---- GLB: the first chunk's length (the JSON of glTF 2, the scene of glTF 1) -------- */
+/* ---- glTF: the MIME types of its JSON ------------------------------------------------ */
+
+/* Assimp 5.2 takes an embedded image's file type from after the '/' of its MIME type
+ * ("image/png") without checking that there is one, and crashes when there is not. The
+ * JSON is scanned for the values of "mimeType" keys and for the media types of data URIs;
+ * each must hold a '/' (as every MIME type does). Values with escapes are not judged. */
+static bool mime_type_valid(const unsigned char *text, size_t length)
+{
+    return length == 0 || memchr(text, '/', length) || memchr(text, '\\', length);
+}
+
+static size_t data_uri_media_length(const unsigned char *text, size_t length)
+{
+    size_t n = strlen("data:");
+    if (length < n || memcmp(text, "data:", n) != 0)
+        return 0;
+    size_t end = n;
+    while (end < length && text[end] != ';' && text[end] != ',')
+        end++;
+    return end - n;
+}
+
+static int refuse_mime(char *why, size_t why_size, const unsigned char *text, size_t length)
+{
+    snprintf(why, why_size,
+             "a MIME type without a '/' (\"%.*s\"): not a valid glTF file (a damaged one)",
+             (int)(length < 40 ? length : 40), (const char *)text);
+    return -1;
+}
+
+static int check_gltf_json(cursor c, char *why, size_t why_size)
+{
+    bool value_of_mime = false;
+    while (c.at < c.end) {
+        if (*c.at++ != '"')
+            continue;
+        const unsigned char *text = c.at;
+        while (c.at < c.end && *c.at != '"')
+            c.at += *c.at == '\\' && c.at + 1 < c.end ? 2 : 1;
+        size_t length = (size_t)(c.at - text);
+        c.at += c.at < c.end; /* the closing quote */
+        cursor after = c;
+        skip_space(&after);
+        bool key = after.at < after.end && *after.at == ':';
+        size_t media = key ? 0 : data_uri_media_length(text, length);
+        if (value_of_mime && !key && !mime_type_valid(text, length))
+            return refuse_mime(why, why_size, text, length);
+        if (media && !mime_type_valid(text + strlen("data:"), media))
+            return refuse_mime(why, why_size, text + strlen("data:"), media);
+        value_of_mime = key && length == strlen("mimeType") && memcmp(text, "mimeType", length) == 0;
+    }
+    return 0;
+}
+
+static bool is_gltf_json(cursor c, const char *format)
+{
+    skip_space(&c);
+    return (format && strcasecmp(format, "gltf") == 0) || (c.at < c.end && *c.at == '{');
+}
+
+/* ---- GLB: the first chunk (the JSON of glTF 2, the scene of glTF 1) ------------------- */
+
+enum { GLB_LENGTH_OFFSET = 12, GLB_CHUNK_OFFSET = 20 }; /* after magic, version, length */
+
+static uint64_t glb_first_chunk_length(const unsigned char *head)
+{
+    const unsigned char *field = head + GLB_LENGTH_OFFSET;
+    return (uint64_t)field[0] | (uint64_t)field[1] << 8 | (uint64_t)field[2] << 16 |
+           (uint64_t)field[3] << 24;
+}
 
 static int check_glb(const unsigned char *head, size_t head_size, size_t size, char *why,
                      size_t why_size)
 {
-    enum { LENGTH_OFFSET = 12 }; /* after magic, version and total length */
-    if (head_size < LENGTH_OFFSET + 4)
+    if (head_size < GLB_LENGTH_OFFSET + 4)
         return 0;
-    const unsigned char *field = head + LENGTH_OFFSET;
-    uint64_t length = (uint64_t)field[0] | (uint64_t)field[1] << 8 |
-                      (uint64_t)field[2] << 16 | (uint64_t)field[3] << 24;
+    uint64_t length = glb_first_chunk_length(head);
     if (length > size)
         return refuse(why, why_size, length, "bytes of scene description", size);
-    return 0;
+    if (head_size <= GLB_CHUNK_OFFSET)
+        return 0;
+    size_t json_end = GLB_CHUNK_OFFSET + length < head_size ? GLB_CHUNK_OFFSET + length
+                                                             : head_size;
+    cursor json = {head + GLB_CHUNK_OFFSET, head + json_end};
+    return check_gltf_json(json, why, why_size);
+}
+
+size_t em_model_guard_wanted(const unsigned char *head, size_t head_size, size_t size,
+                             const char *format)
+{
+    cursor c = {head, head + head_size};
+    size_t wanted = head_size;
+    if (starts_with(&c, "glTF") && head_size >= GLB_LENGTH_OFFSET + 4)
+        wanted = GLB_CHUNK_OFFSET + glb_first_chunk_length(head); /* all of the JSON */
+    else if (is_gltf_json(c, format))
+        wanted = size;
+    return wanted < size ? wanted : size;
 }
 
 int em_model_guard_check(const unsigned char *head, size_t head_size, size_t size,
                          const char *format, char *why, size_t why_size)
 {
     cursor c = {head, head + head_size};
-    if (is_ply(&c))
+    if (is_ply(&c, format && strcasecmp(format, "ply") == 0))
         return check_ply(c, head_size, size, why, why_size);
     if (starts_with(&c, "glTF"))
         return check_glb(head, head_size, size, why, why_size);
+    if (is_gltf_json(c, format))
+        return check_gltf_json(c, why, why_size);
     return check_off(c, size, format && strcasecmp(format, "off") == 0, why, why_size);
 }

@@ -321,6 +321,13 @@ printf 'OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$B/faces-1e9.off"
 refused faces-1e9.off 'announces 1000000000 faces'
 head -c 3000 /dev/zero | tr '\0' '\377' >"$B/garbage.glb"
 refused garbage.glb '.'
+# Assimp 5.2 reads address 1 for an embedded image whose MIME type has no '/'.
+printf '%s' '{"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"material":0}]}],"materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}],"textures":[{"source":0}],"images":[{"uri":"data:imagepng;base64,AAAA"}],"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","max":[1,1,0],"min":[0,0,0]},{"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}],"bufferViews":[{"buffer":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6}],"buffers":[{"byteLength":42,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIA"}]}' \
+    >"$B/mime-without-slash.gltf"
+refused mime-without-slash.gltf 'MIME type without a .*imagepng'
+sed 's|data:imagepng|data:image/png|' "$B/mime-without-slash.gltf" >"$B/mime-with-slash.gltf"
+bad_model_scene mime-with-slash.gltf
+is_exit 0 "the same glTF with a valid MIME type loads" -- "$EMERALD" info "$B/mime-with-slash.gltf.txt"
 # Assimp leaks what it had read of this one (a facet of two vertices); under SAN=1 the
 # leak is suppressed as Assimp's (cli/sanitizer_options.c) and the exit status stays 3.
 printf 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid t\n' \
