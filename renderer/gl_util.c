@@ -43,6 +43,20 @@ static GLuint compile_shader(GLenum type, const char *name, const char *const *l
     return shader;
 }
 
+/* The linked program, or 0 with the driver's log in err (and the program deleted). */
+static GLuint checked_link(GLuint program, const char *what, em_error *err)
+{
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (ok)
+        return program;
+    char log[768];
+    glGetProgramInfoLog(program, sizeof log, NULL, log);
+    em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "shaders %s do not link: %s", what, log);
+    glDeleteProgram(program);
+    return 0;
+}
+
 GLuint em_gl_program(const char *vertex_name, const char *fragment_name,
                      const char *const *fragment_libraries, em_error *err)
 {
@@ -60,17 +74,9 @@ GLuint em_gl_program(const char *vertex_name, const char *fragment_name,
     glLinkProgram(program);
     glDeleteShader(vertex);
     glDeleteShader(fragment);
-    GLint ok = GL_FALSE;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[768];
-        glGetProgramInfoLog(program, sizeof log, NULL, log);
-        em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "shaders %s + %s do not link: %s",
-                     vertex_name, fragment_name, log);
-        glDeleteProgram(program);
-        return 0;
-    }
-    return program;
+    char what[256];
+    snprintf(what, sizeof what, "%s + %s", vertex_name, fragment_name);
+    return checked_link(program, what, err);
 }
 
 GLuint em_gl_texture(GLenum internal_format, int width, int height)
@@ -114,14 +120,5 @@ GLuint em_gl_compute_program(const char *name, const char *const *libraries, em_
     glAttachShader(program, shader);
     glLinkProgram(program);
     glDeleteShader(shader);
-    GLint ok = GL_FALSE;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[768];
-        glGetProgramInfoLog(program, sizeof log, NULL, log);
-        em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "shader %s does not link: %s", name, log);
-        glDeleteProgram(program);
-        return 0;
-    }
-    return program;
+    return checked_link(program, name, err);
 }
