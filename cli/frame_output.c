@@ -308,17 +308,33 @@ static int add_pending_file(em_frame_output *output, const void *pixels, em_erro
                             &output->pending.metadata, err);
 }
 
+/* Takes a free batch for the files of timing row `row`; the report of the batch written
+ * before goes to the timer. */
+static int open_batch(em_frame_output *output, long row, em_error *err)
+{
+    em_batch_report report;
+    if (!(output->batch = em_writer_acquire(&output->writer, &report, err)))
+        return -1;
+    report_to_timer(output, &report);
+    output->batch->row = row;
+    return 0;
+}
+
+/* Hands the batch to the writer thread, even empty: it carries the row. */
+static void submit_batch(em_frame_output *output)
+{
+    em_writer_submit(&output->writer, output->batch);
+    output->batch = NULL;
+}
+
 /* Maps the pending frame's pixel buffer and hands its file to the writer. */
 static int commit_pending(em_frame_output *output, em_pipeline *pipeline, em_error *err)
 {
     if (!output->pending.active)
         return 0;
     output->pending.active = false;
-    em_batch_report report;
-    if (!(output->batch = em_writer_acquire(&output->writer, &report, err)))
+    if (open_batch(output, output->pending.row, err))
         return -1;
-    report_to_timer(output, &report);
-    output->batch->row = output->pending.row;
     double start = em_wall_seconds();
     const void *pixels = em_pipeline_map_capture(pipeline, output->pending.set);
     int status = pixels ? add_pending_file(output, pixels, err)
@@ -328,8 +344,7 @@ static int commit_pending(em_frame_output *output, em_pipeline *pipeline, em_err
         em_pipeline_unmap_capture(pipeline, output->pending.set);
     em_timer_add_cpu_row(output->timer, output->pending.row, EM_PASS_READBACK,
                          em_wall_seconds() - start);
-    em_writer_submit(&output->writer, output->batch);
-    output->batch = NULL;
+    submit_batch(output);
     return status;
 }
 
@@ -376,14 +391,10 @@ int em_frame_output_write(em_frame_output *output, em_pipeline *pipeline,
         return capture_plain_frame(output, pipeline, state, scene, options, frame, path, &text, err);
     if (commit_pending(output, pipeline, err)) /* keep frames in order */
         return -1;
-    em_batch_report report;
-    if (!(output->batch = em_writer_acquire(&output->writer, &report, err)))
+    if (open_batch(output, output->timer ? em_timer_next_row(output->timer) : -1, err))
         return -1;
-    report_to_timer(output, &report);
-    output->batch->row = output->timer ? em_timer_next_row(output->timer) : -1;
     int status = write_frame_files(output, pipeline, state, scene, options, frame, path, &text, err);
-    em_writer_submit(&output->writer, output->batch); /* even empty: it carries the row */
-    output->batch = NULL;
+    submit_batch(output);
     return status;
 }
 

@@ -46,7 +46,7 @@ typedef struct {
     GLuint empty_vertex_array;        /* full-screen passes take no attributes */
     em_programs programs;
     em_gpu_scene gpu;
-    float kernel[256][3];
+    float kernel[EM_MAX_SSAO_SAMPLES][3];
     int kernel_samples; /* how many of kernel were generated */
 } em_pipeline;
 

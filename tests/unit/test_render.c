@@ -59,14 +59,13 @@ static const char LIT_PLANE_SCENE[] =
     "[lights]\n3 0 4 | 0.8 0.8 0.8\n"
     "[models]\n%s 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n";
 
-static int render_centre(const char *scene_name, const char *model, const char *png_name,
-                         int centre[3])
+/* Renders a scene file of the folder (SSAO off, extra options added) and reads the
+ * centre pixel of the frame. */
+static int centre_of_render(const char *scene_name, const char *extra, const char *png_name,
+                            int centre[3])
 {
-    char scene[1024];
-    snprintf(scene, sizeof scene, LIT_PLANE_SCENE, model);
-    write_text_file(folder, scene_name, scene);
-    int rc = run_emerald("render %s/%s -s %dx%d --ssao off -q -o %s/%s", folder, scene_name,
-                         SIZE, SIZE, folder, png_name);
+    int rc = run_emerald("render %s/%s -s %dx%d --ssao off -q %s -o %s/%s", folder, scene_name,
+                         SIZE, SIZE, extra, folder, png_name);
     char path[1024];
     snprintf(path, sizeof path, "%s/%s", folder, png_name);
     test_image image;
@@ -79,14 +78,31 @@ static int render_centre(const char *scene_name, const char *model, const char *
     return 0;
 }
 
+/* The lit plane scene with the given model, rendered; its centre pixel. */
+static int render_centre(const char *scene_name, const char *model, const char *png_name,
+                         int centre[3])
+{
+    char scene[1024];
+    snprintf(scene, sizeof scene, LIT_PLANE_SCENE, model);
+    write_text_file(folder, scene_name, scene);
+    return centre_of_render(scene_name, "", png_name, centre);
+}
+
+/* The 8-bit answer at the plane's centre for a surface normal (unit), with the light of
+ * LIT_PLANE_SCENE and the camera 10 units in front. */
+static double plane_answer(const double normal[3])
+{
+    double light[3] = {3, 0, 4};
+    return srgb_encode(shade(stored_albedo(0.5), 10.0, normal, light, 0.8, 10)) * 255;
+}
+
 static void test_plane_facing_light(void)
 {
     write_plane("plane.obj", "plane.mtl", "newmtl surface\nKd 0.5 0.5 0.5\nNs 30\n");
     int centre[3];
     int rc = render_centre("plane.txt", "plane.obj", "plane.png", centre);
     TAP_OK(rc == 0, "the lit plane renders");
-    double normal[3] = {0, 0, 1}, light[3] = {3, 0, 4};
-    double expected = srgb_encode(shade(stored_albedo(0.5), 10.0, normal, light, 0.8, 10)) * 255;
+    double expected = plane_answer((const double[]){0, 0, 1});
     for (int c = 0; c < 3; c++)
         TAP_NEAR(centre[c], expected, 2.0, "centre pixel channel %d matches the Phong formula", c);
 }
@@ -99,19 +115,12 @@ static void test_camera_path_file(void)
                     "[camera]\nposition 0 0 10\nlook_at 30 0 0\n[lights]\n3 0 4 | 0.8 0.8 0.8\n"
                     "[models]\nplane.obj 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n");
     write_text_file(folder, "camera.txt", "[camera]\nposition 0 0 10\nlook_at 0 0 0\n");
-    int rc = run_emerald("render %s/aside.txt --camera-path %s/camera.txt -s %dx%d --ssao off -q "
-                         "-o %s/aside.png", folder, folder, SIZE, SIZE, folder);
-    char path[1024];
-    snprintf(path, sizeof path, "%s/aside.png", folder);
-    test_image image;
-    TAP_OK(rc == 0 && read_png_rgb(path, &image) == 0, "--camera-path renders");
-    if (rc != 0)
-        return;
-    double normal[3] = {0, 0, 1}, light[3] = {3, 0, 4};
-    double expected = srgb_encode(shade(stored_albedo(0.5), 10.0, normal, light, 0.8, 10)) * 255;
-    TAP_NEAR(pixel_at(&image, SIZE / 2, SIZE / 2)[1], expected, 2.0,
+    char camera[1100];
+    snprintf(camera, sizeof camera, "--camera-path %s/camera.txt", folder);
+    int centre[3] = {-1, -1, -1};
+    TAP_OK(centre_of_render("aside.txt", camera, "aside.png", centre) == 0, "--camera-path renders");
+    TAP_NEAR(centre[1], plane_answer((const double[]){0, 0, 1}), 2.0,
              "the camera of the --camera-path file replaces the scene's");
-    free(image.rgb);
 }
 
 /* 1024 lights of 0.8/1024 each at the same place must add up to the one light above: a
@@ -127,19 +136,10 @@ static void test_many_lights(void)
     snprintf(scene + used, size - (size_t)used, "[models]\nplane.obj 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n");
     write_text_file(folder, "many.txt", scene);
     free(scene);
-    int rc = run_emerald("render %s/many.txt -s %dx%d --ssao off -q -o %s/many.png", folder,
-                         SIZE, SIZE, folder);
-    char path[1024];
-    snprintf(path, sizeof path, "%s/many.png", folder);
-    test_image image;
-    TAP_OK(rc == 0 && read_png_rgb(path, &image) == 0, "a scene with 1024 lights renders");
-    if (rc != 0)
-        return;
-    double normal[3] = {0, 0, 1}, light[3] = {3, 0, 4};
-    double expected = srgb_encode(shade(stored_albedo(0.5), 10.0, normal, light, 0.8, 10)) * 255;
-    TAP_NEAR(pixel_at(&image, SIZE / 2, SIZE / 2)[1], expected, 2.0,
+    int centre[3] = {-1, -1, -1};
+    TAP_OK(centre_of_render("many.txt", "", "many.png", centre) == 0, "a scene with 1024 lights renders");
+    TAP_NEAR(centre[1], plane_answer((const double[]){0, 0, 1}), 2.0,
              "1024 lights of 1/1024 add up to one light: none is dropped");
-    free(image.rgb);
 }
 
 /* ---------------------------------------------------------------- normal map */
@@ -165,8 +165,7 @@ static double texel_normal_shade(int r, int g, int b)
     double length = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     for (int i = 0; i < 3; i++)
         n[i] /= length;
-    double light[3] = {3, 0, 4};
-    return srgb_encode(shade(stored_albedo(0.5), 10.0, n, light, 0.8, 10)) * 255;
+    return plane_answer(n);
 }
 
 static void test_normal_map(void)
