@@ -403,6 +403,17 @@ static void repair_frame(em_vertex *vertex)
         fallback_tangent(n, t);
 }
 
+/* The handedness of a frame: the sign of dot(cross(N, T), B) for Assimp's bitangent B
+ * (its glTF importer builds B from TANGENT.w, CalcTangentSpace from the texture
+ * coordinates), +1 where there is none or it is degenerate. */
+static float handedness(const float *n, const float *t, const float *b)
+{
+    float c[3] = {n[1] * t[2] - n[2] * t[1], n[2] * t[0] - n[0] * t[2],
+                  n[0] * t[1] - n[1] * t[0]};
+    float d = c[0] * b[0] + c[1] * b[1] + c[2] * b[2];
+    return d < 0 ? -1.0f : 1.0f;
+}
+
 static void fill_vertex(const struct aiMesh *source, unsigned i, const struct aiMatrix4x4 *m,
                         const struct aiMatrix3x3 *normal_matrix, em_vertex *vertex)
 {
@@ -410,16 +421,20 @@ static void fill_vertex(const struct aiMesh *source, unsigned i, const struct ai
     transform_point(m, &source->mVertices[i], vertex->position);
     if (source->mNormals)
         transform_direction(normal_matrix, &source->mNormals[i], vertex->normal);
+    float bitangent[3] = {0, 0, 0};
     if (source->mTangents) {
         struct aiMatrix3x3 linear;
         aiMatrix3FromMatrix4(&linear, m);
         transform_direction(&linear, &source->mTangents[i], vertex->tangent);
+        if (source->mBitangents)
+            transform_direction(&linear, &source->mBitangents[i], bitangent);
     }
     if (source->mTextureCoords[0]) {
         vertex->uv[0] = source->mTextureCoords[0][i].x;
         vertex->uv[1] = source->mTextureCoords[0][i].y;
     }
     repair_frame(vertex);
+    vertex->tangent[3] = handedness(vertex->normal, vertex->tangent, bitangent);
 }
 
 /* Bounds count only vertices that triangles use: files may carry stray unused ones. */

@@ -16,12 +16,14 @@
 #include "error.h"
 #include "scene.h"
 
-/* Interleaved vertex: position, normal, texture coordinate, tangent. */
+/* Interleaved vertex: position, normal, texture coordinate, tangent. tangent[3] is the
+ * frame's handedness, +1 or -1: the bitangent is tangent[3] * cross(normal, tangent), so
+ * that mirrored texture coordinates (w = -1 in glTF) map normals the right way. */
 typedef struct {
     float position[3];
     float normal[3];
     float uv[2];
-    float tangent[3];
+    float tangent[4];
 } em_vertex;
 
 typedef struct {

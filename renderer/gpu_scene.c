@@ -63,7 +63,7 @@ static void describe_vertex_layout(GLuint vertex_array)
         {0, 3, offsetof(em_vertex, position)},
         {1, 3, offsetof(em_vertex, normal)},
         {2, 2, offsetof(em_vertex, uv)},
-        {3, 3, offsetof(em_vertex, tangent)},
+        {3, 4, offsetof(em_vertex, tangent)},
     };
     for (size_t a = 0; a < sizeof attributes / sizeof attributes[0]; a++) {
         glEnableVertexArrayAttrib(vertex_array, attributes[a].location);

@@ -3,6 +3,7 @@
 in vec3 v_world_position;
 in vec3 v_normal;
 in vec3 v_tangent;
+in float v_handedness;
 in vec2 v_uv;
 
 uniform sampler2D u_diffuse_map;
@@ -31,7 +32,8 @@ vec3 em_mapped_normal(vec3 normal)
     if (dot(tangent, tangent) < 1e-12)
         return normal;
     tangent = normalize(tangent);
-    vec3 bitangent = cross(normal, tangent);
+    // w = -1 where the texture is mirrored (glTF TANGENT.w, Assimp's bitangent)
+    vec3 bitangent = (v_handedness < 0.0 ? -1.0 : 1.0) * cross(normal, tangent);
     vec3 texel = texture(u_normal_map, v_uv).rgb * 2.0 - 1.0;
     vec3 mapped = mat3(tangent, bitangent, normal) * texel;
     return dot(mapped, mapped) > 1e-12 ? normalize(mapped) : normal;
