@@ -13,6 +13,7 @@ static const em_aov_info AOVS[EM_AOV_COUNT] = {
     [EM_AOV_DEPTH] = {"depth", {"Z"}, 1, false},
     [EM_AOV_SSAO] = {"ssao", {"AO.Y"}, 1, false},
     [EM_AOV_SSAO_RAW] = {"ssao-raw", {"AO_raw.Y"}, 1, false},
+    [EM_AOV_EMISSION] = {"emission", {"emission.R", "emission.G", "emission.B"}, 3, true},
 };
 
 const em_aov_info *em_aov_describe(em_aov aov)
@@ -41,7 +42,7 @@ int em_aov_parse_list(const char *text, unsigned *set, char *message, size_t siz
             if (aov < 0) {
                 snprintf(message, size,
                          "unknown AOV \"%.*s\" (known: position, normal, albedo, specular, "
-                         "shininess, depth, ssao, ssao-raw, all)",
+                         "shininess, depth, ssao, ssao-raw, emission, all)",
                          (int)length, start);
                 return -1;
             }

@@ -16,6 +16,7 @@ typedef enum {
     EM_AOV_DEPTH,
     EM_AOV_SSAO,     /* blurred */
     EM_AOV_SSAO_RAW, /* before the blur */
+    EM_AOV_EMISSION, /* the material's emission, added unlit */
     EM_AOV_COUNT
 } em_aov;
 

@@ -13,11 +13,9 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "material_rules.h"
 #include "model_guard.h"
 #include "stb_image.h"
-
-/* The original's default when a material has no shininess (OBJ without Ns). */
-#define EM_DEFAULT_SHININESS 86.0f
 
 /* A model is read and validated first (READ_FLAGS), checked (raw_scene_problem), and only
  * then post-processed (POST_FLAGS): some of Assimp's steps abort the whole process, by an
@@ -80,7 +78,10 @@ static int add_image(em_assets *assets, const char *name, unsigned char *pixels,
         return EM_NO_IMAGE;
     }
     flip_rows(pixels, width, height);
-    images[assets->image_count] = (em_texture){pixels, width, height, name_copy};
+    bool has_alpha = false;
+    for (size_t i = 3; i < (size_t)width * height * 4 && !has_alpha; i += 4)
+        has_alpha = pixels[i] < 255;
+    images[assets->image_count] = (em_texture){pixels, width, height, name_copy, has_alpha};
     return assets->image_count++;
 }
 
@@ -319,10 +320,41 @@ static int material_image(em_assets *assets, const char *model_path,
 
 /* ---------------------------------------------------------------- materials */
 
+/* The maps beyond the original's three: emissive, occlusion (glTF, Assimp's LIGHTMAP
+ * slot), metallic-roughness (glTF, Assimp's UNKNOWN slot) and OBJ's map_d. */
+static void read_material_maps(em_assets *assets, const char *model_path,
+                               const struct aiScene *ai_scene, const struct aiMaterial *source,
+                               em_material *material)
+{
+    material->emissive_image = material_image(assets, model_path, ai_scene, source,
+                                              aiTextureType_EMISSIVE);
+    if (material->emissive_image != EM_NO_IMAGE &&
+        aiGetMaterialTextureCount(source, aiTextureType_EMISSIVE) > 0 &&
+        !material->metallic_roughness) {
+        /* an OBJ map_Ke without Ke would add nothing: the map alone then */
+        float *e = material->emissive_color;
+        if (e[0] == 0 && e[1] == 0 && e[2] == 0)
+            e[0] = e[1] = e[2] = 1.0f;
+    }
+    if (material->metallic_roughness) {
+        material->occlusion_image = material_image(assets, model_path, ai_scene, source,
+                                                   aiTextureType_LIGHTMAP);
+        material->metallic_roughness_image = material_image(assets, model_path, ai_scene,
+                                                            source, aiTextureType_UNKNOWN);
+    }
+    material->opacity_image = material_image(assets, model_path, ai_scene, source,
+                                             aiTextureType_OPACITY);
+    if (material->opacity_image != EM_NO_IMAGE) {
+        material->alpha_source = EM_ALPHA_OPACITY_MAP;
+        material->alpha_cutoff = 0.5f;
+    }
+}
+
 static void read_material(em_assets *assets, const char *model_path,
                           const struct aiScene *ai_scene, const struct aiMaterial *source,
                           em_material *material)
 {
+    *material = em_material_default();
     material->diffuse_image = material_image(assets, model_path, ai_scene, source,
                                              aiTextureType_DIFFUSE);
     material->specular_image = material_image(assets, model_path, ai_scene, source,
@@ -332,20 +364,8 @@ static void read_material(em_assets *assets, const char *model_path,
     if (material->normal_image == EM_NO_IMAGE)
         material->normal_image = material_image(assets, model_path, ai_scene, source,
                                                 aiTextureType_NORMALS);
-
-    struct aiColor4D diffuse = {1, 1, 1, 1};
-    aiGetMaterialColor(source, AI_MATKEY_COLOR_DIFFUSE, &diffuse);
-    material->diffuse_color[0] = diffuse.r;
-    material->diffuse_color[1] = diffuse.g;
-    material->diffuse_color[2] = diffuse.b;
-
-    float shininess = 0;
-    unsigned count = 1;
-    if (aiGetMaterialFloatArray(source, AI_MATKEY_SHININESS, &shininess, &count) !=
-            AI_SUCCESS ||
-        !(shininess > 0) || !isfinite(shininess))
-        shininess = EM_DEFAULT_SHININESS;
-    material->shininess = shininess / 3.0f;
+    em_material_read_factors(source, material);
+    read_material_maps(assets, model_path, ai_scene, source, material);
 }
 
 /* ---------------------------------------------------------------- meshes */

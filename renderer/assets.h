@@ -30,6 +30,7 @@ typedef struct {
     unsigned char *pixels; /* RGBA8, bottom row first (GL's texture origin) */
     int width, height;
     char *name;            /* file path, or "MODEL*N" for an embedded texture */
+    bool has_alpha;        /* some texel's alpha is under 255 */
 } em_texture;
 
 enum { EM_NO_IMAGE = -1 };
@@ -45,13 +46,33 @@ enum { EM_NO_IMAGE = -1 };
  * coordinates up to 1e18 cannot overflow a float). */
 #define EM_MAX_COORDINATE 1e18f
 
+/* What cuts a surface away (man/emerald.1, MATERIALS): nothing, an OBJ map_d (its alpha
+ * where it has one, else its red channel), or the glTF base colour's alpha. */
+typedef enum { EM_ALPHA_NONE, EM_ALPHA_OPACITY_MAP, EM_ALPHA_BASE_COLOR } em_alpha_source;
+
 typedef struct {
     int diffuse_image;  /* index into em_assets.images, or EM_NO_IMAGE */
     int specular_image;
     int normal_image;
     float diffuse_color[3]; /* used when there is no diffuse image */
     float shininess;        /* already divided by 3 (original's rule) */
+    /* read from the file beyond the original's fields (man/emerald.1, MATERIALS) */
+    float specular_intensity; /* Ks: scales the original's specular term */
+    bool tint_diffuse_map;    /* glTF: base colour factor times the texture */
+    int emissive_image;       /* sRGB, times emissive_color */
+    float emissive_color[3];
+    int occlusion_image;      /* glTF occlusion (red), times SSAO */
+    bool metallic_roughness;  /* glTF: Phong terms from metallic and roughness */
+    int metallic_roughness_image; /* G roughness, B metallic, times the factors */
+    float metallic, roughness;
+    em_alpha_source alpha_source;
+    int opacity_image;
+    float opacity;            /* glTF base colour alpha factor */
+    float alpha_cutoff;       /* surfaces with alpha under it are not drawn */
 } em_material;
+
+/* The material of meshes without one: the original's defaults. */
+em_material em_material_default(void);
 
 typedef struct {
     em_vertex *vertices;

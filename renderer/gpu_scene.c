@@ -34,21 +34,28 @@ static GLuint upload_image(const em_texture *image, GLenum internal_format)
     return texture;
 }
 
+static void upload_once(GLuint *textures, const em_assets *assets, int image,
+                        GLenum internal_format)
+{
+    if (image != EM_NO_IMAGE && !textures[image])
+        textures[image] = upload_image(&assets->images[image], internal_format);
+}
+
 static void upload_textures(em_gpu_scene *gpu, const em_assets *assets)
 {
+    for (int i = 0; i < assets->image_count; i++)
+        gpu->opacity_has_alpha[i] = assets->images[i].has_alpha;
     for (int m = 0; m < assets->model_count; m++) {
         const em_model *model = &assets->models[m];
         for (int i = 0; i < model->material_count; i++) {
             const em_material *material = &model->materials[i];
-            int diffuse = material->diffuse_image;
-            if (diffuse != EM_NO_IMAGE && !gpu->srgb_textures[diffuse])
-                gpu->srgb_textures[diffuse] =
-                    upload_image(&assets->images[diffuse], GL_SRGB8_ALPHA8);
-            int data_images[2] = {material->specular_image, material->normal_image};
-            for (int d = 0; d < 2; d++)
-                if (data_images[d] != EM_NO_IMAGE && !gpu->linear_textures[data_images[d]])
-                    gpu->linear_textures[data_images[d]] =
-                        upload_image(&assets->images[data_images[d]], GL_RGBA8);
+            upload_once(gpu->srgb_textures, assets, material->diffuse_image, GL_SRGB8_ALPHA8);
+            upload_once(gpu->srgb_textures, assets, material->emissive_image, GL_SRGB8_ALPHA8);
+            int data_images[] = {material->specular_image, material->normal_image,
+                                 material->occlusion_image, material->metallic_roughness_image,
+                                 material->opacity_image};
+            for (size_t d = 0; d < sizeof data_images / sizeof data_images[0]; d++)
+                upload_once(gpu->linear_textures, assets, data_images[d], GL_RGBA8);
         }
     }
 }
@@ -114,8 +121,9 @@ int em_gpu_scene_upload(em_gpu_scene *gpu, const em_assets *assets, em_error *er
     gpu->models = calloc(assets->model_count ? assets->model_count : 1, sizeof *gpu->models);
     gpu->srgb_textures = calloc(images, sizeof(GLuint));
     gpu->linear_textures = calloc(images, sizeof(GLuint));
+    gpu->opacity_has_alpha = calloc(images, sizeof(bool));
     gpu->image_count = assets->image_count;
-    if (!gpu->models || !gpu->srgb_textures || !gpu->linear_textures)
+    if (!gpu->models || !gpu->srgb_textures || !gpu->linear_textures || !gpu->opacity_has_alpha)
         return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "out of memory uploading the scene");
     for (int m = 0; m < assets->model_count; m++) {
         if (upload_model(&gpu->models[m], &assets->models[m]))
@@ -143,5 +151,6 @@ void em_gpu_scene_free(em_gpu_scene *gpu)
     free(gpu->models);
     free(gpu->srgb_textures);
     free(gpu->linear_textures);
+    free(gpu->opacity_has_alpha);
     memset(gpu, 0, sizeof *gpu);
 }

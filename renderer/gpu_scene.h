@@ -1,10 +1,11 @@
 /* gpu_scene: the scene's meshes and textures on the GPU, uploaded once before the first
  * frame: one vertex/index buffer pair per model, one texture per image and colour space
- * (diffuse maps are sRGB, specular and normal maps linear), mipmapped. */
+ * (diffuse and emissive maps are sRGB, the other maps linear), mipmapped. */
 #ifndef EM_GPU_SCENE_H
 #define EM_GPU_SCENE_H
 
 #include <epoxy/gl.h>
+#include <stdbool.h>
 
 #include "assets.h"
 #include "error.h"
@@ -26,6 +27,7 @@ typedef struct {
     int model_count;
     GLuint *srgb_textures;   /* per image; 0 where no material uses it as a diffuse map */
     GLuint *linear_textures; /* per image; 0 where no material uses it as data */
+    bool *opacity_has_alpha; /* per image: a map_d's alpha (true) or red (false) cuts */
     int image_count;
 } em_gpu_scene;
 

@@ -10,6 +10,8 @@
 
 /* ---------------------------------------------------------------- targets */
 
+enum { EM_GBUFFER_TARGETS = 4 };
+
 static GLuint framebuffer_with(const GLuint *colors, int color_count, GLuint depth)
 {
     GLuint fbo;
@@ -31,6 +33,7 @@ static int create_targets(em_pipeline *p, em_error *err)
     p->position_texture = em_gl_texture(GL_RGBA32F, w, h);
     p->normal_texture = em_gl_texture(GL_RGBA16F, w, h);
     p->albedo_texture = em_gl_texture(GL_SRGB8_ALPHA8, w, h);
+    p->emission_texture = em_gl_texture(GL_RGBA16F, w, h);
     p->depth_texture = em_gl_texture(GL_DEPTH_COMPONENT32F, w, h);
     p->ao_texture = em_gl_texture(GL_R16F, w, h);
     p->ao_blurred_texture = em_gl_texture(GL_R16F, w, h);
@@ -38,8 +41,9 @@ static int create_targets(em_pipeline *p, em_error *err)
     p->output_texture = em_gl_texture(p->bit_depth == 16 ? GL_RGBA16 : GL_RGBA8, w, h);
     p->aov_texture = em_gl_texture(GL_RGBA32F, w, h);
 
-    GLuint gbuffer[3] = {p->position_texture, p->normal_texture, p->albedo_texture};
-    p->gbuffer_fbo = framebuffer_with(gbuffer, 3, p->depth_texture);
+    GLuint gbuffer[EM_GBUFFER_TARGETS] = {p->position_texture, p->normal_texture,
+                                          p->albedo_texture, p->emission_texture};
+    p->gbuffer_fbo = framebuffer_with(gbuffer, EM_GBUFFER_TARGETS, p->depth_texture);
     p->ao_fbo = framebuffer_with(&p->ao_texture, 1, 0);
     p->blur_fbo = framebuffer_with(&p->ao_blurred_texture, 1, 0);
     p->hdr_fbo = framebuffer_with(&p->hdr_texture, 1, p->depth_texture);
@@ -97,11 +101,40 @@ int em_pipeline_create(em_pipeline *p, const em_render_options *options,
 
 /* ---------------------------------------------------------------- surface passes */
 
+/* The fields beyond the original's (man/emerald.1, MATERIALS). */
+static void set_file_material(const em_pipeline *p, const em_material_uniforms *u,
+                              const em_material *m)
+{
+    const em_gpu_scene *gpu = &p->gpu;
+    glUniform1f(u->specular_intensity, m->specular_intensity);
+    glUniform1i(u->tint_diffuse_map, m->tint_diffuse_map);
+    glUniform1i(u->has_emissive_map, m->emissive_image != EM_NO_IMAGE);
+    glUniform3fv(u->emissive_color, 1, m->emissive_color);
+    glUniform1i(u->has_occlusion_map, m->occlusion_image != EM_NO_IMAGE);
+    glUniform1i(u->metallic_roughness, m->metallic_roughness);
+    glUniform1i(u->has_metallic_roughness_map, m->metallic_roughness_image != EM_NO_IMAGE);
+    glUniform1f(u->metallic, m->metallic);
+    glUniform1f(u->roughness, m->roughness);
+    glUniform1i(u->alpha_source, (int)m->alpha_source);
+    glUniform1f(u->opacity, m->opacity);
+    glUniform1f(u->alpha_cutoff, m->alpha_cutoff);
+    if (m->emissive_image != EM_NO_IMAGE)
+        glBindTextureUnit(EM_UNIT_EMISSIVE_MAP, gpu->srgb_textures[m->emissive_image]);
+    if (m->occlusion_image != EM_NO_IMAGE)
+        glBindTextureUnit(EM_UNIT_OCCLUSION_MAP, gpu->linear_textures[m->occlusion_image]);
+    if (m->metallic_roughness_image != EM_NO_IMAGE)
+        glBindTextureUnit(EM_UNIT_METALLIC_ROUGHNESS_MAP,
+                          gpu->linear_textures[m->metallic_roughness_image]);
+    if (m->opacity_image != EM_NO_IMAGE) {
+        glBindTextureUnit(EM_UNIT_OPACITY_MAP, gpu->linear_textures[m->opacity_image]);
+        glUniform1i(u->opacity_has_alpha, p->gpu.opacity_has_alpha[m->opacity_image]);
+    }
+}
+
 static void set_material(const em_pipeline *p, const em_material_uniforms *u,
                          const em_model *model, int material_index)
 {
-    static const em_material default_material = {EM_NO_IMAGE, EM_NO_IMAGE, EM_NO_IMAGE,
-                                                 {1, 1, 1}, 86.0f / 3.0f};
+    const em_material default_material = em_material_default();
     const em_material *m =
         material_index >= 0 ? &model->materials[material_index] : &default_material;
     glUniform1i(u->has_diffuse_map, m->diffuse_image != EM_NO_IMAGE);
@@ -115,6 +148,7 @@ static void set_material(const em_pipeline *p, const em_material_uniforms *u,
         glBindTextureUnit(EM_UNIT_SPECULAR_MAP, p->gpu.linear_textures[m->specular_image]);
     if (m->normal_image != EM_NO_IMAGE)
         glBindTextureUnit(EM_UNIT_NORMAL_MAP, p->gpu.linear_textures[m->normal_image]);
+    set_file_material(p, u, m);
 }
 
 static void draw_mesh(const em_pipeline *p, int model_index, int mesh_index)
@@ -167,7 +201,7 @@ static void begin_surface_pass(const em_pipeline *p, GLuint fbo, int color_count
 static void geometry_pass(em_pipeline *p, const em_assets *assets, const em_frame_state *state)
 {
     static const float zero[4] = {0, 0, 0, 0};
-    begin_surface_pass(p, p->gbuffer_fbo, 3, zero);
+    begin_surface_pass(p, p->gbuffer_fbo, EM_GBUFFER_TARGETS, zero);
     glUseProgram(p->programs.geometry);
     draw_lit_meshes(p, &p->programs.geometry_material, assets, state);
 }
@@ -290,6 +324,7 @@ static void bind_gbuffer(const em_pipeline *p, const em_render_options *options)
     glBindTextureUnit(EM_UNIT_ALBEDO, p->albedo_texture);
     glBindTextureUnit(EM_UNIT_AO, ao_result(p, options));
     glBindTextureUnit(EM_UNIT_AO_RAW, p->ao_texture);
+    glBindTextureUnit(EM_UNIT_EMISSION, p->emission_texture);
 }
 
 /* A compute pass over 16x16 tiles, writing the HDR target as an image. */
@@ -328,7 +363,7 @@ static void resolve_pass(em_pipeline *p, const em_render_options *options)
 static void floor_pass(em_pipeline *p, em_timer *timer)
 {
     static const float zero[4] = {0, 0, 0, 0};
-    begin_surface_pass(p, p->gbuffer_fbo, 3, zero);
+    begin_surface_pass(p, p->gbuffer_fbo, EM_GBUFFER_TARGETS, zero);
     glDepthFunc(GL_ALWAYS);
     glUseProgram(p->programs.floor);
     glBindVertexArray(p->empty_vertex_array);
@@ -467,7 +502,7 @@ void em_pipeline_destroy(em_pipeline *p)
 {
     em_gpu_scene_free(&p->gpu);
     GLuint textures[] = {p->position_texture, p->normal_texture, p->albedo_texture,
-                         p->depth_texture, p->ao_texture, p->ao_blurred_texture,
+                         p->emission_texture, p->depth_texture, p->ao_texture, p->ao_blurred_texture,
                          p->hdr_texture, p->output_texture, p->aov_texture, p->noise_texture};
     glDeleteTextures(sizeof textures / sizeof textures[0], textures);
     GLuint framebuffers[] = {p->gbuffer_fbo, p->ao_fbo, p->blur_fbo, p->hdr_fbo,

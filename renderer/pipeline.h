@@ -6,6 +6,7 @@
  *   position  RGBA32F  world xyz, w = 1 where geometry was drawn (0 = background)
  *   normal    RGBA16F  world normal, shininess
  *   albedo    SRGB8_A8 albedo (sRGB storage keeps dark tones), specular intensity in A
+ *   emission  RGBA16F  emission (added unlit), the material's occlusion in A
  *   depth     DEPTH32F shared by the geometry/forward, lighting and flat passes
  *   ao, ao_blurred R16F  SSAO before and after the 4x4 blur
  *   hdr       RGBA16F  linear lit image, alpha = coverage
@@ -34,6 +35,7 @@ typedef struct {
     int width, height;
     int bit_depth;
     GLuint gbuffer_fbo, position_texture, normal_texture, albedo_texture, depth_texture;
+    GLuint emission_texture;
     GLuint ao_fbo, ao_texture, blur_fbo, ao_blurred_texture;
     GLuint hdr_fbo, hdr_texture;
     GLuint output_fbo, output_texture;

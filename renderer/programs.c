@@ -24,6 +24,24 @@ static void material_uniforms(GLuint program, em_material_uniforms *u)
     u->has_normal_map = uniform(program, "u_has_normal_map");
     u->diffuse_color = uniform(program, "u_diffuse_color");
     u->shininess = uniform(program, "u_shininess");
+    u->specular_intensity = uniform(program, "u_specular_intensity");
+    u->tint_diffuse_map = uniform(program, "u_tint_diffuse_map");
+    u->has_emissive_map = uniform(program, "u_has_emissive_map");
+    u->emissive_color = uniform(program, "u_emissive_color");
+    u->has_occlusion_map = uniform(program, "u_has_occlusion_map");
+    u->metallic_roughness = uniform(program, "u_metallic_roughness");
+    u->has_metallic_roughness_map = uniform(program, "u_has_metallic_roughness_map");
+    u->metallic = uniform(program, "u_metallic");
+    u->roughness = uniform(program, "u_roughness");
+    u->alpha_source = uniform(program, "u_alpha_source");
+    u->opacity_has_alpha = uniform(program, "u_opacity_has_alpha");
+    u->opacity = uniform(program, "u_opacity");
+    u->alpha_cutoff = uniform(program, "u_alpha_cutoff");
+    glProgramUniform1i(program, uniform(program, "u_emissive_map"), EM_UNIT_EMISSIVE_MAP);
+    glProgramUniform1i(program, uniform(program, "u_occlusion_map"), EM_UNIT_OCCLUSION_MAP);
+    glProgramUniform1i(program, uniform(program, "u_metallic_roughness_map"),
+                       EM_UNIT_METALLIC_ROUGHNESS_MAP);
+    glProgramUniform1i(program, uniform(program, "u_opacity_map"), EM_UNIT_OPACITY_MAP);
     glProgramUniform1i(program, uniform(program, "u_diffuse_map"), EM_UNIT_DIFFUSE_MAP);
     glProgramUniform1i(program, uniform(program, "u_specular_map"), EM_UNIT_SPECULAR_MAP);
     glProgramUniform1i(program, uniform(program, "u_normal_map"), EM_UNIT_NORMAL_MAP);

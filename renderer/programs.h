@@ -11,6 +11,9 @@
 typedef struct {
     GLint model, normal_matrix, view_projection;
     GLint has_diffuse_map, has_specular_map, has_normal_map, diffuse_color, shininess;
+    GLint specular_intensity, tint_diffuse_map, has_emissive_map, emissive_color,
+        has_occlusion_map, metallic_roughness, has_metallic_roughness_map, metallic,
+        roughness, alpha_source, opacity_has_alpha, opacity, alpha_cutoff;
 } em_material_uniforms;
 
 /* Lighting uniforms (shaders/shading.glsl), shared by the lighting and forward programs. */
@@ -60,6 +63,11 @@ enum {
     EM_UNIT_SPECULAR_MAP = 6,
     EM_UNIT_NORMAL_MAP = 7,
     EM_UNIT_AO_RAW = 8,
+    EM_UNIT_EMISSION = 9, /* G-buffer: emission, material occlusion */
+    EM_UNIT_EMISSIVE_MAP = 10,
+    EM_UNIT_OCCLUSION_MAP = 11,
+    EM_UNIT_METALLIC_ROUGHNESS_MAP = 12,
+    EM_UNIT_OPACITY_MAP = 13,
 };
 enum { EM_LIGHT_BUFFER_BINDING = 0 };
 

@@ -9,6 +9,7 @@ layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
 layout(binding = EM_UNIT_ALBEDO) uniform sampler2D g_albedo_specular;
 layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 layout(binding = EM_UNIT_AO_RAW) uniform sampler2D u_occlusion_raw;
+layout(binding = EM_UNIT_EMISSION) uniform sampler2D g_emission_occlusion;
 
 uniform int u_buffer;
 uniform bool u_visualise;
@@ -36,7 +37,9 @@ vec4 raw_value(vec4 world)
         return vec4(vec3(covered ? -(u_view * vec4(world.xyz, 1.0)).z : u_far), 1.0);
     if (u_buffer == 6)
         return vec4(vec3(texture(u_occlusion, v_uv).r), 1.0);
-    return vec4(vec3(texture(u_occlusion_raw, v_uv).r), 1.0);
+    if (u_buffer == 7)
+        return vec4(vec3(texture(u_occlusion_raw, v_uv).r), 1.0);
+    return vec4(texture(g_emission_occlusion, v_uv).rgb, 1.0);
 }
 
 vec3 visualised(vec3 raw, bool covered)
@@ -45,7 +48,7 @@ vec3 visualised(vec3 raw, bool covered)
         return covered ? clamp((raw - (u_bounds.xyz - u_bounds.w)) / (2.0 * u_bounds.w), 0.0, 1.0) : vec3(0.0);
     if (u_buffer == 1)
         return covered ? raw * 0.5 + 0.5 : vec3(0.0);
-    if (u_buffer == 2)
+    if (u_buffer == 2 || u_buffer == 8)
         return u_srgb ? em_linear_to_srgb(raw) : clamp(raw, 0.0, 1.0);
     if (u_buffer == 4)
         return clamp(raw / u_shininess_range, 0.0, 1.0);

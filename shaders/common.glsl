@@ -13,6 +13,7 @@
 #define EM_UNIT_AO 3
 #define EM_UNIT_NOISE 4
 #define EM_UNIT_AO_RAW 8
+#define EM_UNIT_EMISSION 9
 
 float em_linear_to_srgb(float linear)
 {

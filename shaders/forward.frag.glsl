@@ -1,9 +1,10 @@
 // forward.frag: the forward mode: material and lighting in one pass, no G-buffer and so
-// no SSAO (occlusion 1), as the original's forward path.
+// no SSAO (only the material's occlusion map), as the original's forward path.
 layout(location = 0) out vec4 out_color;
 
 void main()
 {
     Surface s = em_surface();
-    out_color = vec4(em_shade(s.position, s.normal, s.albedo, s.specular, s.shininess, 1.0), 1.0);
+    vec3 lit = em_shade(s.position, s.normal, s.albedo, s.specular, s.shininess, s.occlusion);
+    out_color = vec4(lit + s.emission, 1.0);
 }

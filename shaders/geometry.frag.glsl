@@ -3,6 +3,7 @@
 layout(location = 0) out vec4 g_position;           // world xyz, coverage
 layout(location = 1) out vec4 g_normal_shininess;   // world normal, shininess
 layout(location = 2) out vec4 g_albedo_specular;    // sRGB-stored albedo, specular
+layout(location = 3) out vec4 g_emission_occlusion; // emission (unlit), material AO
 
 void main()
 {
@@ -10,4 +11,5 @@ void main()
     g_position = vec4(surface.position, 1.0);
     g_normal_shininess = vec4(surface.normal, surface.shininess);
     g_albedo_specular = vec4(surface.albedo, surface.specular);
+    g_emission_occlusion = vec4(surface.emission, surface.occlusion);
 }

@@ -10,6 +10,7 @@ layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
 layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
 layout(binding = EM_UNIT_ALBEDO) uniform sampler2D g_albedo_specular;
 layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
+layout(binding = EM_UNIT_EMISSION) uniform sampler2D g_emission_occlusion;
 layout(rgba16f, binding = 0) uniform writeonly image2D u_output;
 
 uniform vec3 u_background;
@@ -75,7 +76,8 @@ void main()
 
     vec4 normal_shininess = covered ? texelFetch(g_normal_shininess, pixel, 0) : vec4(0.0);
     vec4 albedo_specular = covered ? texelFetch(g_albedo_specular, pixel, 0) : vec4(0.0);
-    float occlusion = covered ? texelFetch(u_occlusion, pixel, 0).r : 1.0;
+    vec4 emission_occlusion = covered ? texelFetch(g_emission_occlusion, pixel, 0) : vec4(0.0, 0.0, 0.0, 1.0);
+    float occlusion = covered ? texelFetch(u_occlusion, pixel, 0).r * emission_occlusion.a : 1.0;
     vec3 view_direction = normalize(u_camera_position - world.xyz);
     vec3 color = covered ? em_ambient(albedo_specular.rgb, occlusion) : u_background;
 
@@ -100,6 +102,7 @@ void main()
         }
         barrier();
     }
+    color += emission_occlusion.rgb; // emission is unlit
     if (inside)
         imageStore(u_output, pixel, vec4(color, covered ? 1.0 : 0.0));
 }

@@ -15,12 +15,33 @@ uniform bool u_has_normal_map;
 uniform vec3 u_diffuse_color;
 uniform float u_shininess;
 
+// The file's fields beyond the original's (man/emerald.1, MATERIALS).
+uniform sampler2D u_emissive_map;
+uniform sampler2D u_occlusion_map;
+uniform sampler2D u_metallic_roughness_map;
+uniform sampler2D u_opacity_map;
+uniform float u_specular_intensity; // Ks
+uniform bool u_tint_diffuse_map;    // glTF: base colour factor times the texture
+uniform bool u_has_emissive_map;
+uniform vec3 u_emissive_color;
+uniform bool u_has_occlusion_map;
+uniform bool u_metallic_roughness;
+uniform bool u_has_metallic_roughness_map;
+uniform float u_metallic;
+uniform float u_roughness;
+uniform int u_alpha_source;         // 0 none, 1 opacity map (map_d), 2 base colour alpha
+uniform bool u_opacity_has_alpha;   // the opacity map's alpha cuts, else its red
+uniform float u_opacity;            // base colour alpha factor
+uniform float u_alpha_cutoff;
+
 struct Surface {
     vec3 position;
     vec3 normal;
     vec3 albedo;
     float specular;
     float shininess;
+    vec3 emission;   // added unlit
+    float occlusion; // the material's, multiplied into SSAO
 };
 
 // Interpolated tangents can cancel out; never let that become a NaN normal.
@@ -39,14 +60,57 @@ vec3 em_mapped_normal(vec3 normal)
     return dot(mapped, mapped) > 1e-12 ? normalize(mapped) : normal;
 }
 
+// Alpha cut-outs: there is no sorted transparency, so BLEND is a mask at 0.5 too.
+void em_alpha_test(vec4 diffuse)
+{
+    float alpha = 1.0;
+    if (u_alpha_source == 1) {
+        vec4 texel = texture(u_opacity_map, v_uv);
+        alpha = u_opacity_has_alpha ? texel.a : texel.r;
+    } else if (u_alpha_source == 2) {
+        alpha = diffuse.a * u_opacity;
+    }
+    if (u_alpha_source != 0 && alpha < u_alpha_cutoff)
+        discard;
+}
+
+// glTF metallic-roughness to the Phong terms: shininess = 2 / a^2 - 2 with a = roughness^2
+// (the Blinn-Phong exponent whose lobe matches a Beckmann/GGX lobe of that width), and
+// the specular intensity is the luminance of F0 = mix(0.04, base colour, metallic).
+void em_metallic_roughness(vec3 base, inout float specular, inout float shininess)
+{
+    float metallic = u_metallic, roughness = u_roughness;
+    if (u_has_metallic_roughness_map) {
+        vec4 texel = texture(u_metallic_roughness_map, v_uv);
+        roughness *= texel.g;
+        metallic *= texel.b;
+    }
+    float a = max(roughness * roughness, 0.03);
+    shininess = clamp(2.0 / (a * a) - 2.0, 1.0, 2048.0);
+    vec3 f0 = mix(vec3(0.04), base, metallic);
+    specular = dot(f0, vec3(0.2126, 0.7152, 0.0722));
+}
+
 Surface em_surface()
 {
     vec3 normal = dot(v_normal, v_normal) > 1e-12 ? normalize(v_normal) : vec3(0.0, 1.0, 0.0);
     vec4 diffuse = u_has_diffuse_map ? texture(u_diffuse_map, v_uv) : vec4(u_diffuse_color, 1.0);
+    if (u_has_diffuse_map && u_tint_diffuse_map)
+        diffuse.rgb *= u_diffuse_color;
+    em_alpha_test(diffuse);
     // The original's rule: specular intensity is the specular map's red channel, or the
-    // diffuse colour's (as stored, i.e. sRGB-encoded) red channel when there is none.
-    float specular = u_has_specular_map ? texture(u_specular_map, v_uv).r
-                                        : em_linear_to_srgb(diffuse.r);
+    // diffuse colour's (as stored, i.e. sRGB-encoded) red channel when there is none;
+    // scaled by the file's Ks, which the original ignored.
+    float specular = u_specular_intensity *
+                     (u_has_specular_map ? texture(u_specular_map, v_uv).r
+                                         : em_linear_to_srgb(diffuse.r));
+    float shininess = u_shininess;
+    if (u_metallic_roughness)
+        em_metallic_roughness(diffuse.rgb, specular, shininess);
+    vec3 emission = u_emissive_color;
+    if (u_has_emissive_map)
+        emission *= texture(u_emissive_map, v_uv).rgb;
+    float occlusion = u_has_occlusion_map ? texture(u_occlusion_map, v_uv).r : 1.0;
     return Surface(v_world_position, em_mapped_normal(normal), diffuse.rgb, specular,
-                   u_shininess);
+                   shininess, emission, occlusion);
 }

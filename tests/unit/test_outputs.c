@@ -143,7 +143,8 @@ static void test_exr(void)
     char path[1024];
     snprintf(path, sizeof path, "%s/frame_0003.exr", folder);
     int rc = em_exr_read(path, &image, &err);
-    TAP_OK(rc == 0 && image.channel_count == 4 + 3 + 3 + 3 + 5, "the file reads back with 18 channels: %s",
+    TAP_OK(rc == 0 && image.channel_count == 4 + 3 + 3 + 3 + 5 + 3,
+           "the file reads back with 21 channels (emission.RGB the newest): %s",
            rc ? err.message : "ok");
     if (rc)
         return;
@@ -242,9 +243,9 @@ static void test_contact_sheet(void)
     char path[1024];
     snprintf(path, sizeof path, "%s/sheet.png", folder);
     int rc = read_png_rgb(path, &image);
-    /* 9 tiles (beauty + 8 AOVs) in 3 columns, 4-pixel gaps */
-    TAP_OK(rc == 0 && image.width == 3 * SIZE + 4 * 4 && image.height == 3 * SIZE + 4 * 4,
-           "the sheet is a 3x3 grid of frame-sized tiles: %dx%d", rc ? 0 : image.width, rc ? 0 : image.height);
+    /* 10 tiles (beauty + 9 AOVs) in 3 columns, 4-pixel gaps */
+    TAP_OK(rc == 0 && image.width == 3 * SIZE + 4 * 4 && image.height == 4 * SIZE + 5 * 4,
+           "the sheet is a 3x4 grid of frame-sized tiles: %dx%d", rc ? 0 : image.width, rc ? 0 : image.height);
     if (rc == 0)
         free(image.rgb);
 }
@@ -258,7 +259,7 @@ int main(void)
     }
     setenv("T", folder, 1);
     write_text_file(folder, "plane.obj", PLANE_OBJ);
-    write_text_file(folder, "plane.mtl", "newmtl surface\nKd 0.5 0.5 0.5\nNs 30\n");
+    write_text_file(folder, "plane.mtl", "newmtl surface\nKd 0.5 0.5 0.5\nKs 1 1 1\nNs 30\n");
     write_plane_scene("plane.txt", "0.5 0.5 0.5");
     test_views();
     test_forward_matches_deferred();

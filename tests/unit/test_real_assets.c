@@ -6,8 +6,8 @@
  *  - materials from the file: Ks scales the specular term, emission is added unlit. */
 #include "camera.h"
 #include "exr.h"
-#include "output.h"
 #include "render_util.h"
+#include "stb_image_write.h"
 #include "tap.h"
 
 #define WIDTH 64
@@ -18,9 +18,8 @@ static const char *folder;
 static void write_rgba_png(const char *name, const unsigned char *rgba, int width, int height)
 {
     char path[1024];
-    em_error err;
     snprintf(path, sizeof path, "%s/%s", folder, name);
-    em_output_write_png_rgb8(path, rgba, width, height, NULL, &err);
+    stbi_write_png(path, width, height, 4, rgba, width * 4); /* keeps the alpha */
 }
 
 static void write_uniform_png(const char *name, int r, int g, int b)
@@ -118,6 +117,202 @@ static void test_mirrored_normal_map(void)
     em_exr_image_free(&image);
 }
 
+/* ---------------------------------------------------------------- alpha cut-outs */
+
+/* An 8 x 8 RGBA texture: white, the left half with alpha left_alpha and the right half
+ * opaque; grey (left black, right white) when grey is set, for an OBJ map_d. */
+static void write_half_mask(const char *name, int left_alpha, int grey)
+{
+    unsigned char rgba[8 * 8 * 4];
+    for (int i = 0; i < 8 * 8; i++) {
+        int left = i % 8 < 4;
+        int value = grey ? (left ? 0 : 255) : 255;
+        rgba[4 * i] = rgba[4 * i + 1] = rgba[4 * i + 2] = (unsigned char)value;
+        rgba[4 * i + 3] = (unsigned char)(grey || !left ? 255 : left_alpha);
+    }
+    write_rgba_png(name, rgba, 8, 8);
+}
+
+/* A 4 x 2 quad facing +Z, u along +X: its left half is x < 0. */
+static const char HALF_OBJ[] =
+    "mtllib %s\n"
+    "v -2 -1 0\nv 2 -1 0\nv 2 1 0\nv -2 1 0\n"
+    "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n"
+    "usemtl surface\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
+
+/* Renders scene_name to an EXR with the given options and reads it. */
+static int render_exr(const char *scene_name, const char *options, const char *exr_name,
+                      em_exr_image *image)
+{
+    int rc = run_emerald("render %s/%s -s %dx%d --ssao off -q %s -o %s/%s", folder, scene_name,
+                         WIDTH, HEIGHT, options, folder, exr_name);
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s", folder, exr_name);
+    em_error err = {0};
+    memset(image, 0, sizeof *image);
+    return rc == 0 ? em_exr_read(path, image, &err) : -1;
+}
+
+/* Coverage (A) and an AOV's value at x = -1 (left half) and x = +1 (right half). */
+static void expect_left_half_cut(const char *scene_name, const char *what)
+{
+    int lx, ly, rx, ry;
+    project((const float[]){-1, 0, 0}, &lx, &ly);
+    project((const float[]){1, 0, 0}, &rx, &ry);
+    static const struct {
+        const char *options, *mode, *channel;
+        double covered; /* value of channel on the quad (the background gives 0) */
+    } runs[] = {
+        {"--aov albedo,normal", "deferred", "A", 1.0},
+        {"--mode forward", "forward", "A", 1.0},
+        {"--aov albedo,normal", "normal AOV", "N.Z", 1.0},
+    };
+    for (size_t r = 0; r < sizeof runs / sizeof runs[0]; r++) {
+        em_exr_image image;
+        char exr[256];
+        snprintf(exr, sizeof exr, "%s-%zu.exr", scene_name, r);
+        TAP_OK(render_exr(scene_name, runs[r].options, exr, &image) == 0, "%s (%s) renders",
+               what, runs[r].mode);
+        TAP_NEAR(exr_value(&image, runs[r].channel, lx, ly), 0.0, 1e-3,
+                 "%s (%s): the left half is cut away (%s)", what, runs[r].mode, runs[r].channel);
+        TAP_NEAR(exr_value(&image, runs[r].channel, rx, ry), runs[r].covered, 1e-3,
+                 "%s (%s): the right half is drawn (%s)", what, runs[r].mode, runs[r].channel);
+        em_exr_image_free(&image);
+    }
+}
+
+static void write_half_obj(const char *obj_name, const char *mtl_name, const char *mtl_text)
+{
+    char obj[1024];
+    snprintf(obj, sizeof obj, HALF_OBJ, mtl_name);
+    write_text_file(folder, obj_name, obj);
+    write_text_file(folder, mtl_name, mtl_text);
+}
+
+static void test_obj_masks(void)
+{
+    write_half_mask("grey_mask.png", 0, 1);
+    write_half_mask("alpha_diffuse.png", 0, 0);
+    write_half_obj("map_d.obj", "map_d.mtl",
+                   "newmtl surface\nKd 0.5 0.5 0.5\nKs 1 1 1\nNs 30\nmap_d grey_mask.png\n");
+    write_scene("map_d.txt", "map_d.obj");
+    expect_left_half_cut("map_d.txt", "an OBJ map_d (grey: its red cuts)");
+    write_half_obj("alpha.obj", "alpha.mtl",
+                   "newmtl surface\nKs 1 1 1\nNs 30\nmap_Kd alpha_diffuse.png\n"
+                   "map_d alpha_diffuse.png\n");
+    write_scene("alpha.txt", "alpha.obj");
+    expect_left_half_cut("alpha.txt", "an OBJ map_d naming the diffuse map (its alpha cuts)");
+}
+
+/* ---------------------------------------------------------------- glTF */
+
+/* The quad of HALF_OBJ as glTF 2.0, buffer in half.bin: positions, normals, uvs (v up in
+ * OBJ is v down in glTF: the texture's top row is v = 0), indices. */
+static void write_half_gltf(const char *material_json)
+{
+    float positions[12] = {-2, -1, 0, 2, -1, 0, 2, 1, 0, -2, 1, 0};
+    float normals[12] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+    float uvs[8] = {0, 1, 1, 1, 1, 0, 0, 0};
+    unsigned short indices[6] = {0, 1, 2, 0, 2, 3};
+    char path[1024];
+    snprintf(path, sizeof path, "%s/half.bin", folder);
+    FILE *bin = fopen(path, "wb");
+    if (bin) {
+        fwrite(positions, sizeof positions, 1, bin);
+        fwrite(normals, sizeof normals, 1, bin);
+        fwrite(uvs, sizeof uvs, 1, bin);
+        fwrite(indices, sizeof indices, 1, bin);
+        fclose(bin);
+    }
+    char json[4096];
+    snprintf(json, sizeof json,
+             "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
+             "\"nodes\":[{\"mesh\":0}],"
+             "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0,\"NORMAL\":1,"
+             "\"TEXCOORD_0\":2},\"indices\":3,\"material\":0}]}],"
+             "\"materials\":[%s],"
+             "\"textures\":[{\"source\":0}],\"images\":[{\"uri\":\"mask.png\"}],"
+             "\"buffers\":[{\"uri\":\"half.bin\",\"byteLength\":140}],"
+             "\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":48},"
+             "{\"buffer\":0,\"byteOffset\":48,\"byteLength\":48},"
+             "{\"buffer\":0,\"byteOffset\":96,\"byteLength\":32},"
+             "{\"buffer\":0,\"byteOffset\":128,\"byteLength\":12}],"
+             "\"accessors\":["
+             "{\"bufferView\":0,\"componentType\":5126,\"count\":4,\"type\":\"VEC3\","
+             "\"min\":[-2,-1,0],\"max\":[2,1,0]},"
+             "{\"bufferView\":1,\"componentType\":5126,\"count\":4,\"type\":\"VEC3\"},"
+             "{\"bufferView\":2,\"componentType\":5126,\"count\":4,\"type\":\"VEC2\"},"
+             "{\"bufferView\":3,\"componentType\":5123,\"count\":6,\"type\":\"SCALAR\"}]}",
+             material_json);
+    write_text_file(folder, "half.gltf", json);
+}
+
+/* alphaMode MASK with alphaCutoff 0.6: the left half's alpha 0.55 is cut (the default
+ * cut-off 0.5 would keep it). Metallic 0, roughness 0.5: a = 0.25, shininess
+ * 2 / a^2 - 2 = 30, specular F0 0.04; base colour factor 0.5 times the white texture;
+ * emissive factor (0.25, 0.5, 0) added unlit. */
+static void test_gltf_material(void)
+{
+    write_half_mask("mask.png", 140, 0);
+    write_half_gltf("{\"pbrMetallicRoughness\":{\"baseColorFactor\":[0.5,0.5,0.5,1],"
+                    "\"baseColorTexture\":{\"index\":0},\"metallicFactor\":0,"
+                    "\"roughnessFactor\":0.5},\"emissiveFactor\":[0.25,0.5,0],"
+                    "\"alphaMode\":\"MASK\",\"alphaCutoff\":0.6}");
+    write_scene("gltf.txt", "half.gltf");
+    expect_left_half_cut("gltf.txt", "glTF alphaMode MASK, alphaCutoff 0.6");
+    em_exr_image image;
+    TAP_OK(render_exr("gltf.txt", "--aov albedo,specular,shininess,emission", "pbr.exr",
+                      &image) == 0,
+           "the glTF quad renders with its material AOVs");
+    int x, y;
+    project((const float[]){1, 0, 0}, &x, &y);
+    TAP_NEAR(exr_value(&image, "albedo.G", x, y), 0.5, 0.01,
+             "base colour factor 0.5 times the white texture");
+    TAP_NEAR(exr_value(&image, "shininess.Y", x, y), 30.0, 0.1,
+             "roughness 0.5: shininess 2 / a^2 - 2 = 30");
+    TAP_NEAR(exr_value(&image, "specular.Y", x, y), 0.04, 0.005, "metallic 0: specular F0 0.04");
+    TAP_NEAR(exr_value(&image, "emission.R", x, y), 0.25, 0.002, "emission AOV: R factor");
+    TAP_NEAR(exr_value(&image, "emission.G", x, y), 0.5, 0.002, "emission AOV: G factor");
+    em_exr_image_free(&image);
+}
+
+/* ---------------------------------------------------------------- OBJ Ks and Ke */
+
+/* Kd 0 and no lights: the beauty is the emission alone, in both modes. Ks 0: no specular
+ * (the original took the diffuse colour's red instead); Ks 0.5 halves the original's. */
+static void test_obj_factors(void)
+{
+    write_half_obj("ke.obj", "ke.mtl", "newmtl surface\nKd 0 0 0\nKs 0 0 0\nKe 0.5 0.25 0\n");
+    write_text_file(folder, "ke.txt",
+                    "[camera]\nposition 0 0 10\nlook_at 0 0 0\n"
+                    "[models]\nke.obj 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n");
+    int x, y;
+    project((const float[]){1, 0, 0}, &x, &y);
+    const char *modes[2] = {"--aov specular", "--mode forward"};
+    for (int m = 0; m < 2; m++) {
+        em_exr_image image;
+        char exr[64];
+        snprintf(exr, sizeof exr, "ke%d.exr", m);
+        TAP_OK(render_exr("ke.txt", modes[m], exr, &image) == 0, "the Ke quad renders (%s)",
+               modes[m]);
+        TAP_NEAR(exr_value(&image, "R", x, y), 0.5, 0.002, "Ke is added unlit: R (%s)", modes[m]);
+        TAP_NEAR(exr_value(&image, "G", x, y), 0.25, 0.002, "Ke is added unlit: G (%s)", modes[m]);
+        if (m == 0)
+            TAP_NEAR(exr_value(&image, "specular.Y", x, y), 0.0, 1e-4, "Ks 0: no specular");
+        em_exr_image_free(&image);
+    }
+    write_half_obj("ks.obj", "ks.mtl", "newmtl surface\nKd 0.5 0.5 0.5\nKs 0.5 0.5 0.5\nNs 0\n");
+    write_scene("ks.txt", "ks.obj");
+    em_exr_image image;
+    TAP_OK(render_exr("ks.txt", "--aov specular,shininess", "ks.exr", &image) == 0,
+           "the Ks 0.5 quad renders");
+    TAP_NEAR(exr_value(&image, "specular.Y", x, y), 0.5 * srgb_encode(0.5), 0.005,
+             "Ks 0.5 scales the original's specular (the stored diffuse red)");
+    TAP_NEAR(exr_value(&image, "shininess.Y", x, y), 86.0 / 3.0, 0.05,
+             "Ns 0: the original's 86 / 3");
+    em_exr_image_free(&image);
+}
+
 int main(void)
 {
     folder = make_temp_folder();
@@ -126,6 +321,9 @@ int main(void)
         return tap_done();
     }
     test_mirrored_normal_map();
+    test_obj_masks();
+    test_gltf_material();
+    test_obj_factors();
     remove_temp_folder(folder);
     return tap_done();
 }

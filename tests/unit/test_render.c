@@ -98,7 +98,7 @@ static double plane_answer(const double normal[3])
 
 static void test_plane_facing_light(void)
 {
-    write_plane("plane.obj", "plane.mtl", "newmtl surface\nKd 0.5 0.5 0.5\nNs 30\n");
+    write_plane("plane.obj", "plane.mtl", "newmtl surface\nKd 0.5 0.5 0.5\nKs 1 1 1\nNs 30\n");
     int centre[3];
     int rc = render_centre("plane.txt", "plane.obj", "plane.png", centre);
     TAP_OK(rc == 0, "the lit plane renders");
@@ -174,9 +174,9 @@ static void test_normal_map(void)
     write_uniform_normal_map("towards.png", 204, 128, 230);
     write_uniform_normal_map("away.png", 51, 128, 230);
     write_plane("towards.obj", "towards.mtl",
-                "newmtl surface\nKd 0.5 0.5 0.5\nNs 30\nmap_bump towards.png\n");
+                "newmtl surface\nKd 0.5 0.5 0.5\nKs 1 1 1\nNs 30\nmap_bump towards.png\n");
     write_plane("away.obj", "away.mtl",
-                "newmtl surface\nKd 0.5 0.5 0.5\nNs 30\nmap_bump away.png\n");
+                "newmtl surface\nKd 0.5 0.5 0.5\nKs 1 1 1\nNs 30\nmap_bump away.png\n");
     int flat[3], towards[3], away[3];
     int rc = render_centre("flat.txt", "plane.obj", "flat.png", flat) |
              render_centre("towards.txt", "towards.obj", "towards_frame.png", towards) |
