@@ -445,9 +445,12 @@ static int parse_instance_numbers(scene_parser *parser, em_instance_def *instanc
         parse_float(parser, &tokens[9], &instance->anim_start) ||
         parse_integer(parser, &tokens[10], "n_lights", light_count))
         return -1;
+    if (*light_count == -1) /* the later engine's "no lights" */
+        *light_count = 0;
     if (*light_count < 0)
         return fail(parser, tokens[10].column,
-                    "expected a non-negative integer for n_lights, found %d", *light_count);
+                    "expected a non-negative integer for n_lights (or -1: none), found %d",
+                    *light_count);
     return 0;
 }
 

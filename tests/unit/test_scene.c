@@ -514,13 +514,26 @@ static void test_integer_errors(void)
                  "scene.txt:2:21: ", "expected an animation id >= 0, or -1", "found -2");
     EXPECT_ERROR("non-integer n_lights", "[models]\nm.obj 0 0 0 0 0 0 1 -1 0 1.5\n",
                  "scene.txt:2:26: ", "expected an integer for n_lights", "\"1.5\"");
-    EXPECT_ERROR("negative n_lights", "[models]\nm.obj 0 0 0 0 0 0 1 -1 0 -1\n",
+    EXPECT_ERROR("n_lights below -1", "[models]\nm.obj 0 0 0 0 0 0 1 -1 0 -2\n",
                  "scene.txt:2:26: ", "expected a non-negative integer for n_lights",
-                 "found -1");
+                 "found -2");
     EXPECT_ERROR("non-integer move_id", "[camera_animation]\n0.5 0 -1 0\n", "scene.txt:2:1: ",
                  "expected an integer for move_id");
     EXPECT_ERROR("look_id below -1", "[camera_animation]\n-1 0 -3 0\n", "scene.txt:2:6: ",
                  "look_id", "found -3");
+}
+
+/* The later engine writes n_lights -1 for "no lights": the next line is not a light. */
+static void test_n_lights_minus_one(void)
+{
+    em_scene scene;
+    if (parse_ok("n_lights -1", "[models]\nm.obj 0 0 0 0 0 0 1 -1 0 -1\n" STATIC_MODEL
+                 "[lights]\n1 2 3 | 1 1 1\n", &scene)) {
+        TAP_OK(scene.instance_count == 2 && scene.instances[0].light_count == 0 &&
+                   scene.light_count == 1,
+               "n_lights -1: no attached lights, the next model line is a model");
+        em_scene_free(&scene);
+    }
 }
 
 static void test_field_count_errors(void)
@@ -931,6 +944,7 @@ int main(void)
     test_folder_names();
     test_number_errors();
     test_integer_errors();
+    test_n_lights_minus_one();
     test_field_count_errors();
     test_path_errors();
     test_line_errors();
