@@ -7,12 +7,15 @@
 #include "commands.h"
 #include "frame.h"
 #include "load.h"
+#include "model_file.h"
 
 static const char INFO_HELP[] =
-    "Usage: emerald info SCENE [options]\n"
+    "Usage: emerald info SCENE|MODEL [options]\n"
     "\n"
     "Prints the scene's models (files, meshes, triangles, materials), instances, lights,\n"
     "paths, camera and bounding sphere. Loads the models but starts no GL context.\n"
+    "For a model file: its meshes, triangles, materials with their maps, the textures\n"
+    "it names that cannot be used, and its bounds.\n"
     "\n"
     "      --asset-root DIR  another folder to look for model files in (repeatable)\n"
     "  -h, --help            show this help\n"
@@ -112,6 +115,8 @@ int em_command_info(int argc, char **argv)
         return em_usage_error("info", "no scene file given");
     if (optind + 1 < argc)
         return em_usage_error("info", "unexpected argument \"%s\"", argv[optind + 1]);
+    if (em_is_model_file(argv[optind]) || !em_looks_like_scene(argv[optind]))
+        return em_model_info(argv[optind]);
     em_scene scene;
     em_assets assets;
     int status = em_load_scene_and_assets(argv[optind], &load, &scene, &assets);

@@ -13,45 +13,7 @@
 #include "args.h"
 #include "camera.h"
 #include "load.h"
-
-/* A model file rather than a scene: an extension Assimp imports (scene files are text
- * files of any other name, .txt by custom). */
-static bool is_model_file(const char *path)
-{
-    const char *dot = strrchr(path, '.');
-    const char *slash = strrchr(path, '/');
-    if (!dot || (slash && dot < slash) || strcasecmp(dot, ".txt") == 0)
-        return false;
-    return aiIsExtensionSupported(dot) == AI_TRUE;
-}
-
-
-/* A scene of one static instance of the model, at the origin for now. */
-static int model_scene(const char *path, bool z_up, em_scene *scene)
-{
-    memset(scene, 0, sizeof *scene);
-    if (access(path, R_OK) != 0) {
-        fprintf(stderr, "emerald: error: %s: cannot read the model file\n", path);
-        return EM_EXIT_INPUT;
-    }
-    scene->file_path = strdup(path);
-    scene->folder = strdup(".");
-    scene->instances = calloc(1, sizeof *scene->instances);
-    if (!scene->file_path || !scene->folder || !scene->instances) {
-        em_scene_free(scene);
-        fprintf(stderr, "emerald: error: out of memory\n");
-        return EM_EXIT_INPUT;
-    }
-    scene->instance_count = 1;
-    em_instance_def *instance = scene->instances;
-    instance->model_path = strdup(path);
-    instance->resolved_path = strdup(path);
-    instance->scale = 1.0f;
-    instance->anim_id = -1;
-    /* Rx(-rx) with rx = pi/2 turns +Z to +Y */
-    instance->rotation[0] = z_up ? (float)M_PI_2 : 0.0f;
-    return instance->model_path && instance->resolved_path ? 0 : EM_EXIT_INPUT;
-}
+#include "model_file.h"
 
 static int add_lights(em_scene *scene, const em_light_def *lights, int count)
 {
@@ -128,18 +90,14 @@ static int load_camera_file(const em_render_request *r, em_job *job)
 
 static int load_inputs(const em_render_request *r, em_job *job)
 {
-    job->model_only = is_model_file(r->scene_path);
+    bool known_extension = em_is_model_file(r->scene_path);
+    job->model_only = known_extension || !em_looks_like_scene(r->scene_path);
     if (!job->model_only)
         return em_load_scene_and_assets(r->scene_path, &r->load, &job->scene, &job->assets);
-    int status = model_scene(r->scene_path, r->z_up, &job->scene);
-    if (status)
-        return status;
-    em_error err = {0};
-    if (em_assets_load(&job->scene, &job->assets, &err)) {
-        em_error_print(&err);
-        return err.exit_code;
-    }
-    return 0;
+    int status = em_model_scene(r->scene_path, r->z_up, &job->scene);
+    if (status == 0 && (status = em_model_load(&job->scene, known_extension, &job->assets)))
+        em_scene_free(&job->scene);
+    return status;
 }
 
 /* The command line's camera and lights go over the scene's. */

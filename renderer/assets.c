@@ -15,6 +15,7 @@
 
 #include "material_rules.h"
 #include "model_guard.h"
+#include "texture_lookup.h"
 #include "stb_image.h"
 
 /* A model is read and validated first (READ_FLAGS), checked (raw_scene_problem), and only
@@ -278,23 +279,50 @@ static unsigned char *read_texture_file(const char *model_path, const char *path
     return bytes;
 }
 
+/* Remembered once per path, for emerald info. */
+static void note_missing(em_assets *assets, const char *path)
+{
+    for (int i = 0; i < assets->missing_texture_count; i++)
+        if (strcmp(assets->missing_textures[i], path) == 0)
+            return;
+    char **grown = grow(assets->missing_textures, assets->missing_texture_count,
+                        sizeof *grown);
+    char *copy = strdup(path);
+    if (grown)
+        assets->missing_textures = grown;
+    if (!grown || !copy) {
+        free(copy);
+        return;
+    }
+    grown[assets->missing_texture_count++] = copy;
+}
+
 static int load_file_image(em_assets *assets, const char *model_path, const char *reference)
 {
-    char path[8192], what[8300];
+    char path[8192], what[8300], found_path[8192];
     texture_file_path(model_path, reference, path, sizeof path);
+    if (em_texture_case_insensitive(path, model_path, found_path, sizeof found_path)) {
+        em_warn("%s: texture %s does not exist; using %s (the same name but for letter "
+                "case)", model_path, path, found_path);
+        snprintf(path, sizeof path, "%s", found_path);
+    }
     int found = find_image(assets, path);
     if (found != EM_NO_IMAGE)
         return found;
     size_t size;
     unsigned char *bytes = read_texture_file(model_path, path, &size);
-    if (!bytes)
+    if (!bytes) {
+        note_missing(assets, path);
         return EM_NO_IMAGE;
+    }
     snprintf(what, sizeof what, "texture %s", path);
     int width, height;
     unsigned char *pixels = decode_image(model_path, what, bytes, size, &width, &height);
     free(bytes);
-    if (!pixels)
+    if (!pixels) {
+        note_missing(assets, path);
         return EM_NO_IMAGE;
+    }
     return add_image(assets, path, pixels, width, height);
 }
 
@@ -831,6 +859,9 @@ void em_assets_free(em_assets *assets)
         stbi_image_free(assets->images[i].pixels);
         free(assets->images[i].name);
     }
+    for (int i = 0; i < assets->missing_texture_count; i++)
+        free(assets->missing_textures[i]);
+    free(assets->missing_textures);
     free(assets->models);
     free(assets->images);
     free(assets->instance_model);

@@ -69,6 +69,7 @@ typedef struct {
     int opacity_image;
     float opacity;            /* glTF base colour alpha factor */
     float alpha_cutoff;       /* surfaces with alpha under it are not drawn */
+    char name[64];            /* the file's, for emerald info */
 } em_material;
 
 /* The material of meshes without one: the original's defaults. */
@@ -101,6 +102,8 @@ typedef struct {
     int instance_count;
     em_texture *images;
     int image_count;
+    char **missing_textures; /* paths named by materials that could not be used */
+    int missing_texture_count;
 } em_assets;
 
 /* Imports every model the (resolved) scene uses, once per file, and the textures they

@@ -6,6 +6,7 @@
 
 #include <assimp/GltfMaterial.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 /* The original's default when a material has no shininess (OBJ without Ns). */
@@ -122,6 +123,10 @@ static void read_emissive(const struct aiMaterial *source, em_material *material
 
 void em_material_read_factors(const struct aiMaterial *source, em_material *material)
 {
+    struct aiString name;
+    if (aiGetMaterialString(source, AI_MATKEY_NAME, &name) == AI_SUCCESS)
+        snprintf(material->name, sizeof material->name, "%.*s",
+                 (int)sizeof material->name - 1, name.data); /* long names cut */
     struct aiColor4D diffuse = {1, 1, 1, 1};
     aiGetMaterialColor(source, AI_MATKEY_COLOR_DIFFUSE, &diffuse);
     material->diffuse_color[0] = diffuse.r;
