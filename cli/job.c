@@ -130,6 +130,9 @@ static void choose_options(const em_render_request *r, em_job *job, float model_
         job->options.ssao_radius = 0.15f * model_radius;
         job->options.far_plane = fmaxf(job->options.far_plane, 20.0f * model_radius);
         job->options.near_plane = fminf(job->options.near_plane, 0.01f * model_radius);
+        /* the light rig's highlights go past 1: a lone model is not clipped (scenes
+         * keep the original's clamp); --tonemap still decides */
+        job->options.tonemap = EM_TONEMAP_ACES;
     }
     em_render_apply_settings(r, &job->options);
 }

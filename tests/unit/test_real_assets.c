@@ -313,6 +313,38 @@ static void test_obj_factors(void)
     em_exr_image_free(&image);
 }
 
+/* ---------------------------------------------------------------- model tone map */
+
+/* Pixels of a PNG with red at 255 (the duck is yellow), or -1. */
+static long clipped_pixels(const char *png_name)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s", folder, png_name);
+    test_image image;
+    if (read_png_rgb(path, &image))
+        return -1;
+    long count = 0;
+    for (int y = 0; y < image.height; y++)
+        for (int x = 0; x < image.width; x++)
+            count += pixel_at(&image, x, y)[0] == 255;
+    free(image.rgb);
+    return count;
+}
+
+/* A model render's default tone map keeps the light rig's highlights; the clamp of
+ * --tonemap none (the scenes' default) clips them. */
+static void test_model_tonemap(void)
+{
+    const char *duck = "../shared/models/duck/duck.dae";
+    int rc = run_emerald("render %s -s 160x90 -q -o %s/duck_default.png", duck, folder) |
+             run_emerald("render %s -s 160x90 -q --tonemap none -o %s/duck_none.png", duck,
+                         folder);
+    TAP_OK(rc == 0, "the duck renders with the default and with --tonemap none");
+    long clamped = clipped_pixels("duck_none.png"), mapped = clipped_pixels("duck_default.png");
+    TAP_OK(clamped > 200, "--tonemap none clips the duck's highlights (%ld pixels)", clamped);
+    TAP_OK(mapped == 0, "a model render's default tone map clips none (%ld pixels)", mapped);
+}
+
 int main(void)
 {
     folder = make_temp_folder();
@@ -324,6 +356,7 @@ int main(void)
     test_obj_masks();
     test_gltf_material();
     test_obj_factors();
+    test_model_tonemap();
     remove_temp_folder(folder);
     return tap_done();
 }
