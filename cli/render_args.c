@@ -90,6 +90,8 @@ static const char RENDER_HELP[] =
     "      --ssao-bias B       depth bias in world units (default 0.025)\n"
     "      --ssao-blur on|off  the 4x4 blur of the SSAO term (default on)\n"
     "      --ambient K         ambient factor (default 0.05)\n"
+    "      --ssaa N            anti-aliasing: render N x N samples per pixel (1-4, default\n"
+    "                          1) and box-filter them in linear light\n"
     "      --background R,G,B  linear background colour (default 0,0,0)\n"
     "      --light-cutoff C    a light stops where it adds less than C (linear) to a pixel\n"
     "                          (default 7.6e-5, which changes no 8-bit pixel); larger is\n"
@@ -126,7 +128,7 @@ enum {
     OPT_EXR_COMPRESSION, OPT_ORBIT, OPT_ELEVATION, OPT_TURNS, OPT_CAMERA_POSITION,
     OPT_LOOK_AT, OPT_UP, OPT_LIGHT, OPT_PATH_PARAM, OPT_CONSTANT_SPEED, OPT_DUMP,
     OPT_SHARD, OPT_SKIP_EXISTING, OPT_TIMINGS, OPT_TIMINGS_SYNC, OPT_TRACE, OPT_PNG_LEVEL,
-    OPT_NO_WRITE, OPT_LIGHT_CUTOFF, OPT_LIGHTS,
+    OPT_NO_WRITE, OPT_LIGHT_CUTOFF, OPT_LIGHTS, OPT_SSAA,
 };
 
 static const struct option RENDER_OPTIONS[] = {
@@ -145,6 +147,7 @@ static const struct option RENDER_OPTIONS[] = {
     {"exr-compression", required_argument, 0, OPT_EXR_COMPRESSION},
     {"ssao", required_argument, 0, OPT_SSAO},
     {"ssao-samples", required_argument, 0, OPT_SSAO_SAMPLES},
+    {"ssaa", required_argument, 0, OPT_SSAA},
     {"ssao-radius", required_argument, 0, OPT_SSAO_RADIUS},
     {"ssao-bias", required_argument, 0, OPT_SSAO_BIAS},
     {"ssao-blur", required_argument, 0, OPT_SSAO_BLUR},
@@ -272,6 +275,7 @@ static int apply_setting(int code, const char *value, em_render_options *o)
     case OPT_SSAO_BIAS: return em_arg_float("--ssao-bias", value, 0, 1e6, &o->ssao_bias);
     case OPT_SSAO_BLUR: return em_arg_on_off("--ssao-blur", value, &o->ssao_blur);
     case OPT_AMBIENT: return em_arg_float("--ambient", value, 0, 1e6, &o->ambient);
+    case OPT_SSAA: return em_arg_int("--ssaa", value, 1, EM_MAX_SSAA, &o->ssaa);
     case OPT_BACKGROUND: return em_arg_color("--background", value, o->background);
     case OPT_FOV: return em_arg_float("--fov", value, 1, 179, &o->fov_degrees);
     case OPT_TIME_STEP: return em_arg_float("--time-step", value, 1e-9, 1e9, &o->time_step);
@@ -460,7 +464,7 @@ static bool option_belongs(const char *command, int code)
                                       OPT_EXR_COMPRESSION, OPT_SSAO, OPT_SSAO_SAMPLES,
                                       OPT_SSAO_RADIUS, OPT_SSAO_BIAS, OPT_SSAO_BLUR,
                                       OPT_AMBIENT, OPT_BACKGROUND, OPT_NO_CULL, OPT_GPU, 'v',
-                                      OPT_LIGHT_CUTOFF, OPT_LIGHTS,
+                                      OPT_LIGHT_CUTOFF, OPT_LIGHTS, OPT_SSAA,
                                       OPT_SHARD, OPT_SKIP_EXISTING, OPT_TIMINGS,
                                       OPT_TIMINGS_SYNC, OPT_TRACE, OPT_PNG_LEVEL, OPT_NO_WRITE};
     bool path = strcmp(command, "path") == 0;

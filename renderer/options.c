@@ -13,6 +13,7 @@ void em_render_options_defaults(em_render_options *options)
         .ssao = true,
         .ssao_blur = true,
         .ssao_samples = EM_DEFAULT_SSAO_SAMPLES,
+        .ssaa = 1,
         .ssao_radius = EM_DEFAULT_SSAO_RADIUS,
         .ssao_bias = EM_DEFAULT_SSAO_BIAS,
         .ambient = EM_DEFAULT_AMBIENT,
@@ -42,6 +43,8 @@ void em_render_options_apply_scene(em_render_options *options, const em_scene *s
         memcpy(options->attenuation, r->attenuation, sizeof options->attenuation);
     if (r->has_ssao_samples)
         options->ssao_samples = r->ssao_samples;
+    if (r->has_ssaa)
+        options->ssaa = r->ssaa;
     if (r->has_ssao_radius)
         options->ssao_radius = r->ssao_radius;
     if (r->has_ssao_bias)

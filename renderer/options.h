@@ -27,7 +27,8 @@ typedef enum {
 typedef enum { EM_TONEMAP_NONE, EM_TONEMAP_REINHARD, EM_TONEMAP_ACES } em_tonemap;
 
 typedef struct {
-    int width, height;
+    int width, height; /* of the files */
+    int ssaa;          /* samples per axis: rendered at ssaa times the size, filtered down */
     em_render_mode mode;
     int view_aov; /* em_aov shown by EM_MODE_VIEW */
     bool ssao;
@@ -53,6 +54,9 @@ typedef struct {
     bool has_depth_range; /* depth visualisation over depth_range, else near..far */
     float depth_range[2];
 } em_render_options;
+
+/* --ssaa and the [render] key ssaa: 1 to this per axis. */
+#define EM_MAX_SSAA 4
 
 void em_render_options_defaults(em_render_options *options);
 

@@ -38,8 +38,10 @@ static int create_targets(em_pipeline *p, em_error *err)
     p->ao_texture = em_gl_texture(GL_R16F, w, h);
     p->ao_blurred_texture = em_gl_texture(GL_R16F, w, h);
     p->hdr_texture = em_gl_texture(GL_RGBA16F, w, h);
-    p->output_texture = em_gl_texture(p->bit_depth == 16 ? GL_RGBA16 : GL_RGBA8, w, h);
-    p->aov_texture = em_gl_texture(GL_RGBA32F, w, h);
+    int ow = p->out_width, oh = p->out_height;
+    p->output_texture = em_gl_texture(p->bit_depth == 16 ? GL_RGBA16 : GL_RGBA8, ow, oh);
+    p->aov_texture = em_gl_texture(GL_RGBA32F, ow, oh);
+    p->filtered_texture = em_gl_texture(GL_RGBA32F, ow, oh);
 
     GLuint gbuffer[EM_GBUFFER_TARGETS] = {p->position_texture, p->normal_texture,
                                           p->albedo_texture, p->emission_texture};
@@ -49,12 +51,14 @@ static int create_targets(em_pipeline *p, em_error *err)
     p->hdr_fbo = framebuffer_with(&p->hdr_texture, 1, p->depth_texture);
     p->output_fbo = framebuffer_with(&p->output_texture, 1, 0);
     p->aov_fbo = framebuffer_with(&p->aov_texture, 1, 0);
+    p->filtered_fbo = framebuffer_with(&p->filtered_texture, 1, 0);
     if (em_gl_check_framebuffer(p->gbuffer_fbo, "G-buffer", err) ||
         em_gl_check_framebuffer(p->ao_fbo, "SSAO", err) ||
         em_gl_check_framebuffer(p->blur_fbo, "SSAO blur", err) ||
         em_gl_check_framebuffer(p->hdr_fbo, "HDR", err) ||
         em_gl_check_framebuffer(p->output_fbo, "output", err) ||
-        em_gl_check_framebuffer(p->aov_fbo, "AOV", err))
+        em_gl_check_framebuffer(p->aov_fbo, "AOV", err) ||
+        em_gl_check_framebuffer(p->filtered_fbo, "filtered HDR", err))
         return -1;
     return 0;
 }
@@ -81,8 +85,11 @@ int em_pipeline_create(em_pipeline *p, const em_render_options *options,
                        const em_assets *assets, int max_lights, em_error *err)
 {
     memset(p, 0, sizeof *p);
-    p->width = options->width;
-    p->height = options->height;
+    p->ssaa = options->ssaa > 1 ? options->ssaa : 1;
+    p->out_width = options->width;
+    p->out_height = options->height;
+    p->width = options->width * p->ssaa;
+    p->height = options->height * p->ssaa;
     p->bit_depth = options->bit_depth;
     if (em_programs_build(&p->programs, err) || create_targets(p, err))
         return -1;
@@ -264,15 +271,25 @@ static void flat_pass(em_pipeline *p, const em_scene *scene, const em_assets *as
 
 /* ---------------------------------------------------------------- screen passes */
 
-static void fullscreen_pass(GLuint fbo, GLuint program, const em_pipeline *p)
+/* A full-screen pass over a render target (render size) or a file-size one. */
+static void fullscreen_pass_sized(GLuint fbo, GLuint program, const em_pipeline *p,
+                                  bool file_size)
 {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glViewport(0, 0, p->width, p->height);
+    if (file_size)
+        glViewport(0, 0, p->out_width, p->out_height);
+    else
+        glViewport(0, 0, p->width, p->height);
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
     glUseProgram(program);
     glBindVertexArray(p->empty_vertex_array);
     glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+static void fullscreen_pass(GLuint fbo, GLuint program, const em_pipeline *p)
+{
+    fullscreen_pass_sized(fbo, program, p, false);
 }
 
 /* The AO the lighting pass uses: blurred, or raw when the blur is off. */
@@ -347,15 +364,19 @@ static void lighting_pass(em_pipeline *p, const em_frame_state *state,
     glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
 }
 
-static void resolve_pass(em_pipeline *p, const em_render_options *options)
+/* raw: the box-filtered linear HDR image into the filtered target (--ssaa), for EXR
+ * files; else the tone-mapped, encoded image into the output target. */
+static void resolve_pass(em_pipeline *p, const em_render_options *options, bool raw)
 {
     const em_programs *g = &p->programs;
     glUseProgram(g->resolve);
     glUniform1f(g->resolve_exposure_scale, exp2f(options->exposure));
     glUniform1i(g->resolve_tonemap, (int)options->tonemap);
     glUniform1i(g->resolve_srgb, options->srgb);
+    glUniform1i(g->resolve_ssaa, p->ssaa);
+    glUniform1i(g->resolve_raw, raw);
     glBindTextureUnit(0, p->hdr_texture);
-    fullscreen_pass(p->output_fbo, g->resolve, p);
+    fullscreen_pass_sized(raw ? p->filtered_fbo : p->output_fbo, g->resolve, p, true);
 }
 
 /* The benchmark's floor: a full-screen pass into the G-buffer targets, the output
@@ -403,10 +424,12 @@ void em_pipeline_render(em_pipeline *p, const em_scene *scene, const em_assets *
     em_timer_mark(timer, EM_PASS_LIGHTING);
     flat_pass(p, scene, assets, state);
     em_timer_mark(timer, EM_PASS_FLAT);
+    if (p->ssaa > 1)
+        resolve_pass(p, options, true);
     if (options->mode == EM_MODE_VIEW)
         em_pipeline_draw_aov(p, (em_aov)options->view_aov, true, state, options);
     else
-        resolve_pass(p, options);
+        resolve_pass(p, options, false);
     em_timer_mark(timer, EM_PASS_RESOLVE);
 }
 
@@ -426,8 +449,9 @@ void em_pipeline_draw_aov(em_pipeline *p, em_aov aov, bool visualise,
     glUniform2f(g->buffer_depth_range, low, high);
     glUniform1f(g->buffer_far, options->far_plane);
     glUniform1f(g->buffer_shininess_range, EM_SHININESS_VIEW_RANGE);
+    glUniform1i(g->buffer_ssaa, p->ssaa);
     bind_gbuffer(p, options);
-    fullscreen_pass(visualise ? p->output_fbo : p->aov_fbo, g->buffer, p);
+    fullscreen_pass_sized(visualise ? p->output_fbo : p->aov_fbo, g->buffer, p, true);
 }
 
 /* ---------------------------------------------------------------- read-back */
@@ -452,8 +476,8 @@ static void read_target(const em_pipeline *p, GLuint fbo, GLenum type, size_t sa
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, p->width, p->height, GL_RGBA, type, pixels);
-    flip_rows(pixels, (size_t)p->width * 4 * sample_bytes, p->height);
+    glReadPixels(0, 0, p->out_width, p->out_height, GL_RGBA, type, pixels);
+    flip_rows(pixels, (size_t)p->out_width * 4 * sample_bytes, p->out_height);
 }
 
 void em_pipeline_read_output(em_pipeline *p, void *pixels)
@@ -464,27 +488,33 @@ void em_pipeline_read_output(em_pipeline *p, void *pixels)
         read_target(p, p->output_fbo, GL_UNSIGNED_BYTE, 1, pixels);
 }
 
+/* The HDR image at the file size: filtered when it was rendered larger. */
+static GLuint hdr_source(const em_pipeline *p)
+{
+    return p->ssaa > 1 ? p->filtered_fbo : p->hdr_fbo;
+}
+
 void em_pipeline_read_float(em_pipeline *p, bool hdr, float *rgba)
 {
-    read_target(p, hdr ? p->hdr_fbo : p->aov_fbo, GL_FLOAT, sizeof(float), rgba);
+    read_target(p, hdr ? hdr_source(p) : p->aov_fbo, GL_FLOAT, sizeof(float), rgba);
 }
 
 void em_pipeline_capture(em_pipeline *p, int set, bool hdr)
 {
     size_t sample_bytes = hdr ? sizeof(float) : (p->bit_depth == 16 ? 2 : 1);
-    GLsizeiptr bytes = (GLsizeiptr)((size_t)p->width * p->height * 4 * sample_bytes);
+    GLsizeiptr bytes = (GLsizeiptr)((size_t)p->out_width * p->out_height * 4 * sample_bytes);
     if (!p->pack_buffers[set])
         glCreateBuffers(1, &p->pack_buffers[set]);
     if (p->pack_sizes[set] < bytes) { /* once: frames keep their size */
         glNamedBufferData(p->pack_buffers[set], bytes, NULL, GL_STREAM_READ);
         p->pack_sizes[set] = bytes;
     }
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, hdr ? p->hdr_fbo : p->output_fbo);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, hdr ? hdr_source(p) : p->output_fbo);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glBindBuffer(GL_PIXEL_PACK_BUFFER, p->pack_buffers[set]);
     GLenum type = hdr ? GL_FLOAT : (p->bit_depth == 16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE);
-    glReadPixels(0, 0, p->width, p->height, GL_RGBA, type, NULL);
+    glReadPixels(0, 0, p->out_width, p->out_height, GL_RGBA, type, NULL);
     glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
 }
 
@@ -503,10 +533,11 @@ void em_pipeline_destroy(em_pipeline *p)
     em_gpu_scene_free(&p->gpu);
     GLuint textures[] = {p->position_texture, p->normal_texture, p->albedo_texture,
                          p->emission_texture, p->depth_texture, p->ao_texture, p->ao_blurred_texture,
-                         p->hdr_texture, p->output_texture, p->aov_texture, p->noise_texture};
+                         p->hdr_texture, p->output_texture, p->aov_texture, p->noise_texture,
+                         p->filtered_texture};
     glDeleteTextures(sizeof textures / sizeof textures[0], textures);
     GLuint framebuffers[] = {p->gbuffer_fbo, p->ao_fbo, p->blur_fbo, p->hdr_fbo,
-                             p->output_fbo, p->aov_fbo};
+                             p->output_fbo, p->aov_fbo, p->filtered_fbo};
     glDeleteFramebuffers(sizeof framebuffers / sizeof framebuffers[0], framebuffers);
     glDeleteBuffers(1, &p->light_buffer);
     glDeleteBuffers(2, p->pack_buffers);

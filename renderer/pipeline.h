@@ -11,7 +11,10 @@
  *   ao, ao_blurred R16F  SSAO before and after the 4x4 blur
  *   hdr       RGBA16F  linear lit image, alpha = coverage
  *   output    RGBA8 or RGBA16 (--bit-depth): the image a PNG file gets
- *   aov       RGBA32F  raw values of one G-buffer quantity, for EXR files */
+ *   aov       RGBA32F  raw values of one G-buffer quantity, for EXR files
+ *   filtered  RGBA32F  the HDR image box-filtered to the file size (--ssaa > 1)
+ * With --ssaa N the targets up to hdr are N times the file size per axis, and output,
+ * aov and filtered are the file size: every read-back is the file size. */
 #ifndef EM_PIPELINE_H
 #define EM_PIPELINE_H
 
@@ -32,7 +35,9 @@
 #define EM_SHININESS_VIEW_RANGE 100.0f
 
 typedef struct {
-    int width, height;
+    int width, height;         /* the render targets': ssaa times the files' */
+    int out_width, out_height; /* the files' */
+    int ssaa;
     int bit_depth;
     GLuint gbuffer_fbo, position_texture, normal_texture, albedo_texture, depth_texture;
     GLuint emission_texture;
@@ -40,6 +45,7 @@ typedef struct {
     GLuint hdr_fbo, hdr_texture;
     GLuint output_fbo, output_texture;
     GLuint aov_fbo, aov_texture;
+    GLuint filtered_fbo, filtered_texture;
     GLuint noise_texture;
     GLuint pack_buffers[2];           /* asynchronous read-back, two frames alternating */
     GLsizeiptr pack_sizes[2];

@@ -102,6 +102,8 @@ static int build_screen_programs(em_programs *p, em_error *err)
     p->resolve_exposure_scale = uniform(p->resolve, "u_exposure_scale");
     p->resolve_tonemap = uniform(p->resolve, "u_tonemap");
     p->resolve_srgb = uniform(p->resolve, "u_srgb");
+    p->resolve_ssaa = uniform(p->resolve, "u_ssaa");
+    p->resolve_raw = uniform(p->resolve, "u_raw");
     if (!(p->floor = em_gl_program(screen, "floor.frag.glsl", NULL, err)))
         return -1;
     if (!(p->buffer = em_gl_program(screen, "buffer.frag.glsl", NULL, err)))
@@ -114,6 +116,7 @@ static int build_screen_programs(em_programs *p, em_error *err)
     p->buffer_depth_range = uniform(p->buffer, "u_depth_range");
     p->buffer_far = uniform(p->buffer, "u_far");
     p->buffer_shininess_range = uniform(p->buffer, "u_shininess_range");
+    p->buffer_ssaa = uniform(p->buffer, "u_ssaa");
     return 0;
 }
 

@@ -43,13 +43,13 @@ typedef struct {
     GLint flat_model, flat_view_projection, flat_color;
 
     GLuint resolve;
-    GLint resolve_exposure_scale, resolve_tonemap, resolve_srgb;
+    GLint resolve_exposure_scale, resolve_tonemap, resolve_srgb, resolve_ssaa, resolve_raw;
 
     GLuint floor; /* --mode floor, the benchmark's reference */
 
     GLuint buffer;
     GLint buffer_which, buffer_visualise, buffer_srgb, buffer_view, buffer_bounds,
-        buffer_depth_range, buffer_far, buffer_shininess_range;
+        buffer_depth_range, buffer_far, buffer_shininess_range, buffer_ssaa;
 } em_programs;
 
 /* Texture units; shaders/common.glsl names the same numbers. */

@@ -631,10 +631,23 @@ static int set_time_step(scene_parser *parser, const scene_token *values)
     return parse_ranged_float(parser, &values[0], POSITIVE, "time_step", &render->time_step);
 }
 
+static int set_ssaa(scene_parser *parser, const scene_token *values)
+{
+    em_render_def *render = &parser->scene->render;
+    if (parse_integer(parser, &values[0], "ssaa", &render->ssaa) != 0)
+        return -1;
+    if (render->ssaa < 1 || render->ssaa > 4) /* EM_MAX_SSAA of options.h */
+        return fail(parser, values[0].column, "ssaa must be between 1 and 4, found %d",
+                    render->ssaa);
+    render->has_ssaa = true;
+    return 0;
+}
+
 static const setting_spec render_settings[] = {
     {"ambient", 1, "ambient K", set_ambient},
     {"attenuation", 3, "attenuation c l q", set_attenuation},
     {"ssao_samples", 1, "ssao_samples N", set_ssao_samples},
+    {"ssaa", 1, "ssaa N", set_ssaa},
     {"ssao_radius", 1, "ssao_radius R", set_ssao_radius},
     {"ssao_bias", 1, "ssao_bias B", set_ssao_bias},
     {"background", 3, "background r g b", set_background},
@@ -670,7 +683,7 @@ static int handle_render_line(scene_parser *parser)
                                (int)(sizeof render_settings / sizeof render_settings[0]),
                                "render",
                                "ambient, attenuation, ssao_samples, ssao_radius, ssao_bias, "
-                               "background or time_step");
+                               "background, time_step or ssaa");
 }
 
 /* ---- sections and lines ---------------------------------------------------------- */

@@ -68,7 +68,7 @@ typedef struct {
 /* [render]: defaults for render options; has_ flags say which the file set. */
 typedef struct {
     bool has_ambient, has_attenuation, has_ssao_samples, has_ssao_radius, has_ssao_bias,
-        has_background, has_time_step;
+        has_background, has_time_step, has_ssaa;
     float ambient;
     float attenuation[3]; /* constant, linear, quadratic */
     int ssao_samples;
@@ -76,6 +76,7 @@ typedef struct {
     float ssao_bias;
     float background[3];
     float time_step;
+    int ssaa; /* samples per axis, 1-4 */
 } em_render_def;
 
 typedef struct {

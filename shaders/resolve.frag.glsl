@@ -1,6 +1,8 @@
 // resolve.frag: the linear HDR image to the output image: exposure, tone mapping
 // (none = clamp, Reinhard, or the ACES filmic fit of K. Narkowicz), then the transfer
-// function (sRGB or linear) of the file.
+// function (sRGB or linear) of the file. With --ssaa N the HDR image is N times the
+// output's size per axis: each output pixel is the mean of its N x N samples, in linear
+// light, before exposure and tone mapping (u_raw: that mean alone, for EXR files).
 in vec2 v_uv;
 layout(location = 0) out vec4 out_color;
 
@@ -9,6 +11,8 @@ layout(binding = 0) uniform sampler2D u_hdr;
 uniform float u_exposure_scale; // 2^exposure
 uniform int u_tonemap;          // 0 none, 1 reinhard, 2 aces
 uniform bool u_srgb;
+uniform int u_ssaa; // samples per axis
+uniform bool u_raw;
 
 vec3 tonemap(vec3 c)
 {
@@ -19,8 +23,25 @@ vec3 tonemap(vec3 c)
     return clamp(c, 0.0, 1.0);
 }
 
+vec4 box_filtered()
+{
+    if (u_ssaa <= 1)
+        return texture(u_hdr, v_uv);
+    ivec2 origin = ivec2(gl_FragCoord.xy) * u_ssaa;
+    vec4 sum = vec4(0.0);
+    for (int y = 0; y < u_ssaa; y++)
+        for (int x = 0; x < u_ssaa; x++)
+            sum += texelFetch(u_hdr, origin + ivec2(x, y), 0);
+    return sum / float(u_ssaa * u_ssaa);
+}
+
 void main()
 {
-    vec3 linear = tonemap(max(texture(u_hdr, v_uv).rgb, 0.0) * u_exposure_scale);
+    vec4 hdr = box_filtered();
+    if (u_raw) {
+        out_color = hdr;
+        return;
+    }
+    vec3 linear = tonemap(max(hdr.rgb, 0.0) * u_exposure_scale);
     out_color = vec4(u_srgb ? em_linear_to_srgb(linear) : linear, 1.0);
 }

@@ -53,7 +53,8 @@ static void check_mesh(const em_mesh *mesh, int material_count)
         for (int a = 0; a < 3; a++)
             if (!(fabsf(v->position[a]) <= EM_MAX_COORDINATE))
                 abort();
-        if (!unit_and_finite(v->normal) || !unit_and_finite(v->tangent))
+        if (!unit_and_finite(v->normal) || !unit_and_finite(v->tangent) ||
+            (v->tangent[3] != 1.0f && v->tangent[3] != -1.0f)) /* handedness */
             abort();
     }
 }
@@ -79,6 +80,14 @@ static void check_assets(const em_assets *assets)
         check_image_index(assets, material->diffuse_image);
         check_image_index(assets, material->specular_image);
         check_image_index(assets, material->normal_image);
+        check_image_index(assets, material->emissive_image);
+        check_image_index(assets, material->occlusion_image);
+        check_image_index(assets, material->metallic_roughness_image);
+        check_image_index(assets, material->opacity_image);
+        if ((material->alpha_source == EM_ALPHA_OPACITY_MAP &&
+             material->opacity_image == EM_NO_IMAGE) ||
+            !isfinite(material->alpha_cutoff) || !isfinite(material->specular_intensity))
+            abort();
     }
     for (int i = 0; i < assets->image_count; i++) {
         const em_texture *image = &assets->images[i];
