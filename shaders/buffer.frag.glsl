@@ -23,7 +23,8 @@ uniform float u_shininess_range;
 // With --ssaa N the G-buffer is N times the output's size per axis: colour-like
 // quantities (albedo, specular, shininess, ssao, ssao-raw, emission) are the mean of a
 // pixel's N x N samples; position, normal and depth are never averaged (a mean of two
-// surfaces is neither) and come from its sample (N/2, N/2), as does coverage.
+// surfaces is neither) and come from its sample (N/2, N/2) counted from the top left
+// (integer division), as does coverage.
 uniform int u_ssaa;
 ivec2 g_sample; // the sample read, when u_ssaa > 1
 
@@ -83,7 +84,8 @@ void main()
         raw = raw_value(world);
     } else {
         ivec2 origin = ivec2(gl_FragCoord.xy) * u_ssaa;
-        g_sample = origin + ivec2(u_ssaa / 2);
+        // (N/2, N/2) counted from the top left, as images are; GL's rows go up
+        g_sample = origin + ivec2(u_ssaa / 2, u_ssaa - 1 - u_ssaa / 2);
         world = texelFetch(g_position, g_sample, 0);
         raw = raw_value(world);
         if (averaged()) {

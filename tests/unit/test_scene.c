@@ -523,6 +523,20 @@ static void test_integer_errors(void)
                  "look_id", "found -3");
 }
 
+/* [render] ssaa N: samples per axis, 1 to 4. */
+static void test_ssaa_key(void)
+{
+    em_scene scene;
+    if (parse_ok("[render] ssaa 3", "[render]\nssaa 3\n", &scene)) {
+        TAP_OK(scene.render.has_ssaa && scene.render.ssaa == 3, "ssaa 3 is read");
+        em_scene_free(&scene);
+    }
+    EXPECT_ERROR("ssaa 5", "[render]\nssaa 5\n", "scene.txt:2:6: ",
+                 "ssaa must be between 1 and 4", "found 5");
+    EXPECT_ERROR("ssaa 0", "[render]\nssaa 0\n", "scene.txt:2:6: ",
+                 "ssaa must be between 1 and 4", "found 0");
+}
+
 /* The later engine writes n_lights -1 for "no lights": the next line is not a light. */
 static void test_n_lights_minus_one(void)
 {
@@ -945,6 +959,7 @@ int main(void)
     test_number_errors();
     test_integer_errors();
     test_n_lights_minus_one();
+    test_ssaa_key();
     test_field_count_errors();
     test_path_errors();
     test_line_errors();
