@@ -25,16 +25,17 @@ SANFLAGS :=
 OPT     := -O2
 endif
 
-CPPFLAGS += -Irenderer -Icli -I$(BUILD) -I/usr/include/stb -DEM_VERSION='"$(VERSION)"' \
+RENDERER_DIRS := renderer renderer/util renderer/scene renderer/gpu renderer/files renderer/batch
+CPPFLAGS += $(RENDERER_DIRS:%=-I%) -Icli -I$(BUILD) -I/usr/include/stb -DEM_VERSION='"$(VERSION)"' \
             $(shell pkg-config --cflags $(PKGS))
 CFLAGS  += -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Werror \
            $(OPT) -g $(SANFLAGS) -MMD -MP
 LDFLAGS += $(SANFLAGS) -Wl,--as-needed
 LDLIBS  += $(shell pkg-config --libs $(PKGS)) -lstb -lpthread -lm
 
-RENDERER_SRC := $(wildcard renderer/*.c)
+RENDERER_SRC := $(wildcard $(RENDERER_DIRS:%=%/*.c))
 CLI_SRC      := $(wildcard cli/*.c)
-SHADERS      := $(sort $(wildcard shaders/*.glsl))
+SHADERS      := renderer/gpu/shader_shared.h $(sort $(wildcard shaders/*.glsl))
 TEST_SRC     := $(wildcard tests/unit/test_*.c)
 FUZZ_TARGETS := scene framespec model
 
@@ -58,7 +59,7 @@ $(TARGET): $(BUILD)/cli/main.o $(CLI_LIB_OBJ) $(LIB)
 	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
 $(LIB): $(RENDERER_OBJ)
-	$(AR) rcs $@ $^
+	rm -f $@ && $(AR) rcs $@ $^
 
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
@@ -77,7 +78,7 @@ $(BUILD)/shaders_embedded.o: $(BUILD)/shaders_embedded.c
 
 $(BUILD)/tests/%: tests/unit/%.c $(CLI_LIB_OBJ) $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests $(LDFLAGS) -o $@ $^ $(LDLIBS)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests $(LDFLAGS) -o $@ $(filter %.c %.o %.a,$^) $(LDLIBS)
 
 # The fuzz targets' entry points compiled by $(CC), each under its own name, so that one
 # test links all three and replays tests/fuzz/corpus/ and tests/fuzz/regressions/ through
@@ -89,7 +90,7 @@ $(BUILD)/tests/fuzz/fuzz_%.o: tests/fuzz/fuzz_%.c
 $(BUILD)/tests/test_fuzz_regressions: tests/unit/test_fuzz_regressions.c $(FUZZ_ENTRY_OBJ) \
                                       $(CLI_LIB_OBJ) $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests $(LDFLAGS) -o $@ $^ $(LDLIBS)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests $(LDFLAGS) -o $@ $(filter %.c %.o %.a,$^) $(LDLIBS)
 
 unit: $(TEST_BIN)
 
@@ -115,8 +116,9 @@ FUZZ_SECONDS ?= 60
 FUZZ_BUILD   := build-fuzz
 FUZZ_FLAGS   := -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
                 -fno-omit-frame-pointer
-FUZZ_LIB_SRC := renderer/error.c renderer/scene.c renderer/assets.c renderer/model_guard.c \
-                cli/framespec.c cli/sanitizer_options.c
+FUZZ_LIB_SRC := renderer/util/error.c renderer/util/util.c renderer/scene/scene.c \
+                renderer/scene/assets.c renderer/scene/model_guard.c cli/framespec.c \
+                cli/sanitizer_options.c
 FUZZ_LIB_OBJ := $(FUZZ_LIB_SRC:%.c=$(FUZZ_BUILD)/%.o)
 FUZZ_BIN     := $(FUZZ_TARGETS:%=$(FUZZ_BUILD)/fuzz_%)
 FUZZ_RUN     := -max_total_time=$(FUZZ_SECONDS) -timeout=10 -print_final_stats=1
@@ -125,7 +127,7 @@ $(FUZZ_BUILD)/%.o: %.c
 	@command -v $(FUZZ_CC) >/dev/null || \
 	    { echo "make fuzz: $(FUZZ_CC) not found; run: sh scripts/install-deps.sh --fuzz" >&2; exit 1; }
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) -Irenderer -Icli -I/usr/include/stb $(shell pkg-config --cflags assimp) \
+	$(FUZZ_CC) $(RENDERER_DIRS:%=-I%) -Icli -I/usr/include/stb $(shell pkg-config --cflags assimp) \
 	    -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Werror -O1 -g \
 	    $(FUZZ_FLAGS) -MMD -MP -c -o $@ $<
 
@@ -177,4 +179,5 @@ install: $(TARGET)
 clean:
 	rm -rf build build-san build-fuzz emerald
 
--include $(wildcard $(BUILD)/*/*/*.d $(BUILD)/*/*.d $(BUILD)/*.d $(FUZZ_BUILD)/*/*/*.d $(FUZZ_BUILD)/*/*.d)
+-include $(wildcard $(BUILD)/*/*/*/*.d $(BUILD)/*/*/*.d $(BUILD)/*/*.d $(BUILD)/*.d $(FUZZ_BUILD)/*/*/*/*.d \
+                    $(FUZZ_BUILD)/*/*/*.d $(FUZZ_BUILD)/*/*.d)

@@ -1,6 +1,6 @@
-/* render: `emerald render SCENE`: the frame loop, progress and exit codes.
- * Everything up to the GL context (scene, models, textures, options) is checked first,
- * so bad input never costs GPU work. */
+/* render: `emerald render SCENE`: the frame loop, progress and exit codes, over the
+ * public API (emerald.h). Everything up to the GL context (scene, models, textures,
+ * options) is checked first, so bad input never costs GPU work. */
 #include "commands.h"
 
 #include <stdio.h>
@@ -8,54 +8,51 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "args.h"
-#include "context.h"
-#include "frame.h"
-#include "frame_output.h"
+#include "emerald.h"
 #include "framespec.h"
-#include "load.h"
-#include "options.h"
-#include "output.h"
-#include "pipeline.h"
 #include "progress.h"
-#include "job.h"
-#include "render.h"
-#include "render_args.h"
-#include "timing.h"
+#include "request.h"
 
-static void print_settings(const em_render_request *r, const em_context *context,
-                           const em_render_options *o, const em_scene *scene,
-                           long frame_count)
-{
-    if (!r->verbose)
-        return;
-    fprintf(stderr, "emerald: %s: %s, OpenGL %s\n", context->platform, context->renderer,
-            context->version);
-    fprintf(stderr, "emerald: %s: %d instances, %d lights; %ld frames at %dx%d; SSAO %s "
-                    "(%d samples, radius %g, bias %g, blur %s)\n",
-            scene->file_path, scene->instance_count, em_scene_light_count(scene), frame_count,
-            o->width, o->height, o->ssao ? "on" : "off", o->ssao_samples, o->ssao_radius,
-            o->ssao_bias, o->ssao_blur ? "on" : "off");
-    if (o->light_limit >= 0 && o->light_limit < em_scene_light_count(scene))
-        fprintf(stderr, "emerald: --lights %d: shading %d of the scene's %d lights\n",
-                o->light_limit, o->light_limit, em_scene_light_count(scene));
-}
+static const char RENDER_HELP[] =
+    "Usage: emerald render SCENE|MODEL [options]\n"
+    "\n"
+    "Renders frames of an Emerald scene file through the deferred + SSAO pipeline. A model\n"
+    "file that Assimp imports (obj, gltf, glb, dae, fbx, ply, stl, 3ds, ...) is rendered on\n"
+    "its own: centred at the origin, lit by a key, a fill and a rim light scaled to its\n"
+    "size, framed by the camera, SSAO radius scaled to it.\n";
 
-/* ---------------------------------------------------------------- frame loop */
+static const char RENDER_FOOTER[] =
+    "\n"
+    "Exit status: 0 done, 2 usage error, 3 bad scene/model, 4 cannot write output,\n"
+    "5 no usable OpenGL context. See emerald(1) and emerald-scene(5).\n";
 
 typedef struct {
-    const em_render_request *request;
-    const em_scene *scene;
-    const em_assets *assets;
-    const em_camera_source *camera;
-    const em_render_options *options;
+    const em_request *request;
     const em_frame_spec *frames;
-    em_frame_state *state;
-    em_pipeline *pipeline;
-    em_frame_output *output;
-    em_timer *timer;
-    em_timing_log *log;
+    const em_render_options *options;
+    em_world *world;
+    em_batch *batch;
 } frame_loop;
+
+static void print_settings(const frame_loop *loop, const em_device *device)
+{
+    if (!loop->request->verbose)
+        return;
+    em_device_info info = em_device_describe(device);
+    const em_render_options *o = loop->options;
+    em_world_summary world;
+    em_world_summarise(loop->world, &world);
+    fprintf(stderr, "emerald: %s: %s, OpenGL %s\n", info.platform, info.renderer, info.version);
+    fprintf(stderr, "emerald: %s: %d instances, %d lights; %ld frames at %dx%d; SSAO %s "
+                    "(%d samples, radius %g, bias %g, blur %s)\n",
+            em_world_scene(loop->world)->file_path, world.instance_count, world.light_count,
+            loop->frames->frame_count, o->renderer.width, o->renderer.height,
+            o->frame.ssao ? "on" : "off", o->renderer.ssao_samples, o->frame.ssao_radius,
+            o->frame.ssao_bias, o->frame.ssao_blur ? "on" : "off");
+    if (o->frame.light_limit >= 0 && o->frame.light_limit < world.light_count)
+        fprintf(stderr, "emerald: --lights %d: shading %d of the scene's %d lights\n",
+                o->frame.light_limit, o->frame.light_limit, world.light_count);
+}
 
 static void print_summary(const frame_loop *loop, long frames, double seconds, long culled,
                           long drawn)
@@ -69,35 +66,16 @@ static void print_summary(const frame_loop *loop, long frames, double seconds, l
                 (double)culled / frames);
 }
 
-/* One frame: place, render, write, and log its timings. */
-static int render_one(frame_loop *loop, long frame, bool need_gbuffer, em_error *err)
-{
-    em_frame_evaluate(loop->state, loop->scene, loop->assets, loop->camera, loop->options, frame);
-    em_timer_begin_frame(loop->timer, frame, loop->state->time);
-    em_pipeline_render(loop->pipeline, loop->scene, loop->assets, loop->state, loop->options,
-                       need_gbuffer, loop->timer);
-    if (em_frame_output_write(loop->output, loop->pipeline, loop->state, loop->scene,
-                              loop->options, frame, err))
-        return -1;
-    const em_frame_state *s = loop->state;
-    em_frame_timing counts = {.meshes_drawn = s->lit_draw_count + s->flat_draw_count,
-                              .meshes_culled = s->culled_count,
-                              .triangles_drawn = s->triangles_drawn,
-                              .lights_shaded = s->light_count};
-    em_timer_end_frame(loop->timer, &counts);
-    return em_timer_log_ready(loop->timer, loop->log, false, err);
-}
-
 /* Whether list position i is this process's to render (--shard, --skip-existing); a
  * frame file exists only complete, since files are renamed into place. */
 static bool frame_selected(const frame_loop *loop, long i, long *frame)
 {
-    const em_render_request *r = loop->request;
+    const em_request *r = loop->request;
     if (r->shard_count && i % r->shard_count != r->shard_index - 1)
         return false;
     *frame = em_frame_spec_at(loop->frames, i);
     char path[4096];
-    return !(r->skip_existing && em_output_path(r->output.pattern, *frame, path, sizeof path) == 0 &&
+    return !(r->skip_existing && em_frame_path(r->batch.pattern, *frame, path, sizeof path) == 0 &&
              access(path, F_OK) == 0);
 }
 
@@ -116,24 +94,24 @@ static int render_frames(frame_loop *loop)
     em_progress_start(&progress, total, loop->request->quiet);
     double start = em_now_seconds();
     long culled = 0, drawn = 0;
-    bool need_gbuffer = em_frame_output_needs_gbuffer(loop->output);
     em_error err = {0};
     for (long i = 0, frame; i < loop->frames->frame_count; i++) {
         if (!frame_selected(loop, i, &frame))
             continue;
-        if (render_one(loop, frame, need_gbuffer, &err)) {
+        em_frame_info info;
+        if (em_batch_render(loop->batch, loop->world, frame, &info, &err)) {
             em_progress_finish(&progress);
             em_error_print(&err);
-            em_frame_output_finish(loop->output, loop->pipeline, &err); /* nothing half-written is left */
+            em_error ignored = {0};
+            em_batch_finish(loop->batch, false, &ignored); /* nothing half-written is left */
             return err.exit_code;
         }
-        culled += loop->state->culled_count;
-        drawn += loop->state->lit_draw_count + loop->state->flat_draw_count;
+        culled += info.meshes_culled;
+        drawn += info.meshes_drawn;
         em_progress_update(&progress, ++done);
     }
     em_progress_finish(&progress);
-    if (em_frame_output_finish(loop->output, loop->pipeline, &err) ||
-        em_timer_log_ready(loop->timer, loop->log, true, &err)) {
+    if (em_batch_finish(loop->batch, true, &err)) {
         em_error_print(&err);
         return err.exit_code;
     }
@@ -141,149 +119,49 @@ static int render_frames(frame_loop *loop)
     return 0;
 }
 
-/* Runs the frames with the timer and logs of --timings / --trace. */
-static int render_logged(const em_render_request *r, frame_loop *loop, em_pipeline *pipeline)
+/* Makes the device, renderer and batch, runs the frames, and frees what it made. */
+static int render_on_gpu(frame_loop *loop)
 {
+    const em_request *r = loop->request;
     em_error err = {0};
-    em_timer timer;
-    em_timing_log log;
-    bool timed = r->timings_path || r->trace_path;
-    if (em_timing_log_open(&log, r->timings_path, r->trace_path, &err)) {
-        em_error_print(&err);
-        return err.exit_code;
-    }
-    em_timer_init(&timer, timed, r->timings_sync);
-    loop->pipeline = pipeline;
-    loop->timer = &timer;
-    loop->log = &log;
-    loop->output->timer = &timer;
-    int status = render_frames(loop);
-    em_timer_destroy(&timer);
-    if (em_timing_log_close(&log, status == 0, &err) && status == 0) {
-        em_error_print(&err);
-        status = err.exit_code;
-    }
-    return status;
-}
-
-/* Makes the context and pipeline and runs the frames; frees what it made. */
-static int render_on_gpu(const em_render_request *r, frame_loop *loop)
-{
-    em_error err = {0};
-    em_context context;
-    em_context_options context_options = {r->gpu_index, 0};
-    if (em_context_create(&context_options, &context, &err)) {
-        em_error_print(&err);
-        return err.exit_code;
-    }
-    print_settings(r, &context, loop->options, loop->scene, loop->frames->frame_count);
-    em_pipeline pipeline;
-    int status;
-    if (em_pipeline_create(&pipeline, loop->options, loop->assets,
-                           em_scene_light_count(loop->scene), &err)) {
-        em_error_print(&err);
-        status = err.exit_code;
+    em_device *device = NULL;
+    em_renderer *renderer = NULL;
+    em_device_desc device_desc = {.choose_gpu = r->choose_gpu, .gpu_index = r->gpu_index};
+    int status = 0;
+    if (em_device_create(&device_desc, &device, &err) == 0) {
+        print_settings(loop, device);
+        if (em_renderer_create(device, loop->world, &loop->options->renderer, &renderer, &err) == 0 &&
+            em_batch_create(renderer, loop->world, &r->batch, &loop->batch, &err) == 0)
+            status = render_frames(loop);
+        else
+            status = -1;
     } else {
-        status = render_logged(r, loop, &pipeline);
+        status = -1;
     }
-    em_pipeline_destroy(&pipeline);
-    em_context_destroy(&context);
-    return status;
-}
-
-/* The scene, camera file, models and texture files of the job. */
-static int protect_inputs(em_frame_output *output, const em_job *job, em_error *err)
-{
-    int count = 2 + job->assets.model_count + job->assets.image_count, n = 0;
-    const char **paths = calloc((size_t)count, sizeof *paths);
-    if (!paths)
-        return em_error_set(err, EM_EXIT_OUTPUT, NULL, 0, 0, "out of memory");
-    paths[n++] = job->scene.file_path;
-    paths[n++] = job->camera_scene.file_path;
-    for (int i = 0; i < job->assets.model_count; i++)
-        paths[n++] = job->assets.models[i].path;
-    for (int i = 0; i < job->assets.image_count; i++)
-        paths[n++] = job->assets.images[i].name; /* embedded ones name no file */
-    int status = em_frame_output_protect(output, paths, n, err);
-    free(paths);
-    return status;
-}
-
-/* Renders frames with timing on the CPU clock, writing nothing. */
-static int measured_frames(frame_loop *loop, long warmup, long repeat, em_error *err)
-{
-    bool need_gbuffer = em_frame_output_needs_gbuffer(loop->output);
-    em_timer *timer = loop->timer;
-    long first = em_frame_spec_at(loop->frames, 0);
-    loop->timer = loop->output->timer = NULL; /* warm-up frames are not timed */
-    for (long w = 0; w < warmup; w++)
-        if (render_one(loop, first, need_gbuffer, err))
-            return -1;
-    loop->timer = loop->output->timer = timer;
-    for (long r = 0; r < repeat; r++)
-        for (long i = 0; i < loop->frames->frame_count; i++)
-            if (render_one(loop, em_frame_spec_at(loop->frames, i), need_gbuffer, err))
-                return -1;
-    if (em_frame_output_finish(loop->output, loop->pipeline, err))
-        return -1;
-    return em_timer_log_ready(timer, loop->log, true, err);
-}
-
-int em_render_measure(const em_render_request *request, em_job *job, long warmup, long repeat,
-                      em_timing_log *log)
-{
-    em_error err = {0};
-    em_output_request output_request = request->output;
-    output_request.no_write = true;
-    em_frame_output output;
-    em_pipeline pipeline;
-    memset(&pipeline, 0, sizeof pipeline);
-    em_timer timer;
-    int failed = em_timing_log_open(log, NULL, NULL, &err) ||
-                 em_timing_log_keep_rows(log, repeat * job->frames.frame_count, &err) ||
-                 em_frame_output_init(&output, &output_request, &job->options, &err);
-    if (!failed && em_pipeline_create(&pipeline, &job->options, &job->assets,
-                                      em_scene_light_count(&job->scene), &err) == 0) {
-        em_timer_init(&timer, true, true);
-        output.timer = &timer;
-        frame_loop loop = {request, &job->scene, &job->assets, &job->camera, &job->options,
-                           &job->frames, &job->state, &pipeline, &output, &timer, log};
-        failed = measured_frames(&loop, warmup, repeat, &err) != 0;
-        em_timer_destroy(&timer);
-        em_frame_output_free(&output);
-    } else if (!failed) {
-        failed = 1;
-        em_frame_output_free(&output);
-    }
-    em_pipeline_destroy(&pipeline);
-    if (failed) {
+    if (status < 0) {
         em_error_print(&err);
-        return err.exit_code ? err.exit_code : EM_EXIT_OUTPUT;
+        status = err.exit_code;
     }
-    return 0;
+    em_batch_destroy(loop->batch);
+    em_renderer_destroy(renderer);
+    em_device_destroy(device);
+    return status;
 }
 
 int em_command_render(int argc, char **argv)
 {
-    em_render_request request;
-    int status = em_render_parse_arguments("render", argc, argv, &request);
+    em_request request;
+    int status = em_request_parse("render", RENDER_HELP, RENDER_FOOTER, argc, argv, &request);
     if (status >= 0)
         return status;
-    em_job job;
-    if ((status = em_job_prepare(&request, &job)))
+    em_frame_spec frames;
+    em_world *world;
+    em_render_options options;
+    if ((status = em_request_load(&request, &frames, &world, &options)))
         return status;
-    em_error err = {0};
-    em_frame_output output;
-    if (em_frame_output_init(&output, &request.output, &job.options, &err) ||
-        protect_inputs(&output, &job, &err)) {
-        em_error_print(&err);
-        em_job_free(&job);
-        return err.exit_code;
-    }
-    frame_loop loop = {&request, &job.scene, &job.assets, &job.camera, &job.options,
-                       &job.frames, &job.state, NULL, &output, NULL, NULL};
-    status = render_on_gpu(&request, &loop);
-    em_frame_output_free(&output);
-    em_job_free(&job);
+    frame_loop loop = {&request, &frames, &options, world, NULL};
+    status = render_on_gpu(&loop);
+    em_world_destroy(world);
+    em_frame_spec_free(&frames);
     return status;
 }

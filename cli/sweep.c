@@ -1,7 +1,8 @@
 /* sweep: `emerald sweep SCENE --set NAME=V1,V2 ...`: renders the cartesian product of
- * the values of render options in one process (one GL context; a pipeline per
- * configuration), times each configuration's frames on the CPU clock and prints one CSV
- * row per configuration: median, min and max ms per frame and per pass. */
+ * the values of render options in one process (one GL context; a renderer per
+ * combination), times each combination's frames on the CPU clock and prints one CSV row
+ * per combination: median, min and max ms per frame and per pass. The option names and
+ * their checks are the option table's (options.c). */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,12 +10,8 @@
 
 #include "args.h"
 #include "commands.h"
-#include "context.h"
-#include "render.h"
-
-#define MAX_SETS 8
-#define MAX_VALUES 64
-#define MAX_ARGS 256
+#include "emerald.h"
+#include "request.h"
 
 static const char SWEEP_HELP[] =
     "Usage: emerald sweep SCENE|MODEL --set NAME=V1,V2,... [--set ...] [options]\n"
@@ -25,151 +22,53 @@ static const char SWEEP_HELP[] =
     "writing no image, and prints one CSV row per combination: the option values, the\n"
     "frame count, then the median, min and max milliseconds per frame and per pass.\n"
     "Passes are timed on the CPU clock with a finish after each (--timings-sync).\n"
-    "\n"
-    "      --set NAME=V1,V2    the values of one option (repeatable, up to 8)\n"
-    "  -f, --frames SPEC       the frames of each combination (default 0)\n"
-    "      --repeat N          times each combination's frames are timed (default 3)\n"
-    "      --warmup N          untimed renders of its first frame before (default 1)\n"
-    "      --csv FILE          write the table to FILE instead of standard output\n"
-    "  -h, --help              show this help\n"
-    "Any other option is passed to every render unchanged.\n"
+    "The other options below are passed to every render unchanged.\n";
+
+static const char SWEEP_FOOTER[] =
     "\n"
     "Exit status: 0 done, 2 usage error, 3 bad scene/model, 4 cannot write, 5 no context.\n";
 
-typedef struct {
-    char name[64];
-    char *values[MAX_VALUES];
-    int value_count;
-    char *storage;
-} sweep_set;
-
-typedef struct {
-    const char *scene;
-    sweep_set sets[MAX_SETS];
-    int set_count;
-    const char *passthrough[MAX_ARGS];
-    int passthrough_count;
-    int repeat, warmup;
-    const char *csv_path;
-    long combinations;
-} sweep_request;
-
-/* ---------------------------------------------------------------- arguments */
-
-static int parse_set(const char *text, sweep_request *s)
+static long combination_count(const em_request *s)
 {
-    const char *equals = strchr(text, '=');
-    if (!equals || equals == text || !equals[1] || equals - text >= 60)
-        return em_usage_error("sweep", "--set %s: expected NAME=V1,V2,...", text);
-    if (s->set_count == MAX_SETS)
-        return em_usage_error("sweep", "at most %d --set options", MAX_SETS);
-    sweep_set *set = &s->sets[s->set_count++];
-    snprintf(set->name, sizeof set->name, "%.*s", (int)(equals - text), text);
-    set->storage = strdup(equals + 1);
-    if (!set->storage)
-        return em_usage_error("sweep", "out of memory");
-    for (char *value = strtok(set->storage, ","); value; value = strtok(NULL, ",")) {
-        if (set->value_count == MAX_VALUES)
-            return em_usage_error("sweep", "--set %s: at most %d values", set->name, MAX_VALUES);
-        set->values[set->value_count++] = value;
-    }
-    return set->value_count ? 0 : em_usage_error("sweep", "--set %s: no values", text);
-}
-
-static int take_value(int argc, char **argv, int *i, const char **value)
-{
-    if (*i + 1 >= argc)
-        return em_usage_error("sweep", "option %s needs a value", argv[*i]);
-    *value = argv[++*i];
-    return 0;
-}
-
-static int parse_option(int argc, char **argv, int *i, sweep_request *s)
-{
-    const char *arg = argv[*i], *value = NULL;
-    if (strcmp(arg, "--set") == 0)
-        return take_value(argc, argv, i, &value) || parse_set(value, s) ? EM_EXIT_USAGE : 0;
-    if (strcmp(arg, "--repeat") == 0 || strcmp(arg, "--warmup") == 0) {
-        bool repeat = arg[2] == 'r';
-        if (take_value(argc, argv, i, &value) ||
-            em_arg_int(arg, value, repeat ? 1 : 0, 10000, repeat ? &s->repeat : &s->warmup))
-            return EM_EXIT_USAGE;
-        return 0;
-    }
-    if (strcmp(arg, "--csv") == 0)
-        return take_value(argc, argv, i, &s->csv_path) ? EM_EXIT_USAGE : 0;
-    if (s->passthrough_count >= MAX_ARGS - 64)
-        return em_usage_error("sweep", "too many options");
-    s->passthrough[s->passthrough_count++] = arg;
-    return 0;
-}
-
-/* Returns -1 to go on, or an exit status. */
-static int parse_sweep_arguments(int argc, char **argv, sweep_request *s)
-{
-    memset(s, 0, sizeof *s);
-    s->repeat = 3;
-    s->warmup = 1;
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
-            fputs(SWEEP_HELP, stdout);
-            return 0;
-        }
-        if (argv[i][0] != '-' || !argv[i][1]) {
-            if (s->scene)
-                return em_usage_error("sweep", "unexpected argument \"%s\"", argv[i]);
-            s->scene = argv[i];
-            continue;
-        }
-        int status = parse_option(argc, argv, &i, s);
-        if (status)
-            return status;
-        /* an option of render that takes a value carries it along */
-        if (s->passthrough_count && s->passthrough[s->passthrough_count - 1] == argv[i] &&
-            em_render_option_takes_value(argv[i]) && i + 1 < argc)
-            s->passthrough[s->passthrough_count++] = argv[++i];
-    }
-    if (!s->scene)
-        return em_usage_error("sweep", "no scene file given");
-    if (!s->set_count)
-        return em_usage_error("sweep", "no --set NAME=V1,V2,... given");
-    s->combinations = 1;
+    long count = 1;
     for (int k = 0; k < s->set_count; k++)
-        s->combinations *= s->sets[k].value_count;
-    return -1;
+        count *= s->sets[k].value_count;
+    return count;
 }
 
-/* ---------------------------------------------------------------- configurations */
-
-/* The render command line of combination `index` (mixed-radix over the sets). */
-static int build_render_argv(const sweep_request *s, long index, char options[][80],
-                             const char **argv)
+/* The value of set k in combination `index` (mixed radix, the last set fastest). */
+static const char *value_of(const em_request *s, long index, int k)
 {
-    int argc = 0;
-    argv[argc++] = "render";
-    argv[argc++] = s->scene;
-    for (int k = 0; k < s->passthrough_count; k++)
-        argv[argc++] = s->passthrough[k];
-    for (int k = s->set_count - 1; k >= 0; k--) {
-        const sweep_set *set = &s->sets[k];
-        snprintf(options[k], 80, "--%s", set->name);
-        argv[argc++] = options[k];
-        argv[argc++] = set->values[index % set->value_count];
-        index /= set->value_count;
+    for (int j = s->set_count - 1; j > k; j--)
+        index /= s->sets[j].value_count;
+    return s->sets[k].values[index % s->sets[k].value_count];
+}
+
+/* The request of one combination: the sweep's options with the set values over them,
+ * writing nothing, timed by the CPU clock. Returns 0 or 2 (printed). */
+static int make_combination(const em_request *s, long index, em_request *r)
+{
+    *r = *s;
+    r->set_count = 0; /* the storage stays the sweep's */
+    em_error err = {0};
+    for (int k = 0; k < s->set_count; k++) {
+        const em_option *option = s->sets[k].option;
+        char name[80];
+        snprintf(name, sizeof name, "--%s", option->name);
+        int failed = option->target == EM_IN_OPTIONS
+                         ? em_request_add_setting(r, option, value_of(s, index, k), &err)
+                         : em_option_apply(option, name, value_of(s, index, k), r, NULL, &err);
+        if (failed) {
+            em_error_print(&err);
+            return EM_EXIT_USAGE;
+        }
     }
-    argv[argc++] = "--no-write";
-    argv[argc++] = "-q";
-    argv[argc] = NULL;
-    return argc;
-}
-
-static int parse_combination(const sweep_request *s, long index, em_render_request *request)
-{
-    char options[MAX_SETS][80];
-    const char *argv[MAX_ARGS];
-    int argc = build_render_argv(s, index, options, argv);
-    int status = em_render_parse_arguments("render", argc, (char **)argv, request);
-    return status < 0 ? 0 : (status == 0 ? EM_EXIT_USAGE : status);
+    r->command = "render";
+    r->command_bit = EM_CMD_RENDER;
+    r->batch.no_write = true;
+    r->batch.timings_sync = true;
+    r->quiet = r->world.quiet = true;
+    return 0;
 }
 
 /* ---------------------------------------------------------------- statistics */
@@ -187,38 +86,31 @@ static void print_stats(FILE *out, double *values, long count)
     fprintf(out, ",%.4f,%.4f,%.4f", median, values[0], values[count - 1]);
 }
 
-static void print_header(FILE *out, const sweep_request *s)
+static void print_header(FILE *out, const em_request *s, const em_batch *batch)
 {
     for (int k = 0; k < s->set_count; k++)
         fprintf(out, "%s,", s->sets[k].name);
     fputs("frames,median_ms,min_ms,max_ms", out);
-    for (int p = 0; p < EM_PASS_COUNT; p++)
-        fprintf(out, ",%s_median_ms,%s_min_ms,%s_max_ms", em_pass_name((em_pass)p),
-                em_pass_name((em_pass)p), em_pass_name((em_pass)p));
+    for (int c = 0; c < em_batch_column_count(batch); c++) {
+        const char *name = em_batch_column_name(batch, c);
+        fprintf(out, ",%s_median_ms,%s_min_ms,%s_max_ms", name, name, name);
+    }
     fputc('\n', out);
 }
 
-static void print_row(FILE *out, const sweep_request *s, long index, const em_timing_log *log)
+static void print_row(FILE *out, const em_request *s, long index, const em_batch *batch)
 {
-    long rest = index;
-    char cells[MAX_SETS][80];
-    for (int k = s->set_count - 1; k >= 0; k--) {
-        snprintf(cells[k], sizeof cells[k], "%s", s->sets[k].values[rest % s->sets[k].value_count]);
-        rest /= s->sets[k].value_count;
-    }
     for (int k = 0; k < s->set_count; k++)
-        fprintf(out, "%s,", cells[k]);
-    double *values = malloc(sizeof *values * (size_t)(log->row_count ? log->row_count : 1));
+        fprintf(out, "%s,", value_of(s, index, k));
+    long rows = em_batch_row_count(batch);
+    double *values = malloc(sizeof *values * (size_t)(rows ? rows : 1));
     if (!values)
         return;
-    fprintf(out, "%ld", log->row_count);
-    for (long r = 0; r < log->row_count; r++)
-        values[r] = log->rows[r].total_ms;
-    print_stats(out, values, log->row_count);
-    for (int p = 0; p < EM_PASS_COUNT; p++) {
-        for (long r = 0; r < log->row_count; r++)
-            values[r] = log->rows[r].pass_ms[p];
-        print_stats(out, values, log->row_count);
+    fprintf(out, "%ld", rows);
+    for (int c = -1; c < em_batch_column_count(batch); c++) {
+        for (long row = 0; row < rows; row++)
+            values[row] = em_batch_row_ms(batch, row, c);
+        print_stats(out, values, rows);
     }
     fputc('\n', out);
     fflush(out);
@@ -227,60 +119,84 @@ static void print_row(FILE *out, const sweep_request *s, long index, const em_ti
 
 /* ---------------------------------------------------------------- running */
 
-static int run_combination(const sweep_request *s, long index, FILE *out)
+/* Renders the first frame `warmup` times untimed, then the frame list `repeat` times. */
+static int measure(const em_request *r, const em_frame_spec *frames, em_world *world,
+                   em_batch *batch, em_error *err)
 {
-    em_render_request request;
-    int status = parse_combination(s, index, &request);
-    if (status)
+    long first = em_frame_spec_at(frames, 0);
+    for (long w = 0; w < r->warmup; w++)
+        if (em_batch_render(batch, world, first, NULL, err))
+            return -1;
+    for (long k = 0; k < r->repeat; k++)
+        for (long i = 0; i < frames->frame_count; i++)
+            if (em_batch_render(batch, world, em_frame_spec_at(frames, i), NULL, err))
+                return -1;
+    return em_batch_finish(batch, true, err);
+}
+
+static int run_combination(const em_request *s, long index, em_device *device, FILE *out)
+{
+    em_request r;
+    int status = make_combination(s, index, &r);
+    em_frame_spec frames;
+    em_world *world;
+    em_render_options options;
+    if (status || (status = em_request_load(&r, &frames, &world, &options)))
         return status;
-    em_job job;
-    if ((status = em_job_prepare(&request, &job)))
-        return status;
-    em_timing_log log;
-    status = em_render_measure(&request, &job, s->warmup, s->repeat, &log);
-    if (status == 0)
-        print_row(out, s, index, &log);
+    r.batch.keep_rows = r.repeat * frames.frame_count;
+    r.batch.untimed_frames = r.warmup;
     em_error err = {0};
-    em_timing_log_close(&log, false, &err);
-    em_job_free(&job);
+    em_renderer *renderer = NULL;
+    em_batch *batch = NULL;
+    if (em_renderer_create(device, world, &options.renderer, &renderer, &err) ||
+        em_batch_create(renderer, world, &r.batch, &batch, &err) ||
+        measure(&r, &frames, world, batch, &err)) {
+        em_error_print(&err);
+        status = err.exit_code ? err.exit_code : EM_EXIT_OUTPUT;
+    } else {
+        if (index == 0)
+            print_header(out, s, batch);
+        print_row(out, s, index, batch);
+    }
+    em_batch_destroy(batch);
+    em_renderer_destroy(renderer);
+    em_world_destroy(world);
+    em_frame_spec_free(&frames);
     return status;
 }
 
 /* Every combination's options are checked before the first render. */
-static int check_combinations(const sweep_request *s)
+static int check_combinations(const em_request *s)
 {
-    for (long c = 0; c < s->combinations; c++) {
-        em_render_request request;
-        int status = parse_combination(s, c, &request);
+    for (long c = 0; c < combination_count(s); c++) {
+        em_request r;
+        int status = make_combination(s, c, &r);
         if (status)
             return status;
     }
     return 0;
 }
 
-static int run_sweep(const sweep_request *s, FILE *out)
+static int run_sweep(const em_request *s, FILE *out)
 {
     em_error err = {0};
-    em_render_request first;
-    parse_combination(s, 0, &first); /* checked already; it says which device */
-    em_context context;
-    em_context_options context_options = {first.gpu_index, 0};
-    if (em_context_create(&context_options, &context, &err)) {
+    em_device *device;
+    em_device_desc desc = {.choose_gpu = s->choose_gpu, .gpu_index = s->gpu_index};
+    if (em_device_create(&desc, &device, &err)) {
         em_error_print(&err);
         return err.exit_code;
     }
-    print_header(out, s);
     int status = 0;
-    for (long c = 0; c < s->combinations && status == 0; c++)
-        status = run_combination(s, c, out);
-    em_context_destroy(&context);
+    for (long c = 0; c < combination_count(s) && status == 0; c++)
+        status = run_combination(s, c, device, out);
+    em_device_destroy(device);
     return status;
 }
 
 int em_command_sweep(int argc, char **argv)
 {
-    sweep_request s;
-    int status = parse_sweep_arguments(argc, argv, &s);
+    em_request s;
+    int status = em_request_parse("sweep", SWEEP_HELP, SWEEP_FOOTER, argc, argv, &s);
     if (status < 0 && (status = check_combinations(&s)) == 0) {
         FILE *out = s.csv_path ? fopen(s.csv_path, "w") : stdout;
         if (!out) {
@@ -292,7 +208,6 @@ int em_command_sweep(int argc, char **argv)
                 status = EM_EXIT_OUTPUT;
         }
     }
-    for (int k = 0; k < s.set_count; k++)
-        free(s.sets[k].storage);
+    em_request_free(&s);
     return status < 0 ? 0 : status;
 }

@@ -1,6 +1,6 @@
 // buffer.frag: one G-buffer quantity as an image: raw values for EXR AOVs, or the
 // documented 0..1 visualisation (with the file's transfer for colours) for PNG AOVs and
-// the --mode views. Buffer codes match em_aov in renderer/aov.h.
+// the --mode views, by the EM_AOV_* codes of renderer/gpu/shader_shared.h.
 in vec2 v_uv;
 layout(location = 0) out vec4 out_value;
 
@@ -22,34 +22,34 @@ uniform float u_shininess_range;
 vec4 raw_value(vec4 world)
 {
     bool covered = world.w != 0.0;
-    if (u_buffer == 0)
+    if (u_buffer == EM_AOV_POSITION)
         return vec4(world.xyz, 1.0);
-    if (u_buffer == 1)
+    if (u_buffer == EM_AOV_NORMAL)
         return vec4(texture(g_normal_shininess, v_uv).xyz, 1.0);
-    if (u_buffer == 2)
+    if (u_buffer == EM_AOV_ALBEDO)
         return vec4(texture(g_albedo_specular, v_uv).rgb, 1.0);
-    if (u_buffer == 3)
+    if (u_buffer == EM_AOV_SPECULAR)
         return vec4(vec3(texture(g_albedo_specular, v_uv).a), 1.0);
-    if (u_buffer == 4)
+    if (u_buffer == EM_AOV_SHININESS)
         return vec4(vec3(texture(g_normal_shininess, v_uv).w), 1.0);
-    if (u_buffer == 5)
+    if (u_buffer == EM_AOV_DEPTH)
         return vec4(vec3(covered ? -(u_view * vec4(world.xyz, 1.0)).z : u_far), 1.0);
-    if (u_buffer == 6)
+    if (u_buffer == EM_AOV_SSAO)
         return vec4(vec3(texture(u_occlusion, v_uv).r), 1.0);
     return vec4(vec3(texture(u_occlusion_raw, v_uv).r), 1.0);
 }
 
 vec3 visualised(vec3 raw, bool covered)
 {
-    if (u_buffer == 0)
+    if (u_buffer == EM_AOV_POSITION)
         return covered ? clamp((raw - (u_bounds.xyz - u_bounds.w)) / (2.0 * u_bounds.w), 0.0, 1.0) : vec3(0.0);
-    if (u_buffer == 1)
+    if (u_buffer == EM_AOV_NORMAL)
         return covered ? raw * 0.5 + 0.5 : vec3(0.0);
-    if (u_buffer == 2)
+    if (u_buffer == EM_AOV_ALBEDO)
         return u_srgb ? em_linear_to_srgb(raw) : clamp(raw, 0.0, 1.0);
-    if (u_buffer == 4)
+    if (u_buffer == EM_AOV_SHININESS)
         return clamp(raw / u_shininess_range, 0.0, 1.0);
-    if (u_buffer == 5)
+    if (u_buffer == EM_AOV_DEPTH)
         return clamp((raw - u_depth_range.x) / (u_depth_range.y - u_depth_range.x), 0.0, 1.0);
     return clamp(raw, 0.0, 1.0);
 }

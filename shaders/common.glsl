@@ -1,18 +1,6 @@
-// common.glsl: constants and helpers shared by every shader. The loader puts
-// "#version 430 core" and then this file in front of each shader source.
-
-#define EM_MAX_SSAO_SAMPLES 256
-
-// Binding points shared with renderer/pipeline.c.
-#define EM_LIGHT_BUFFER_BINDING 0
-
-// G-buffer texture units.
-#define EM_UNIT_POSITION 0
-#define EM_UNIT_NORMAL 1
-#define EM_UNIT_ALBEDO 2
-#define EM_UNIT_AO 3
-#define EM_UNIT_NOISE 4
-#define EM_UNIT_AO_RAW 8
+// common.glsl: helpers shared by every shader. The loader puts "#version 430 core", the
+// constants shared with C (renderer/gpu/shader_shared.h) and then this file in front of
+// each shader source.
 
 float em_linear_to_srgb(float linear)
 {

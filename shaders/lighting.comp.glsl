@@ -1,10 +1,10 @@
-// lighting.comp: the deferred lighting pass, tiled: each 16x16 tile finds the depth range
+// lighting.comp: the deferred lighting pass, tiled: each tile (EM_LIGHT_TILE_SIZE square) finds the depth range
 // of its pixels and which lights' spheres of influence reach its part of the view, then
 // shades its pixels with those lights only, so the cost per pixel follows the lights
 // near it, not every light of the scene. Lights are kept in a bit mask and shaded in
 // ascending order, as the untiled loop would: the result does not depend on the tiling
 // or on the order threads run in. Alpha is coverage (0 where only background is seen).
-layout(local_size_x = 16, local_size_y = 16) in;
+layout(local_size_x = EM_LIGHT_TILE_SIZE, local_size_y = EM_LIGHT_TILE_SIZE) in;
 
 layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
 layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
@@ -84,7 +84,7 @@ void main()
         if (local < uint(CHUNK / 32))
             s_mask[local] = 0u;
         barrier();
-        for (int i = int(local); tile_has_geometry && i < count; i += 256)
+        for (int i = int(local); tile_has_geometry && i < count; i += EM_LIGHT_TILE_SIZE * EM_LIGHT_TILE_SIZE)
             if (light_reaches_tile(base + i, near_depth, far_depth))
                 atomicOr(s_mask[i >> 5], 1u << uint(i & 31));
         barrier();

@@ -4,17 +4,17 @@
 in vec2 v_uv;
 layout(location = 0) out vec4 out_color;
 
-layout(binding = 0) uniform sampler2D u_hdr;
+layout(binding = EM_UNIT_HDR) uniform sampler2D u_hdr;
 
 uniform float u_exposure_scale; // 2^exposure
-uniform int u_tonemap;          // 0 none, 1 reinhard, 2 aces
+uniform int u_tonemap;          // EM_TONEMAP_*
 uniform bool u_srgb;
 
 vec3 tonemap(vec3 c)
 {
-    if (u_tonemap == 1)
+    if (u_tonemap == EM_TONEMAP_REINHARD)
         return c / (1.0 + c);
-    if (u_tonemap == 2)
+    if (u_tonemap == EM_TONEMAP_ACES)
         return clamp((c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
     return clamp(c, 0.0, 1.0);
 }

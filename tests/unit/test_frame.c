@@ -72,7 +72,7 @@ static void test_paths_and_lights(const em_scene *scene, em_frame_state *state,
            "the mesh far behind the camera is culled: %d culled, %d lit, %d flat", state->culled_count,
            state->lit_draw_count, state->flat_draw_count);
     em_render_options no_cull = *options;
-    no_cull.cull = false;
+    no_cull.frame.cull = false;
     em_frame_evaluate(state, scene, assets, &camera, &no_cull, 30);
     TAP_OK(state->culled_count == 0 && state->lit_draw_count == 2, "--no-cull draws every mesh");
 }

@@ -122,10 +122,10 @@ static void test_forward_matches_deferred(void)
 
 /* ---------------------------------------------------------------- EXR */
 
-static float exr_centre(const em_exr_image *image, const char *channel)
+static float exr_centre(const em_image *image, const char *channel)
 {
-    const em_exr_channel *c = em_exr_find_channel(image, channel);
-    return c ? c->values[(SIZE / 2) * image->width + SIZE / 2] : NAN;
+    int c = em_image_find_channel(image, channel);
+    return c >= 0 ? image->channels[c].values[(SIZE / 2) * image->width + SIZE / 2] : NAN;
 }
 
 static int exrheader_says(const char *file, const char *words)
@@ -138,7 +138,7 @@ static int exrheader_says(const char *file, const char *words)
 static void test_exr(void)
 {
     TAP_OK(render("--aov all -f 3 -o ${T}/frame_####.exr") == 0, "EXR output with every AOV");
-    em_exr_image image;
+    em_image image;
     em_error err = {0};
     char path[1024];
     snprintf(path, sizeof path, "%s/frame_0003.exr", folder);
@@ -154,7 +154,7 @@ static void test_exr(void)
     /* 0.008: llvmpipe may store the albedo 0.5 as sRGB code 187 rather than 188 */
     TAP_NEAR(exr_centre(&image, "G"), centre_linear(0.5), 0.008, "G keeps the linear lit value");
     TAP_NEAR(exr_centre(&image, "A"), 1.0, 1e-6, "A is coverage");
-    em_exr_image_free(&image);
+    em_image_free(&image);
     TAP_OK(exrheader_says("frame_0003.exr", "16-bit floating-point"), "channels are half by default");
     TAP_OK(exrheader_says("frame_0003.exr", "worldToCamera (type m44f)") &&
                exrheader_says("frame_0003.exr", "worldToNDC (type m44f)"),

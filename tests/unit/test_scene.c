@@ -169,17 +169,17 @@ static void check_full_settings(const em_scene *scene)
     TAP_OK(camera->fov_degrees == 45 && camera->near_plane == 0.5f && camera->far_plane == 500 &&
                vec3_equals(camera->position, 1, 2, 3) && vec3_equals(camera->look_at, 4, 5, 6),
            "[camera] values");
-    const em_render_def *render = &scene->render;
-    TAP_OK(render->has_ambient && render->has_attenuation && render->has_ssao_samples &&
-               render->has_ssao_radius && render->has_ssao_bias && render->has_background &&
-               render->has_time_step,
-           "[render] sets every has_ flag");
-    TAP_OK(fabsf(render->ambient - 0.1f) < 1e-6f &&
-               vec3_equals(render->attenuation, 1, 0.01f, 0.002f) && render->ssao_samples == 32 &&
-               render->ssao_radius == 2.5f && fabsf(render->ssao_bias - 0.05f) < 1e-6f &&
-               vec3_equals(render->background, 0.1f, 0.2f, 0.3f) &&
-               fabsf(render->time_step - 0.05f) < 1e-6f,
-           "[render] values");
+    /* [render] lines are kept as written; tests/unit/test_options.c checks their meaning */
+    static const char *const keys[] = {"ambient", "attenuation", "ssao_samples", "ssao_radius",
+                                       "ssao_bias", "background", "time_step"};
+    static const char *const values[] = {"0.1", "1,0.01,0.002", "32", "2.5", "0.05",
+                                         "0.1,0.2,0.3", "0.05"};
+    bool kept = scene->render_entry_count == 7;
+    for (int i = 0; kept && i < 7; i++)
+        kept = strcmp(scene->render_entries[i].key, keys[i]) == 0 &&
+               strcmp(scene->render_entries[i].value, values[i]) == 0 &&
+               scene->render_entries[i].line == 20 + i;
+    TAP_OK(kept, "[render] lines kept in order: key, values joined by commas, line");
 }
 
 static void test_full_scene(void)
@@ -204,14 +204,10 @@ static void test_defaults_absent(void)
     if (!parse_ok("scene without [camera], [render], [camera_animation]",
                   "[lights]\n1 1 1 1 1 1\n", &scene))
         return;
-    const em_render_def *render = &scene.render;
     TAP_OK(!scene.camera_anim.present && !scene.camera.has_fov && !scene.camera.has_near &&
                !scene.camera.has_far && !scene.camera.has_position && !scene.camera.has_look_at,
            "no camera animation and no [camera] flag set");
-    TAP_OK(!render->has_ambient && !render->has_attenuation && !render->has_ssao_samples &&
-               !render->has_ssao_radius && !render->has_ssao_bias && !render->has_background &&
-               !render->has_time_step,
-           "no [render] flag set");
+    TAP_OK(scene.render_entry_count == 0, "no [render] line");
     em_scene_free(&scene);
 }
 
@@ -448,15 +444,6 @@ static void test_camera_settings(void)
         TAP_OK(scene.camera.has_far && !scene.camera.has_near, "far alone is fine");
         em_scene_free(&scene);
     }
-    if (parse_ok("[render] ssao_samples bounds and zero terms",
-                 "[render]\nssao_samples 1\nattenuation 0 0 1\nssao_bias 0\nambient 0\n"
-                 "[render]\nssao_samples 256\n",
-                 &scene)) {
-        TAP_OK(scene.render.ssao_samples == 256 && scene.render.attenuation[2] == 1 &&
-                   scene.render.ssao_bias == 0 && scene.render.ambient == 0,
-               "ssao_samples 1..256, ambient and bias may be 0, attenuation may have zeros");
-        em_scene_free(&scene);
-    }
 }
 
 static void test_folder_names(void)
@@ -656,32 +643,11 @@ static void test_camera_errors(void)
 
 static void test_render_errors(void)
 {
-    EXPECT_ERROR("negative ambient", "[render]\nambient -1\n", "scene.txt:2:9: ",
-                 "ambient must be >= 0", "found -1");
-    EXPECT_ERROR("attenuation all zero", "[render]\nattenuation 0 0 0\n", "scene.txt:2:13: ",
-                 "attenuation must not be all zero");
-    EXPECT_ERROR("negative attenuation term", "[render]\nattenuation 1 -1 0\n",
-                 "scene.txt:2:15: ", "attenuation must be >= 0");
-    EXPECT_ERROR("attenuation with 2 values", "[render]\nattenuation 1 0\n", "scene.txt:2:1: ",
-                 "expected 4 fields (attenuation c l q), found 3");
-    EXPECT_ERROR("ssao_samples 0", "[render]\nssao_samples 0\n", "scene.txt:2:14: ",
-                 "ssao_samples must be between 1 and 256", "found 0");
-    EXPECT_ERROR("ssao_samples 257", "[render]\nssao_samples 257\n", "scene.txt:2:14: ",
-                 "between 1 and 256", "found 257");
-    EXPECT_ERROR("ssao_samples 1.5", "[render]\nssao_samples 1.5\n", "scene.txt:2:14: ",
-                 "expected an integer for ssao_samples");
-    EXPECT_ERROR("ssao_radius 0", "[render]\nssao_radius 0\n", "scene.txt:2:13: ",
-                 "ssao_radius must be > 0");
-    EXPECT_ERROR("negative ssao_bias", "[render]\nssao_bias -0.1\n", "scene.txt:2:11: ",
-                 "ssao_bias must be >= 0");
-    EXPECT_ERROR("negative background", "[render]\nbackground 0 -1 0\n", "scene.txt:2:14: ",
-                 "background must be >= 0");
-    EXPECT_ERROR("time_step 0", "[render]\ntime_step 0\n", "scene.txt:2:11: ",
-                 "time_step must be > 0");
-    EXPECT_ERROR("unknown render key", "[render]\n\tgamma 2.2\n", "scene.txt:2:2: ",
-                 "unknown [render] key \"gamma\"", "ambient, attenuation");
+    /* what the values mean is the option table's (tests/unit/test_options.c) */
     EXPECT_ERROR("ambient without a value", "[render]\nambient\n", "scene.txt:2:1: ",
-                 "expected 2 fields (ambient K), found 1");
+                 "[render] ambient: no value");
+    EXPECT_ERROR("too many values", "[render]\nbackground 1 2 3 4 5 6 7 8 9\n",
+                 "scene.txt:2:28: ", "more than 8 values");
 }
 
 /* ---- files: loading and path resolution ------------------------------------------ */

@@ -1,0 +1,36 @@
+/* batch: the batch runtime of emerald.h (em_batch): a renderer's frames evaluated,
+ * rendered and handed to the frame output (files on the writer thread), with a timer
+ * and its logs; and the device and renderer handles it runs on. */
+#ifndef EM_BATCH_H
+#define EM_BATCH_H
+
+#include "context.h"
+#include "emerald.h"
+#include "frame_output.h"
+#include "pipeline.h"
+#include "timer.h"
+
+struct em_device {
+    em_context context;
+};
+
+struct em_renderer {
+    em_pipeline pipeline;
+};
+
+struct em_batch {
+    em_renderer *renderer;
+    em_render_options options;
+    em_batch_desc desc;
+    em_frame_output output;
+    bool need_gbuffer;
+    em_timing_columns columns;
+    em_timer timer;
+    em_timing_log log;
+    em_frame_timing *rows; /* the kept rows, once the log is closed */
+    long row_count;
+    bool output_ready, log_open, timer_ready;
+    long frames_rendered;
+};
+
+#endif

@@ -1,0 +1,92 @@
+/* emerald: the public API's device and renderer handles over gpu/ (the world is
+ * batch/job.c, the batch runtime batch/batch.c). */
+#include "emerald.h"
+
+#include <stdlib.h>
+
+#include "batch.h"
+#include "job.h"
+
+/* ---------------------------------------------------------------- device */
+
+int em_device_create(const em_device_desc *desc, em_device **out, em_error *err)
+{
+    *out = NULL;
+    em_device *device = calloc(1, sizeof *device);
+    if (!device)
+        return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "out of memory");
+    em_context_options options = {desc->choose_gpu ? desc->gpu_index : -1, desc->debug};
+    if (em_context_create(&options, &device->context, err)) {
+        free(device);
+        return -1;
+    }
+    *out = device;
+    return 0;
+}
+
+em_device_info em_device_describe(const em_device *device)
+{
+    return (em_device_info){device->context.platform, device->context.renderer,
+                            device->context.version};
+}
+
+void em_device_destroy(em_device *device)
+{
+    if (!device)
+        return;
+    em_context_destroy(&device->context);
+    free(device);
+}
+
+/* ---------------------------------------------------------------- renderer */
+
+int em_renderer_create(em_device *device, const em_world *world, const em_renderer_desc *desc,
+                       em_renderer **out, em_error *err)
+{
+    (void)device; /* the context is current; the handle says it must exist */
+    *out = NULL;
+    em_renderer *renderer = calloc(1, sizeof *renderer);
+    if (!renderer)
+        return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "out of memory");
+    if (em_pipeline_create(&renderer->pipeline, desc, &world->assets,
+                           em_scene_light_count(&world->scene), err)) {
+        em_renderer_destroy(renderer);
+        return -1;
+    }
+    *out = renderer;
+    return 0;
+}
+
+static em_pass_inputs inputs_of(const em_world *world, const em_frame_params *params,
+                                bool need_gbuffer)
+{
+    return (em_pass_inputs){&world->scene, &world->assets, &world->state, params, need_gbuffer};
+}
+
+void em_renderer_render(em_renderer *renderer, const em_world *world,
+                        const em_frame_params *params, bool need_gbuffer)
+{
+    em_pass_inputs inputs = inputs_of(world, params, need_gbuffer);
+    em_pipeline_render(&renderer->pipeline, &inputs, NULL);
+}
+
+void em_renderer_read(em_renderer *renderer, const em_world *world, const em_frame_params *params,
+                      em_target target, em_aov aov, void *pixels)
+{
+    em_pipeline *p = &renderer->pipeline;
+    if (target == EM_TARGET_OUTPUT) {
+        em_pipeline_read_output(p, pixels);
+        return;
+    }
+    if (target == EM_TARGET_AOV)
+        em_pipeline_draw_aov(p, aov, false, &world->state, params);
+    em_pipeline_read_float(p, target == EM_TARGET_HDR, pixels);
+}
+
+void em_renderer_destroy(em_renderer *renderer)
+{
+    if (!renderer)
+        return;
+    em_pipeline_destroy(&renderer->pipeline);
+    free(renderer);
+}

@@ -1,0 +1,125 @@
+/* gl_util: shader program construction and small GL helpers. */
+#include "gl_util.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "shader_sources.h"
+
+#define EM_MAX_SHADER_LIBRARIES 4
+
+static GLuint compile_shader(GLenum type, const char *name, const char *const *libraries,
+                             em_error *err)
+{
+    const char *parts[5 + EM_MAX_SHADER_LIBRARIES] = {"#version 430 core\n", "shader_shared.h",
+                                                      "common.glsl"};
+    int count = 3;
+    for (int i = 0; libraries && libraries[i] && i < EM_MAX_SHADER_LIBRARIES; i++)
+        parts[count++] = libraries[i];
+    parts[count++] = "#line 1\n";
+    parts[count++] = name;
+    for (int i = 1; i < count; i++) {
+        if (parts[i][0] == '#')
+            continue;
+        const char *text = em_shader_source_find(parts[i]);
+        if (!text) {
+            em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "shader %s is not built in", parts[i]);
+            return 0;
+        }
+        parts[i] = text;
+    }
+    GLuint shader = glCreateShader(type);
+    glShaderSource(shader, count, parts, NULL);
+    glCompileShader(shader);
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[768];
+        glGetShaderInfoLog(shader, sizeof log, NULL, log);
+        em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "shader %s does not compile: %s", name,
+                     log);
+        glDeleteShader(shader);
+        return 0;
+    }
+    return shader;
+}
+
+/* The linked program, or 0 with the driver's log in err (and the program deleted). */
+static GLuint checked_link(GLuint program, const char *what, em_error *err)
+{
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (ok)
+        return program;
+    char log[768];
+    glGetProgramInfoLog(program, sizeof log, NULL, log);
+    em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "shaders %s do not link: %s", what, log);
+    glDeleteProgram(program);
+    return 0;
+}
+
+GLuint em_gl_program(const char *vertex_name, const char *fragment_name,
+                     const char *const *fragment_libraries, em_error *err)
+{
+    GLuint vertex = compile_shader(GL_VERTEX_SHADER, vertex_name, NULL, err);
+    if (!vertex)
+        return 0;
+    GLuint fragment = compile_shader(GL_FRAGMENT_SHADER, fragment_name, fragment_libraries, err);
+    if (!fragment) {
+        glDeleteShader(vertex);
+        return 0;
+    }
+    GLuint program = glCreateProgram();
+    glAttachShader(program, vertex);
+    glAttachShader(program, fragment);
+    glLinkProgram(program);
+    glDeleteShader(vertex);
+    glDeleteShader(fragment);
+    char what[256];
+    snprintf(what, sizeof what, "%s + %s", vertex_name, fragment_name);
+    return checked_link(program, what, err);
+}
+
+GLuint em_gl_texture(GLenum internal_format, int width, int height)
+{
+    GLuint texture;
+    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+    glTextureStorage2D(texture, 1, internal_format, width, height);
+    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return texture;
+}
+
+int em_gl_check_framebuffer(GLuint framebuffer, const char *what, em_error *err)
+{
+    GLenum status = glCheckNamedFramebufferStatus(framebuffer, GL_DRAW_FRAMEBUFFER);
+    if (status == GL_FRAMEBUFFER_COMPLETE)
+        return 0;
+    return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0,
+                        "the %s framebuffer is incomplete (status 0x%x)", what, status);
+}
+
+int em_gl_check_errors(const char *what, em_error *err)
+{
+    GLenum code = glGetError();
+    if (code == GL_NO_ERROR)
+        return 0;
+    while (glGetError() != GL_NO_ERROR)
+        ;
+    return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "OpenGL error 0x%x during %s", code,
+                        what);
+}
+
+GLuint em_gl_compute_program(const char *name, const char *const *libraries, em_error *err)
+{
+    GLuint shader = compile_shader(GL_COMPUTE_SHADER, name, libraries, err);
+    if (!shader)
+        return 0;
+    GLuint program = glCreateProgram();
+    glAttachShader(program, shader);
+    glLinkProgram(program);
+    glDeleteShader(shader);
+    return checked_link(program, name, err);
+}

@@ -1,0 +1,360 @@
+/* passes: the pass table and each pass of a frame. */
+#include "passes.h"
+
+#include <math.h>
+
+#include "pipeline.h"
+#include "ssao_kernel.h"
+
+/* ---------------------------------------------------------------- drawing meshes */
+
+static void set_material(const em_pipeline *p, const em_material_uniforms *u,
+                         const em_model *model, int material_index)
+{
+    static const em_material default_material = {EM_NO_IMAGE, EM_NO_IMAGE, EM_NO_IMAGE,
+                                                 {1, 1, 1}, EM_DEFAULT_SHININESS};
+    const em_material *m =
+        material_index >= 0 ? &model->materials[material_index] : &default_material;
+    glUniform1i(u->has_diffuse_map, m->diffuse_image != EM_NO_IMAGE);
+    glUniform1i(u->has_specular_map, m->specular_image != EM_NO_IMAGE);
+    glUniform1i(u->has_normal_map, m->normal_image != EM_NO_IMAGE);
+    glUniform3fv(u->diffuse_color, 1, m->diffuse_color);
+    glUniform1f(u->shininess, m->shininess);
+    if (m->diffuse_image != EM_NO_IMAGE)
+        glBindTextureUnit(EM_UNIT_DIFFUSE_MAP, p->gpu.srgb_textures[m->diffuse_image]);
+    if (m->specular_image != EM_NO_IMAGE)
+        glBindTextureUnit(EM_UNIT_SPECULAR_MAP, p->gpu.linear_textures[m->specular_image]);
+    if (m->normal_image != EM_NO_IMAGE)
+        glBindTextureUnit(EM_UNIT_NORMAL_MAP, p->gpu.linear_textures[m->normal_image]);
+}
+
+static void draw_mesh(const em_pipeline *p, int model_index, int mesh_index)
+{
+    const em_gpu_model *gpu_model = &p->gpu.models[model_index];
+    const em_gpu_mesh *mesh = &gpu_model->meshes[mesh_index];
+    glBindVertexArray(gpu_model->vertex_array);
+    glDrawElementsBaseVertex(GL_TRIANGLES, mesh->index_count, GL_UNSIGNED_INT,
+                             (const void *)(sizeof(unsigned) * (size_t)mesh->first_index),
+                             mesh->base_vertex);
+}
+
+/* Draws every visible lit mesh with the bound program (geometry or forward). */
+static void draw_lit_meshes(const em_pipeline *p, const em_material_uniforms *u,
+                            const em_assets *assets, const em_frame_state *state)
+{
+    glUniformMatrix4fv(u->view_projection, 1, GL_FALSE, (const float *)state->camera.view_projection);
+    for (int d = 0; d < state->lit_draw_count; d++) {
+        em_draw_item item = state->lit_draws[d];
+        int model_index = assets->instance_model[item.instance];
+        const em_model *model = &assets->models[model_index];
+        mat4 model_matrix, normal4;
+        mat3 normal_matrix;
+        glm_mat4_copy(state->instance_matrices[item.instance], model_matrix);
+        glm_mat4_inv(model_matrix, normal4);
+        glm_mat4_transpose(normal4);
+        glm_mat4_pick3(normal4, normal_matrix);
+        glUniformMatrix4fv(u->model, 1, GL_FALSE, (const float *)model_matrix);
+        glUniformMatrix3fv(u->normal_matrix, 1, GL_FALSE, (const float *)normal_matrix);
+        set_material(p, u, model, model->meshes[item.mesh].material);
+        draw_mesh(p, model_index, item.mesh);
+    }
+}
+
+static void begin_surface_pass(const em_pipeline *p, GLuint fbo, int color_count,
+                               const float *clear_color)
+{
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, p->width, p->height);
+    glDepthMask(GL_TRUE); /* the full-screen passes turn it off, and it masks clears too */
+    for (int i = 0; i < color_count; i++)
+        glClearBufferfv(GL_COLOR, i, clear_color);
+    static const float far_depth = 1.0f;
+    glClearBufferfv(GL_DEPTH, 0, &far_depth);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE); /* open meshes (planes, walls) are seen from both sides */
+}
+
+static void fullscreen_pass(GLuint fbo, GLuint program, const em_pipeline *p)
+{
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, p->width, p->height);
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glUseProgram(program);
+    glBindVertexArray(p->empty_vertex_array);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+static void upload_lights(em_pipeline *p, const em_frame_state *state)
+{
+    GLsizeiptr bytes = (GLsizeiptr)sizeof(em_light) * state->light_count;
+    if (bytes > 0 && bytes <= p->light_buffer_capacity)
+        glNamedBufferSubData(p->light_buffer, 0, bytes, state->lights);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, EM_LIGHT_BUFFER_BINDING, p->light_buffer);
+}
+
+static void set_shading(const em_shading_uniforms *u, const em_frame_state *state,
+                        const em_frame_params *params)
+{
+    glUniform1i(u->light_count, state->light_count);
+    glUniform3fv(u->camera_position, 1, state->camera.position);
+    glUniform3fv(u->attenuation, 1, params->attenuation);
+    glUniform1f(u->ambient, params->ambient);
+}
+
+/* The AO the lighting pass uses: blurred, or raw when the blur is off. */
+static GLuint ao_result(const em_pipeline *p, const em_frame_params *params)
+{
+    return params->ssao && params->ssao_blur ? p->ao_blurred_texture : p->ao_texture;
+}
+
+static void bind_gbuffer(const em_pipeline *p, const em_frame_params *params)
+{
+    glBindTextureUnit(EM_UNIT_POSITION, p->position_texture);
+    glBindTextureUnit(EM_UNIT_NORMAL, p->normal_texture);
+    glBindTextureUnit(EM_UNIT_ALBEDO, p->albedo_texture);
+    glBindTextureUnit(EM_UNIT_AO, ao_result(p, params));
+    glBindTextureUnit(EM_UNIT_AO_RAW, p->ao_texture);
+}
+
+static const float OPEN[4] = {1, 1, 1, 1};
+static const float ZERO[4] = {0, 0, 0, 0};
+
+/* ---------------------------------------------------------------- the passes */
+
+static void geometry_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    begin_surface_pass(p, p->gbuffer_fbo, 3, ZERO);
+    glUseProgram(p->programs.geometry);
+    draw_lit_meshes(p, &p->programs.geometry_material, in->assets, in->state);
+}
+
+/* The benchmark's floor: a full-screen pass into the G-buffer targets. */
+static void floor_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    (void)in;
+    begin_surface_pass(p, p->gbuffer_fbo, 3, ZERO);
+    glDepthFunc(GL_ALWAYS);
+    glUseProgram(p->programs.floor);
+    glBindVertexArray(p->empty_vertex_array);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthFunc(GL_LESS);
+}
+
+/* ... and the output target cleared, so that read-back has its usual work. */
+static void floor_output_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    (void)in;
+    glClearNamedFramebufferfv(p->output_fbo, GL_COLOR, 0, ZERO);
+}
+
+static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    const em_frame_params *params = in->params;
+    if (!params->ssao) {
+        glClearNamedFramebufferfv(p->ao_fbo, GL_COLOR, 0, OPEN);
+        glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, OPEN);
+        return;
+    }
+    const em_programs *g = &p->programs;
+    const em_camera *camera = &in->state->camera;
+    glUseProgram(g->ssao);
+    glUniformMatrix4fv(g->ssao_view, 1, GL_FALSE, (const float *)camera->view);
+    glUniformMatrix4fv(g->ssao_projection, 1, GL_FALSE, (const float *)camera->projection);
+    glUniform3fv(g->ssao_kernel, p->kernel_samples, (const float *)p->kernel);
+    glUniform1i(g->ssao_sample_count, p->kernel_samples);
+    glUniform1f(g->ssao_radius, params->ssao_radius);
+    glUniform1f(g->ssao_bias, params->ssao_bias);
+    glUniform2f(g->ssao_noise_scale, p->width / (float)EM_SSAO_NOISE_SIZE,
+                p->height / (float)EM_SSAO_NOISE_SIZE);
+    glBindTextureUnit(EM_UNIT_POSITION, p->position_texture);
+    glBindTextureUnit(EM_UNIT_NORMAL, p->normal_texture);
+    glBindTextureUnit(EM_UNIT_NOISE, p->noise_texture);
+    fullscreen_pass(p->ao_fbo, g->ssao, p);
+}
+
+static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    if (!in->params->ssao_blur) {
+        glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, OPEN);
+        return;
+    }
+    glBindTextureUnit(EM_UNIT_AO, p->ao_texture);
+    fullscreen_pass(p->blur_fbo, p->programs.blur, p);
+}
+
+/* A compute pass over square tiles, writing the HDR target as an image. */
+static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    const em_programs *g = &p->programs;
+    const em_frame_params *params = in->params;
+    const em_camera *camera = &in->state->camera;
+    upload_lights(p, in->state);
+    glUseProgram(g->lighting);
+    set_shading(&g->lighting_shading, in->state, params);
+    glUniform3fv(g->lighting_background, 1, params->background);
+    glUniformMatrix4fv(g->lighting_view, 1, GL_FALSE, (const float *)camera->view);
+    glUniform2f(g->lighting_focal, camera->projection[0][0], camera->projection[1][1]);
+    glUniform2i(g->lighting_size, p->width, p->height);
+    glUniform1i(g->lighting_cull, params->cull);
+    bind_gbuffer(p, params);
+    glBindImageTexture(0, p->hdr_texture, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glDispatchCompute((GLuint)(p->width + EM_LIGHT_TILE_SIZE - 1) / EM_LIGHT_TILE_SIZE,
+                      (GLuint)(p->height + EM_LIGHT_TILE_SIZE - 1) / EM_LIGHT_TILE_SIZE, 1);
+    /* the flat pass draws into the same texture, the resolve pass samples it */
+    glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+}
+
+static void forward_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    const float *b = in->params->background;
+    const float background[4] = {b[0], b[1], b[2], 0.0f};
+    begin_surface_pass(p, p->hdr_fbo, 1, background);
+    upload_lights(p, in->state);
+    glUseProgram(p->programs.forward);
+    set_shading(&p->programs.forward_shading, in->state, in->params);
+    draw_lit_meshes(p, &p->programs.forward_material, in->assets, in->state);
+}
+
+/* A [flat] instance shows the colour of its first attached light, or white. */
+static const float *flat_color(const em_instance_def *instance)
+{
+    static const float white[3] = {1, 1, 1};
+    return instance->light_count > 0 ? instance->lights[0].color : white;
+}
+
+static void flat_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    const em_frame_state *state = in->state;
+    if (state->flat_draw_count == 0)
+        return;
+    glBindFramebuffer(GL_FRAMEBUFFER, p->hdr_fbo);
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    glUseProgram(p->programs.flat);
+    glUniformMatrix4fv(p->programs.flat_view_projection, 1, GL_FALSE,
+                       (const float *)state->camera.view_projection);
+    for (int d = 0; d < state->flat_draw_count; d++) {
+        em_draw_item item = state->flat_draws[d];
+        glUniformMatrix4fv(p->programs.flat_model, 1, GL_FALSE,
+                           (const float *)state->instance_matrices[item.instance]);
+        glUniform3fv(p->programs.flat_color, 1, flat_color(&in->scene->instances[item.instance]));
+        draw_mesh(p, in->assets->instance_model[item.instance], item.mesh);
+    }
+}
+
+static void resolve_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    const em_programs *g = &p->programs;
+    glUseProgram(g->resolve);
+    glUniform1f(g->resolve_exposure_scale, exp2f(in->params->exposure));
+    glUniform1i(g->resolve_tonemap, (int)in->params->tonemap);
+    glUniform1i(g->resolve_srgb, in->params->srgb);
+    glBindTextureUnit(EM_UNIT_HDR, p->hdr_texture);
+    fullscreen_pass(p->output_fbo, g->resolve, p);
+}
+
+void em_pass_draw_aov(em_pipeline *p, em_aov aov, bool visualise, const em_frame_state *state,
+                      const em_frame_params *params)
+{
+    const em_programs *g = &p->programs;
+    glUseProgram(g->buffer);
+    glUniform1i(g->buffer_which, (int)aov);
+    glUniform1i(g->buffer_visualise, visualise);
+    glUniform1i(g->buffer_srgb, params->srgb);
+    glUniformMatrix4fv(g->buffer_view, 1, GL_FALSE, (const float *)state->camera.view);
+    glUniform4f(g->buffer_bounds, state->scene_center[0], state->scene_center[1],
+                state->scene_center[2], state->scene_radius);
+    float low = params->has_depth_range ? params->depth_range[0] : params->near_plane;
+    float high = params->has_depth_range ? params->depth_range[1] : params->far_plane;
+    glUniform2f(g->buffer_depth_range, low, high);
+    glUniform1f(g->buffer_far, params->far_plane);
+    glUniform1f(g->buffer_shininess_range, EM_SHININESS_VIEW_RANGE);
+    bind_gbuffer(p, params);
+    fullscreen_pass(visualise ? p->output_fbo : p->aov_fbo, g->buffer, p);
+}
+
+/* --mode position|normal|...: the buffer's picture is the frame. */
+static void view_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    em_pass_draw_aov(p, in->params->view_aov, true, in->state, in->params);
+}
+
+/* ---------------------------------------------------------------- when they run */
+
+static bool is_floor(const em_pass_inputs *in)
+{
+    return in->params->mode == EM_MODE_FLOOR;
+}
+
+static bool is_forward(const em_pass_inputs *in)
+{
+    return in->params->mode == EM_MODE_FORWARD;
+}
+
+static bool is_view(const em_pass_inputs *in)
+{
+    return in->params->mode == EM_MODE_VIEW;
+}
+
+static bool fills_gbuffer(const em_pass_inputs *in)
+{
+    return !is_floor(in) && (!is_forward(in) || in->need_gbuffer);
+}
+
+static bool runs_blur(const em_pass_inputs *in)
+{
+    return fills_gbuffer(in) && in->params->ssao;
+}
+
+static bool lights_gbuffer(const em_pass_inputs *in)
+{
+    return !is_floor(in) && !is_forward(in);
+}
+
+static bool not_floor(const em_pass_inputs *in)
+{
+    return !is_floor(in);
+}
+
+static bool resolves(const em_pass_inputs *in)
+{
+    return !is_floor(in) && !is_view(in);
+}
+
+/* ---------------------------------------------------------------- the table */
+
+enum { SLOT_GEOMETRY, SLOT_SSAO, SLOT_BLUR, SLOT_LIGHTING, SLOT_FLAT, SLOT_RESOLVE };
+
+static const em_pass PASSES[] = {
+    {"geometry", SLOT_GEOMETRY, fills_gbuffer, geometry_pass},
+    {"floor", SLOT_GEOMETRY, is_floor, floor_pass},
+    {"ssao", SLOT_SSAO, fills_gbuffer, ssao_pass},
+    {"blur", SLOT_BLUR, runs_blur, blur_pass},
+    {"lighting", SLOT_LIGHTING, lights_gbuffer, lighting_pass},
+    {"forward", SLOT_LIGHTING, is_forward, forward_pass},
+    {"flat", SLOT_FLAT, not_floor, flat_pass},
+    {"resolve", SLOT_RESOLVE, resolves, resolve_pass},
+    {"view", SLOT_RESOLVE, is_view, view_pass},
+    {"floor-output", SLOT_RESOLVE, is_floor, floor_output_pass},
+};
+
+const em_pass *em_passes(int *count)
+{
+    *count = (int)(sizeof PASSES / sizeof PASSES[0]);
+    return PASSES;
+}
+
+int em_pass_slot_count(void)
+{
+    return PASSES[sizeof PASSES / sizeof PASSES[0] - 1].slot + 1;
+}
+
+const char *em_pass_slot_name(int slot)
+{
+    for (size_t i = 0; i < sizeof PASSES / sizeof PASSES[0]; i++)
+        if (PASSES[i].slot == slot)
+            return PASSES[i].name;
+    return "?";
+}

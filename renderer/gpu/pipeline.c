@@ -1,0 +1,190 @@
+/* pipeline: render targets and the passes of a frame. */
+#include "pipeline.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "gl_util.h"
+#include "ssao_kernel.h"
+#include "util.h"
+
+/* ---------------------------------------------------------------- targets */
+
+static GLuint framebuffer_with(const GLuint *colors, int color_count, GLuint depth)
+{
+    GLuint fbo;
+    glCreateFramebuffers(1, &fbo);
+    GLenum draw_buffers[4];
+    for (int i = 0; i < color_count; i++) {
+        glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0 + i, colors[i], 0);
+        draw_buffers[i] = GL_COLOR_ATTACHMENT0 + i;
+    }
+    if (depth)
+        glNamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, depth, 0);
+    glNamedFramebufferDrawBuffers(fbo, color_count, draw_buffers);
+    return fbo;
+}
+
+static int create_targets(em_pipeline *p, em_error *err)
+{
+    int w = p->width, h = p->height;
+    p->position_texture = em_gl_texture(GL_RGBA32F, w, h);
+    p->normal_texture = em_gl_texture(GL_RGBA16F, w, h);
+    p->albedo_texture = em_gl_texture(GL_SRGB8_ALPHA8, w, h);
+    p->depth_texture = em_gl_texture(GL_DEPTH_COMPONENT32F, w, h);
+    p->ao_texture = em_gl_texture(GL_R16F, w, h);
+    p->ao_blurred_texture = em_gl_texture(GL_R16F, w, h);
+    p->hdr_texture = em_gl_texture(GL_RGBA16F, w, h);
+    p->output_texture = em_gl_texture(p->bit_depth == 16 ? GL_RGBA16 : GL_RGBA8, w, h);
+    p->aov_texture = em_gl_texture(GL_RGBA32F, w, h);
+
+    GLuint gbuffer[3] = {p->position_texture, p->normal_texture, p->albedo_texture};
+    p->gbuffer_fbo = framebuffer_with(gbuffer, 3, p->depth_texture);
+    p->ao_fbo = framebuffer_with(&p->ao_texture, 1, 0);
+    p->blur_fbo = framebuffer_with(&p->ao_blurred_texture, 1, 0);
+    p->hdr_fbo = framebuffer_with(&p->hdr_texture, 1, p->depth_texture);
+    p->output_fbo = framebuffer_with(&p->output_texture, 1, 0);
+    p->aov_fbo = framebuffer_with(&p->aov_texture, 1, 0);
+    if (em_gl_check_framebuffer(p->gbuffer_fbo, "G-buffer", err) ||
+        em_gl_check_framebuffer(p->ao_fbo, "SSAO", err) ||
+        em_gl_check_framebuffer(p->blur_fbo, "SSAO blur", err) ||
+        em_gl_check_framebuffer(p->hdr_fbo, "HDR", err) ||
+        em_gl_check_framebuffer(p->output_fbo, "output", err) ||
+        em_gl_check_framebuffer(p->aov_fbo, "AOV", err))
+        return -1;
+    return 0;
+}
+
+static void create_ssao_data(em_pipeline *p, int samples)
+{
+    float noise[EM_SSAO_NOISE_SIZE * EM_SSAO_NOISE_SIZE][3];
+    em_ssao_generate(samples, p->kernel, noise);
+    p->kernel_samples = samples;
+    glCreateTextures(GL_TEXTURE_2D, 1, &p->noise_texture);
+    glTextureStorage2D(p->noise_texture, 1, GL_RGBA32F, EM_SSAO_NOISE_SIZE, EM_SSAO_NOISE_SIZE);
+    float rgba[EM_SSAO_NOISE_SIZE * EM_SSAO_NOISE_SIZE][4];
+    for (int i = 0; i < EM_SSAO_NOISE_SIZE * EM_SSAO_NOISE_SIZE; i++)
+        memcpy(rgba[i], (float[4]){noise[i][0], noise[i][1], noise[i][2], 0.0f}, sizeof rgba[i]);
+    glTextureSubImage2D(p->noise_texture, 0, 0, 0, EM_SSAO_NOISE_SIZE, EM_SSAO_NOISE_SIZE, GL_RGBA,
+                        GL_FLOAT, rgba);
+    glTextureParameteri(p->noise_texture, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(p->noise_texture, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTextureParameteri(p->noise_texture, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(p->noise_texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
+}
+
+int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given,
+                       const em_assets *assets, int max_lights, em_error *err)
+{
+    memset(p, 0, sizeof *p);
+    em_renderer_desc desc = em_renderer_desc_resolve(given);
+    p->width = desc.width;
+    p->height = desc.height;
+    p->bit_depth = desc.bit_depth;
+    if (em_programs_build(&p->programs, err) || create_targets(p, err))
+        return -1;
+    create_ssao_data(p, desc.ssao_samples);
+    glCreateVertexArrays(1, &p->empty_vertex_array);
+    p->light_buffer_capacity = (GLsizeiptr)sizeof(em_light) * (max_lights > 0 ? max_lights : 1);
+    glCreateBuffers(1, &p->light_buffer);
+    glNamedBufferStorage(p->light_buffer, p->light_buffer_capacity, NULL, GL_DYNAMIC_STORAGE_BIT);
+    if (em_gpu_scene_upload(&p->gpu, assets, err))
+        return -1;
+    /* Writes to the sRGB albedo target are encoded, reads decoded; other targets are
+     * linear formats and unaffected. */
+    glEnable(GL_FRAMEBUFFER_SRGB);
+    return em_gl_check_errors("pipeline set-up", err);
+}
+
+/* ---------------------------------------------------------------- a frame */
+
+void em_pipeline_render(em_pipeline *p, const em_pass_inputs *in, em_timer *timer)
+{
+    int count;
+    const em_pass *passes = em_passes(&count);
+    for (int i = 0; i < count; i++) {
+        if (passes[i].runs(in))
+            passes[i].run(p, in);
+        /* a slot ends with the last of its passes; skipped ones keep the rows aligned */
+        if (i + 1 == count || passes[i + 1].slot != passes[i].slot)
+            em_timer_mark(timer, passes[i].slot);
+    }
+}
+
+void em_pipeline_draw_aov(em_pipeline *p, em_aov aov, bool visualise,
+                          const em_frame_state *state, const em_frame_params *params)
+{
+    em_pass_draw_aov(p, aov, visualise, state, params);
+}
+
+/* ---------------------------------------------------------------- read-back */
+
+
+static void read_target(const em_pipeline *p, GLuint fbo, GLenum type, size_t sample_bytes,
+                        void *pixels)
+{
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, p->width, p->height, GL_RGBA, type, pixels);
+    em_flip_rows(pixels, (size_t)p->width * 4 * sample_bytes, p->height);
+}
+
+void em_pipeline_read_output(em_pipeline *p, void *pixels)
+{
+    if (p->bit_depth == 16)
+        read_target(p, p->output_fbo, GL_UNSIGNED_SHORT, 2, pixels);
+    else
+        read_target(p, p->output_fbo, GL_UNSIGNED_BYTE, 1, pixels);
+}
+
+void em_pipeline_read_float(em_pipeline *p, bool hdr, float *rgba)
+{
+    read_target(p, hdr ? p->hdr_fbo : p->aov_fbo, GL_FLOAT, sizeof(float), rgba);
+}
+
+void em_pipeline_capture(em_pipeline *p, int set, bool hdr)
+{
+    size_t sample_bytes = hdr ? sizeof(float) : (p->bit_depth == 16 ? 2 : 1);
+    GLsizeiptr bytes = (GLsizeiptr)((size_t)p->width * p->height * 4 * sample_bytes);
+    if (!p->pack_buffers[set])
+        glCreateBuffers(1, &p->pack_buffers[set]);
+    if (p->pack_sizes[set] < bytes) { /* once: frames keep their size */
+        glNamedBufferData(p->pack_buffers[set], bytes, NULL, GL_STREAM_READ);
+        p->pack_sizes[set] = bytes;
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, hdr ? p->hdr_fbo : p->output_fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, p->pack_buffers[set]);
+    GLenum type = hdr ? GL_FLOAT : (p->bit_depth == 16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE);
+    glReadPixels(0, 0, p->width, p->height, GL_RGBA, type, NULL);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+}
+
+const void *em_pipeline_map_capture(em_pipeline *p, int set)
+{
+    return glMapNamedBufferRange(p->pack_buffers[set], 0, p->pack_sizes[set], GL_MAP_READ_BIT);
+}
+
+void em_pipeline_unmap_capture(em_pipeline *p, int set)
+{
+    glUnmapNamedBuffer(p->pack_buffers[set]);
+}
+
+void em_pipeline_destroy(em_pipeline *p)
+{
+    em_gpu_scene_free(&p->gpu);
+    GLuint textures[] = {p->position_texture, p->normal_texture, p->albedo_texture,
+                         p->depth_texture, p->ao_texture, p->ao_blurred_texture,
+                         p->hdr_texture, p->output_texture, p->aov_texture, p->noise_texture};
+    glDeleteTextures(sizeof textures / sizeof textures[0], textures);
+    GLuint framebuffers[] = {p->gbuffer_fbo, p->ao_fbo, p->blur_fbo, p->hdr_fbo,
+                             p->output_fbo, p->aov_fbo};
+    glDeleteFramebuffers(sizeof framebuffers / sizeof framebuffers[0], framebuffers);
+    glDeleteBuffers(1, &p->light_buffer);
+    glDeleteBuffers(2, p->pack_buffers);
+    glDeleteVertexArrays(1, &p->empty_vertex_array);
+    em_programs_destroy(&p->programs);
+    memset(p, 0, sizeof *p);
+}

@@ -1,0 +1,87 @@
+/* pipeline: the renderer's GPU side: the G-buffer and the other render targets, the
+ * passes of one frame (geometry, SSAO, blur, lighting or forward, flat objects, resolve)
+ * and the read-back of the beauty image and of any G-buffer quantity.
+ *
+ * Targets (all at the frame size):
+ *   position  RGBA32F  world xyz, w = 1 where geometry was drawn (0 = background)
+ *   normal    RGBA16F  world normal, shininess
+ *   albedo    SRGB8_A8 albedo (sRGB storage keeps dark tones), specular intensity in A
+ *   depth     DEPTH32F shared by the geometry/forward, lighting and flat passes
+ *   ao, ao_blurred R16F  SSAO before and after the 4x4 blur
+ *   hdr       RGBA16F  linear lit image, alpha = coverage
+ *   output    RGBA8 or RGBA16 (--bit-depth): the image a PNG file gets
+ *   aov       RGBA32F  raw values of one G-buffer quantity, for EXR files */
+#ifndef EM_PIPELINE_H
+#define EM_PIPELINE_H
+
+#include <epoxy/gl.h>
+#include <stdbool.h>
+
+#include "aov.h"
+#include "assets.h"
+#include "error.h"
+#include "frame.h"
+#include "gpu_scene.h"
+#include "programs.h"
+#include "scene.h"
+#include "passes.h"
+#include "timer.h"
+
+/* Shininess is shown as grey over 0..this in visualisations. */
+#define EM_SHININESS_VIEW_RANGE 100.0f
+
+typedef struct em_pipeline {
+    int width, height;
+    int bit_depth;
+    GLuint gbuffer_fbo, position_texture, normal_texture, albedo_texture, depth_texture;
+    GLuint ao_fbo, ao_texture, blur_fbo, ao_blurred_texture;
+    GLuint hdr_fbo, hdr_texture;
+    GLuint output_fbo, output_texture;
+    GLuint aov_fbo, aov_texture;
+    GLuint noise_texture;
+    GLuint pack_buffers[2];           /* asynchronous read-back, two frames alternating */
+    GLsizeiptr pack_sizes[2];
+    GLuint light_buffer;
+    GLsizeiptr light_buffer_capacity; /* bytes */
+    GLuint empty_vertex_array;        /* full-screen passes take no attributes */
+    em_programs programs;
+    em_gpu_scene gpu;
+    float kernel[EM_MAX_SSAO_SAMPLES][3];
+    int kernel_samples; /* how many of kernel were generated */
+} em_pipeline;
+
+/* Creates targets and programs for desc's size, bit depth and SSAO kernel (zero fields:
+ * defaults) and uploads the scene's assets. */
+int em_pipeline_create(em_pipeline *pipeline, const em_renderer_desc *desc,
+                       const em_assets *assets, int max_lights, em_error *err);
+
+/* Renders one frame by the pass table (passes.h): the beauty image in the HDR target
+ * and, resolved, in the output target (or, in EM_MODE_VIEW, the chosen buffer's
+ * picture). Every timer slot is marked on timer (which may be disabled), skipped ones
+ * included, so that rows line up. */
+void em_pipeline_render(em_pipeline *pipeline, const em_pass_inputs *inputs, em_timer *timer);
+
+/* Draws one G-buffer quantity of the frame just rendered: visualised into the output
+ * target (for PNG files), or raw into the AOV target (for EXR files). */
+void em_pipeline_draw_aov(em_pipeline *pipeline, em_aov aov, bool visualise,
+                          const em_frame_state *state, const em_frame_params *params);
+
+/* Reads the output target: width*height RGBA samples of 8 or 16 bits (the bit depth),
+ * top row first. */
+void em_pipeline_read_output(em_pipeline *pipeline, void *pixels);
+
+/* Reads the HDR beauty (hdr = true) or the AOV target as width*height RGBA floats, top
+ * row first. */
+void em_pipeline_read_float(em_pipeline *pipeline, bool hdr, float *rgba);
+
+/* Asynchronous read-back: starts copying the output target (or, hdr, the HDR beauty as
+ * floats) into pixel buffer `set` (0 or 1) and returns at once; map it after the next
+ * frame has been submitted, so that the copy overlaps with rendering. The mapped rows
+ * are bottom row first, as GL keeps them. */
+void em_pipeline_capture(em_pipeline *pipeline, int set, bool hdr);
+const void *em_pipeline_map_capture(em_pipeline *pipeline, int set);
+void em_pipeline_unmap_capture(em_pipeline *pipeline, int set);
+
+void em_pipeline_destroy(em_pipeline *pipeline);
+
+#endif

@@ -1,0 +1,44 @@
+/* shader_shared: the numbers C and GLSL must agree on, written once. This file is valid
+ * C and valid GLSL: the C side includes it, and the build embeds its text as the prelude
+ * of every shader (right after "#version"), so no value is defined in both languages.
+ * Keep it to #define lines of plain numbers. */
+#ifndef EM_SHADER_SHARED_H
+#define EM_SHADER_SHARED_H
+
+/* Sizes of uniform arrays and tiles. */
+#define EM_MAX_SSAO_SAMPLES 256
+#define EM_LIGHT_TILE_SIZE 16
+
+/* Buffer binding of the light list (shading.glsl, gpu/pipeline.c). */
+#define EM_LIGHT_BUFFER_BINDING 0
+
+/* Texture units. */
+#define EM_UNIT_POSITION 0
+#define EM_UNIT_NORMAL 1
+#define EM_UNIT_ALBEDO 2
+#define EM_UNIT_AO 3
+#define EM_UNIT_NOISE 4
+#define EM_UNIT_DIFFUSE_MAP 5
+#define EM_UNIT_SPECULAR_MAP 6
+#define EM_UNIT_NORMAL_MAP 7
+#define EM_UNIT_AO_RAW 8
+#define EM_UNIT_HDR 0 /* resolve pass: the lit image */
+
+/* The G-buffer quantities a frame can write as AOVs (files/aov.c names them; the buffer
+ * view shader computes them by these codes). */
+#define EM_AOV_POSITION 0
+#define EM_AOV_NORMAL 1
+#define EM_AOV_ALBEDO 2
+#define EM_AOV_SPECULAR 3
+#define EM_AOV_SHININESS 4
+#define EM_AOV_DEPTH 5
+#define EM_AOV_SSAO 6     /* blurred */
+#define EM_AOV_SSAO_RAW 7 /* before the blur */
+#define EM_AOV_COUNT 8
+
+/* Tone maps of the resolve pass. */
+#define EM_TONEMAP_NONE 0 /* clamp */
+#define EM_TONEMAP_REINHARD 1
+#define EM_TONEMAP_ACES 2
+
+#endif

@@ -1,0 +1,104 @@
+/* assets: models imported through Assimp's C API and the textures they use, as CPU data.
+ *
+ * Owns: importing each model file once (every mesh, baked with its node transform,
+ * normals and tangents generated, degenerate tangents repaired), reading materials by the
+ * original engine's rules, decoding every texture file once with stb_image (including
+ * textures embedded in the model file), and the per-mesh bounding spheres used for culling.
+ * Models come from files (em_assets_load) or from memory (em_assets_import_memory, which
+ * the fuzz targets use); both run the same conversion. No GL: the pipeline uploads what
+ * this holds. */
+#ifndef EM_ASSETS_H
+#define EM_ASSETS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "error.h"
+#include "scene.h"
+
+/* Interleaved vertex: position, normal, texture coordinate, tangent. */
+typedef struct {
+    float position[3];
+    float normal[3];
+    float uv[2];
+    float tangent[3];
+} em_vertex;
+
+typedef struct {
+    unsigned char *pixels; /* RGBA8, bottom row first (GL's texture origin) */
+    int width, height;
+    char *name;            /* file path, or "MODEL*N" for an embedded texture */
+} em_texture;
+
+enum { EM_NO_IMAGE = -1 };
+
+/* Textures over either limit are refused before they are decoded (a warning, and the
+ * material's default): a corrupt or hostile header must not make the decoder allocate
+ * gigabytes. 256 MiB of RGBA8 is 8192x8192. */
+#define EM_MAX_TEXTURE_SIDE 16384
+#define EM_MAX_TEXTURE_BYTES ((size_t)256 << 20)
+
+/* Vertex coordinates beyond this (or not finite) are treated as invalid: the triangles
+ * that use them are skipped with a warning, so bounding spheres stay finite (squares of
+ * coordinates up to 1e18 cannot overflow a float). */
+#define EM_MAX_COORDINATE 1e18f
+
+/* The original's shininess rule: the material's exponent (OBJ Ns) divided by 3, and 86
+ * where a material has none (the shader's exponent is then 86/3). */
+#define EM_DEFAULT_NS 86.0f
+#define EM_SHININESS_FROM_NS(ns) ((ns) / 3.0f)
+#define EM_DEFAULT_SHININESS EM_SHININESS_FROM_NS(EM_DEFAULT_NS)
+
+typedef struct {
+    int diffuse_image;  /* index into em_assets.images, or EM_NO_IMAGE */
+    int specular_image;
+    int normal_image;
+    float diffuse_color[3]; /* used when there is no diffuse image */
+    float shininess;        /* already divided by 3 (original's rule) */
+} em_material;
+
+typedef struct {
+    em_vertex *vertices;
+    unsigned *indices;
+    int vertex_count, index_count;
+    int material; /* index into the model's materials */
+    float bounds_center[3]; /* model space, node transform applied */
+    float bounds_radius;
+} em_mesh;
+
+typedef struct {
+    char *path; /* resolved file path */
+    em_mesh *meshes;
+    int mesh_count;
+    em_material *materials;
+    int material_count;
+    float bounds_center[3];
+    float bounds_radius;
+    long triangle_count;
+} em_model;
+
+typedef struct {
+    em_model *models;
+    int model_count;
+    int *instance_model; /* per scene instance: index into models */
+    int instance_count;
+    em_texture *images;
+    int image_count;
+} em_assets;
+
+/* Imports every model the (resolved) scene uses, once per file, and the textures they
+ * name, once per file. Errors name the model path (exit EM_EXIT_INPUT); a missing or
+ * unreadable texture is a warning, and the material falls back to the default. */
+int em_assets_load(const em_scene *scene, em_assets *assets, em_error *err);
+
+/* Imports one model held in memory, with the same conversion as em_assets_load, into
+ * assets->models[0] (model_count 1, no instances). format_hint is the file extension
+ * Assimp picks its importer by ("obj", "ply", "gltf", ...). name is the model's path for
+ * messages and for the textures it names, which are looked for beside it: a name in a
+ * folder that does not exist decodes only the textures embedded in the data. Errors
+ * (exit EM_EXIT_INPUT) name the model; after one, em_assets_free is still needed. */
+int em_assets_import_memory(const void *data, size_t size, const char *format_hint,
+                            const char *name, em_assets *assets, em_error *err);
+void em_assets_free(em_assets *assets);
+
+#endif
