@@ -39,10 +39,12 @@ int em_aov_parse_list(const char *text, unsigned *set, char *message, size_t siz
         } else {
             int aov = aov_by_name(start, length);
             if (aov < 0) {
-                snprintf(message, size,
-                         "unknown AOV \"%.*s\" (known: position, normal, albedo, specular, "
-                         "shininess, depth, ssao, ssao-raw, all)",
-                         (int)length, start);
+                int used = snprintf(message, size, "unknown AOV \"%.*s\" (known: ",
+                                    (int)length, start);
+                for (int i = 0; i < EM_AOV_COUNT && used > 0 && (size_t)used < size; i++)
+                    used += snprintf(message + used, size - (size_t)used, "%s, ", AOVS[i].name);
+                if (used > 0 && (size_t)used < size)
+                    snprintf(message + used, size - (size_t)used, "all)");
                 return -1;
             }
             *set |= 1u << aov;
