@@ -7,6 +7,8 @@
 #   (b) frame time writing PNG files / render-only (wall time of 20 frames each)
 #   (c) 1024 lights / 1 light (bench/lights.txt, --light-cutoff 0.004)
 #   (d) resident memory after 1000 frames / after 10
+#   (f) PNG encode time and size of the default filter (sub) / libpng's adaptive one and
+#       / no filter (issue "Faster than every peer", item 4)
 # at 1280x720 on the demo and on bench/spider.txt (../shared/models). Targets:
 # (a) <= 4, (b) <= 1.25, (c) <= 3, (d) <= 1.05.
 # BENCH_MEMORY_SIZE (default 1280x720) and BENCH_MEMORY_FRAMES (default 1000) size (d).
@@ -74,6 +76,17 @@ bench_scene() {
     echo "$name (d) memory after $MEMORY_FRAMES / after 10 frames ($MEMORY_SIZE): $d ($early kB -> $late kB; $(verdict "$d" 1.05) <= 1.05)"
 }
 
+# (f): encode ms (median of 10 frames) and bytes of frame 9 for each filter
+png_filters() {
+    for filter in sub adaptive none; do
+        "$EMERALD" render scenes/demo.txt -q -s $SIZE -f 0-9 --png-filter $filter \
+            -o "$work/png-$filter/f_#.png" --timings "$work/png-$filter.csv"
+        eval "encode_$filter=\$(median \"\$work/png-\$filter.csv\" encode_ms)"
+        eval "bytes_$filter=\$(wc -c < \"\$work/png-\$filter/f_9.png\" | tr -d ' ')"
+    done
+    echo "demo (f) PNG sub / adaptive: encode $(ratio "$encode_sub" "$encode_adaptive"), size $(ratio "$bytes_sub" "$bytes_adaptive"); sub / none: encode $(ratio "$encode_sub" "$encode_none"), size $(ratio "$bytes_sub" "$bytes_none")"
+}
+
 {
     describe_machine
     echo
@@ -87,6 +100,7 @@ bench_scene() {
         --set lights=1,1024 --csv "$work/lights.csv" -q
     c=$(ratio "$(sweep_median "$work/lights.csv" 1024)" "$(sweep_median "$work/lights.csv" 1)")
     echo "lights (c) 1024 lights / 1 light:       $c ($(verdict "$c" 3) <= 3)"
+    png_filters
     echo
     echo "per-pass medians (ms) of the demo, render-only:"
     cat "$work/demo-floor.csv"

@@ -105,8 +105,10 @@ static int parse_number(const char *option, const char *text, double max, double
     errno = 0;
     double value = strtod(text, &end);
     if (errno || end == text || *end || !isfinite(value) || value < 0 || value > max) {
-        fprintf(stderr, "emerald: error: %s: expected a number from 0 to %g, found \"%s\"\n",
-                option, max, text);
+        em_error err = {0};
+        em_error_set(&err, EM_EXIT_USAGE, NULL, 0, 0, "%s: expected a number from 0 to %g, found \"%s\"",
+                     option, max, text);
+        em_error_print(&err);
         return EM_EXIT_USAGE;
     }
     *out = value;
@@ -232,8 +234,10 @@ static int compare_images(const compare_options *options, const em_image images[
     if (em_image_pair_channels(&images[0], &images[1], options->channels, &result->pairs,
                                &err) ||
         em_image_compare(&images[0], &images[1], &result->pairs, &result->diff, &err)) {
-        fprintf(stderr, "emerald: error: %s, %s: %s\n", options->paths[0], options->paths[1],
-                err.message);
+        em_error located = {0};
+        em_error_set(&located, err.exit_code, NULL, 0, 0, "%s, %s: %s", options->paths[0],
+                     options->paths[1], err.message);
+        em_error_print(&located);
         return err.exit_code;
     }
     decide(options, result);

@@ -35,6 +35,8 @@ static const char *const TRANSFERS[] = {"srgb", "linear", NULL};
 static const char *const TONEMAPS[] = {"none", "reinhard", "aces", NULL}; /* EM_TONEMAP_* */
 static const char *const COMPRESSIONS[] = {"zip", "piz", "none", NULL}; /* em_exr_compression */
 static const char *const UP_AXES[] = {"y", "z", NULL};
+/* em_png_filter */
+static const char *const PNG_FILTERS[] = {"sub", "none", "up", "average", "paeth", "adaptive", NULL};
 static const char *const PATH_PARAMS[] = {"uniform", "centripetal", "chordal", NULL};
 
 static int choice_count(const char *const *choices)
@@ -314,6 +316,10 @@ const em_option em_options[] = {
     {"png-level", 0, EM_OPT_INT, RENDER, R(batch.png_level), 0, 9, .value_name = "N",
      .section = OUTPUT, .show_default = true,
      .help = "PNG zlib level 0-9 (frames are many: fast by default)"},
+    {"png-filter", 0, EM_OPT_CHOICE, RENDER, R(batch.png_filter), .choices = PNG_FILTERS,
+     .value_name = "FILTER", .section = OUTPUT, .show_default = true,
+     .help = "PNG row filter: sub, none, up, average, paeth or adaptive\n"
+             "(libpng's choice per row: smallest, slowest)"},
     {"no-write", 0, EM_OPT_FLAG, RENDER, R(batch.no_write), .section = OUTPUT,
      .help = "render and read back, write no file (for benchmarks)"},
     {"skip-existing", 0, EM_OPT_FLAG, RENDER, R(skip_existing), .section = OUTPUT,

@@ -3,7 +3,6 @@
  * combination), times each combination's frames on the CPU clock and prints one CSV row
  * per combination: median, min and max ms per frame and per pass. The option names and
  * their checks are the option table's (options.c). */
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -198,14 +197,17 @@ int em_command_sweep(int argc, char **argv)
     em_request s;
     int status = em_request_parse("sweep", SWEEP_HELP, SWEEP_FOOTER, argc, argv, &s);
     if (status < 0 && (status = check_combinations(&s)) == 0) {
-        FILE *out = s.csv_path ? fopen(s.csv_path, "w") : stdout;
-        if (!out) {
-            fprintf(stderr, "emerald: error: %s: cannot write: %s\n", s.csv_path, strerror(errno));
-            status = EM_EXIT_OUTPUT;
+        em_error err = {0};
+        em_atomic_file csv = {0};
+        if (s.csv_path && em_atomic_open(&csv, s.csv_path, "w", &err)) {
+            em_error_print(&err);
+            status = err.exit_code;
         } else {
-            status = run_sweep(&s, out);
-            if (out != stdout && fclose(out) != 0 && status == 0)
-                status = EM_EXIT_OUTPUT;
+            status = run_sweep(&s, s.csv_path ? csv.file : stdout);
+            if (s.csv_path && em_atomic_close(&csv, status == 0, &err) && status == 0) {
+                em_error_print(&err);
+                status = err.exit_code;
+            }
         }
     }
     em_request_free(&s);

@@ -232,6 +232,17 @@ void em_renderer_destroy(em_renderer *renderer);
 
 /* ---------------------------------------------------------------- batch */
 
+/* Frames are many: a fast zlib level by default (--png-level). */
+#define EM_PNG_DEFAULT_LEVEL 1
+
+/* The PNG row filter. Sub is the default by measurement (bench/README.md): within 1-9%
+ * of libpng's adaptive choice in size at a small part of its cost, and 2-25% smaller than
+ * no filter. */
+typedef enum {
+    EM_PNG_FILTER_SUB, EM_PNG_FILTER_NONE, EM_PNG_FILTER_UP, EM_PNG_FILTER_AVERAGE,
+    EM_PNG_FILTER_PAETH, EM_PNG_FILTER_ADAPTIVE,
+} em_png_filter;
+
 typedef enum { EM_EXR_ZIP, EM_EXR_PIZ, EM_EXR_NONE } em_exr_compression;
 
 typedef struct {
@@ -241,6 +252,7 @@ typedef struct {
     em_exr_compression exr_compression;
     const char *contact_sheet; /* a PNG pattern or file; NULL: none */
     int png_level;             /* zlib level; 0 means 0, see EM_PNG_DEFAULT_LEVEL */
+    em_png_filter png_filter;  /* zero: sub */
     bool no_write;             /* render and read back, write nothing (benchmarks) */
     const char *timings_path;  /* .csv or .jsonl; NULL: none */
     const char *trace_path;    /* Chrome trace JSON; NULL: none */
@@ -249,8 +261,6 @@ typedef struct {
     long untimed_frames;       /* the first N frames rendered are not timed (warm-up) */
 } em_batch_desc;
 
-/* Frames are many: a fast zlib level by default (--png-level). */
-#define EM_PNG_DEFAULT_LEVEL 1
 
 typedef struct em_batch em_batch;
 

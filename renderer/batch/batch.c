@@ -19,6 +19,7 @@ static em_output_request output_request(const em_batch_desc *desc)
         .exr_compression = desc->exr_compression,
         .contact_sheet = desc->contact_sheet,
         .png_level = desc->png_level,
+        .png_filter = desc->png_filter,
         .no_write = desc->no_write,
     };
 }

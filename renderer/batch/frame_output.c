@@ -140,7 +140,7 @@ static int write_output_png(em_frame_output *output, const char *path, bool srgb
                             const em_png_text *text, em_error *err)
 {
     em_png_image image = {output->pixels, output->width, output->height, output->bit_depth,
-                          srgb, output->request.png_level};
+                          srgb, output->request.png_level, output->request.png_filter};
     return write_png_timed(output, path, &image, text, err);
 }
 
@@ -198,7 +198,7 @@ static int write_sheet(em_frame_output *output, long frame, const em_png_text *t
         return em_error_set(err, EM_EXIT_OUTPUT, output->request.contact_sheet, 0, 0,
                             "the file name is too long");
     em_png_image image = {output->sheet.rgba, output->sheet.width, output->sheet.height, 8, 1,
-                          output->request.png_level};
+                          output->request.png_level, output->request.png_filter};
     if (em_make_parent_folders(path, err) || write_png_timed(output, path, &image, text, err))
         return -1;
     output->sheet_written = true;
@@ -303,7 +303,8 @@ static int add_pending_file(em_frame_output *output, const void *pixels, em_erro
         return 0;
     if (!output->request.exr) {
         em_png_image image = {pixels, output->width, output->height, output->bit_depth,
-                              output->pending.srgb, output->request.png_level};
+                              output->pending.srgb, output->request.png_level,
+                              output->request.png_filter};
         return em_write_batch_add_png(output->batch, output->pending.path, &image, true,
                                 &output->pending.text, err);
     }

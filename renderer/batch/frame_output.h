@@ -25,6 +25,7 @@ typedef struct {
     em_exr_compression exr_compression;
     const char *contact_sheet; /* pattern or file; NULL for none */
     int png_level;             /* zlib level of PNG files */
+    em_png_filter png_filter;
     bool no_write;             /* render and read back, write nothing (benchmarks) */
 } em_output_request;
 

@@ -108,6 +108,18 @@ static void append_bytes(png_structp png, png_bytep data, png_size_t length)
     buffer->size += length;
 }
 
+static int filter_flags(em_png_filter filter)
+{
+    switch (filter) {
+    case EM_PNG_FILTER_NONE: return PNG_FILTER_NONE;
+    case EM_PNG_FILTER_UP: return PNG_FILTER_UP;
+    case EM_PNG_FILTER_AVERAGE: return PNG_FILTER_AVG;
+    case EM_PNG_FILTER_PAETH: return PNG_FILTER_PAETH;
+    case EM_PNG_FILTER_ADAPTIVE: return PNG_ALL_FILTERS;
+    default: return PNG_FILTER_SUB;
+    }
+}
+
 static void flush_nothing(png_structp png)
 {
     (void)png;
@@ -130,6 +142,7 @@ static int encode_png(em_byte_buffer *buffer, const em_png_image *image, const e
     }
     png_set_write_fn(png, buffer, append_bytes, flush_nothing);
     png_set_compression_level(png, image->level);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, filter_flags(image->filter));
     png_set_IHDR(png, info, (png_uint_32)image->width, (png_uint_32)image->height,
                  image->bit_depth, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -178,7 +191,7 @@ int em_output_write_png(const char *path, const em_png_image *image, const em_pn
 int em_output_write_png_rgb8(const char *path, const unsigned char *rgba, int width, int height,
                              const em_png_text *text, em_error *err)
 {
-    em_png_image image = {rgba, width, height, 8, 1, EM_PNG_DEFAULT_LEVEL};
+    em_png_image image = {rgba, width, height, 8, 1, EM_PNG_DEFAULT_LEVEL, EM_PNG_FILTER_SUB};
     return em_output_write_png(path, &image, text, err);
 }
 

@@ -40,6 +40,7 @@ typedef struct {
     int bit_depth;      /* 8 or 16 */
     int srgb;           /* values are sRGB-encoded (sRGB chunk) or linear (gAMA 1.0) */
     int level;          /* zlib level 0-9 */
+    em_png_filter filter;
 } em_png_image;
 
 /* A growing byte array, reused from frame to frame. */
