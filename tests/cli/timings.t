@@ -12,7 +12,15 @@ like "$tmp/log/t.csv" "^frame,time,clock,$PASSES,total_ms,meshes_drawn,meshes_cu
     "the CSV header names every pass and count"
 is "$(grep -c '^[0-9]' "$tmp/log/t.csv")" "6" "one row per frame, including the last 3 read back late"
 like "$tmp/log/t.csv" '^5,0\.5,gpu,' "rows say the frame, its time and the clock"
-like "$tmp/log/t.csv" ',28,0,3364,18,[1-9][0-9]*$' "meshes drawn, culled, triangles and lights of the demo's frame 5"
+# The demo's frame 5 sees every mesh and light: the counts are the scene's, as
+# `emerald info` reads them from the scene and its models (not copied from a timing row).
+"$EMERALD" info "$DEMO" >"$tmp/info.txt" 2>/dev/null
+info_count() { sed -n "s/^$1: \([0-9][0-9]*\) .*/\1/p" "$tmp/info.txt"; }
+meshes=$(info_count meshes) triangles=$(info_count triangles) lights=$(info_count lights)
+ok $([ -n "$meshes" ] && [ -n "$triangles" ] && [ -n "$lights" ] && echo 0 || echo 1) \
+    "emerald info gives the demo's meshes ($meshes), triangles ($triangles) and lights ($lights)"
+like "$tmp/log/t.csv" "^5,.*,$meshes,0,$triangles,$lights,[1-9][0-9]*\$" \
+    "frame 5: every mesh drawn, none culled, every triangle and light of the scene"
 
 is_exit 0 "--timings FILE.jsonl --timings-sync --trace" \
     -- "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 -o "$tmp/b/f_#.png" --timings "$tmp/t.jsonl" \
@@ -25,7 +33,10 @@ if command -v python3 >/dev/null 2>&1; then
     python3 -c 'import json,sys; e=json.load(open(sys.argv[1]))["traceEvents"]; assert len(e)==27 and all(x["ph"]=="X" for x in e)' "$tmp/trace.json"
     ok $? "the trace is Chrome trace-event JSON: 9 complete events per frame"
 else
-    skip "python3 is not installed" 2
+    # without python3, the same counts by pattern (the check does not vanish)
+    is "$(grep -c '^{"frame": [0-9]*, ' "$tmp/t.jsonl")" "3" "every line is a JSON object of a frame"
+    is "$(grep -o '"ph": "X"' "$tmp/trace.json" | wc -l | tr -d ' ')" "27" \
+        "the trace is Chrome trace-event JSON: 9 complete events per frame"
 fi
 unlike <(ls -a "$tmp") '\.tmp' "no temporary log file is left"
 
@@ -38,6 +49,38 @@ like "$tmp/nw.csv" '^2,' "--no-write still logs the frames"
 is_exit 2 "--timings must be .csv or .jsonl" \
     -- "$EMERALD" render "$DEMO" -q -o "$tmp/x.png" --timings "$tmp/t.txt"
 like "$ERR" '--timings: the name must end in \.csv or \.jsonl' "--timings: message"
+
+# counts of a generated scene whose contents are known: three 2-triangle quads in front
+# of the camera, two behind it (culled), four free lights and one attached to a quad
+C="$tmp/counts"
+mkdir -p "$C"
+printf 'v -0.5 -0.5 0\nv 0.5 -0.5 0\nv 0.5 0.5 0\nv -0.5 0.5 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n' \
+    >"$C/quad.obj"
+cat >"$C/scene.txt" <<'EOF'
+[camera]
+position 0 0 8
+look_at 0 0 0
+[lights]
+-2 0 2 | 1 1 1
+0 1 2 | 1 1 1
+2 0 2 | 1 1 1
+0 -1 2 | 1 1 1
+[models]
+quad.obj 0 0 0 | -2 0 0 | 1 | -1 0 | 0
+quad.obj 0 0 0 | 0 0 0 | 1 | -1 0 | 1
+0 0 1 | 0.5 0.5 0.5
+quad.obj 0 0 0 | 2 0 0 | 1 | -1 0 | 0
+quad.obj 0 0 0 | 0 0 30 | 1 | -1 0 | 0
+quad.obj 0 0 0 | 3 0 40 | 1 | -1 0 | 0
+EOF
+is_exit 0 "info on the generated scene" -- "$EMERALD" info "$C/scene.txt"
+like "$OUT" '^meshes: 5 ' "info: 5 meshes, one per instance"
+like "$OUT" '^triangles: 10 ' "info: 10 triangles"
+like "$OUT" '^lights: 5 ' "info: 5 lights"
+is_exit 0 "the generated scene with --timings" \
+    -- "$EMERALD" render "$C/scene.txt" -q -s 64x36 -o "$C/f.png" --timings "$C/t.csv"
+like "$C/t.csv" '^0,.*,3,2,6,5,[1-9][0-9]*$' \
+    "timings: 3 meshes drawn, 2 culled behind the camera, 6 triangles, 5 lights"
 
 # a close-up of the wall sees a quarter of the meshes: culling changes nothing visible
 CLOSEUP="$REPO_ROOT/golden/cameras/wall-closeup.txt"
