@@ -169,32 +169,27 @@ like "$OUT" '^channels +R,G,B,A of 20x10$' "RGBA: R,G,B,A compared"
 like "$OUT" 'channel A$' "RGBA: the max is in A"
 compare 0 "RGBA: --channels R,G,B leaves alpha out" rgba.png rgba2.png --channels R,G,B
 
-# ------------------------------------------------------------------ EXR, when render writes it
+# ------------------------------------------------------------------ EXR
+# render writes EXR and EXR AOV layers: if it no longer does, these fail (no skip)
 write_quad_scene "$tmp/quad"
-if "$EMERALD" render "$tmp/quad/scene.txt" -s 16x12 -q -o "$tmp/q.exr" 2>"$tmp/exr.err"; then
-    cp "$tmp/q.exr" "$tmp/q2.exr"
-    compare 0 "EXR: a render against its copy" q.exr q2.exr
-    like "$OUT" '^channels +R,G,B(,A)? of 16x12$' "EXR: R,G,B(A) compared by default"
-    compare 3 "EXR against a PNG of another size" q.exr a.png
-    if "$EMERALD" render "$tmp/quad/scene.txt" -s 16x12 -q --aov normal,albedo,depth \
-        -o "$tmp/layers.exr" 2>"$tmp/exr.err"; then
-        compare 0 "EXR --channels N: the normal layer" layers.exr layers.exr --channels N
-        like "$OUT" '^channels +N\.X,N\.Y,N\.Z of 16x12$' "--channels N: N.X,N.Y,N.Z"
-        compare 0 "EXR --channels albedo,Z" layers.exr layers.exr --channels albedo,Z
-        like "$OUT" '^channels +albedo\.R,albedo\.G,albedo\.B,Z of 16x12$' \
-            "--channels albedo,Z: in R,G,B order, then Z"
-        compare 3 "EXR --channels N against a file without normals: mismatch" layers.exr q.exr --channels N
-        like "$ERR" 'channel mismatch: N\.X is only in the first image' "mismatch: the missing channel is named"
-        "$EMERALD" render "$tmp/quad/scene.txt" -s 16x12 -q --aov normal,albedo,depth --ambient 0.5 \
-            -o "$tmp/brighter.exr"
-        compare 1 "EXR: a brighter render fails on R,G,B" layers.exr brighter.exr
-        compare 0 "EXR: ... but its normals are the same" layers.exr brighter.exr --channels N --json
-        like "$OUT" '"channels": \["N\.X", "N\.Y", "N\.Z"\]' "--json lists the compared channels"
-    else
-        skip "render does not write EXR AOVs yet: $(head -n 1 "$tmp/exr.err")" 9
-    fi
-else
-    skip "render does not write EXR yet: $(head -n 1 "$tmp/exr.err")" 12
-fi
+is_exit 0 "render writes an EXR" -- "$EMERALD" render "$tmp/quad/scene.txt" -s 16x12 -q -o "$tmp/q.exr"
+cp "$tmp/q.exr" "$tmp/q2.exr"
+compare 0 "EXR: a render against its copy" q.exr q2.exr
+like "$OUT" '^channels +R,G,B(,A)? of 16x12$' "EXR: R,G,B(A) compared by default"
+compare 3 "EXR against a PNG of another size" q.exr a.png
+is_exit 0 "render writes EXR AOV layers" -- "$EMERALD" render "$tmp/quad/scene.txt" -s 16x12 -q \
+    --aov normal,albedo,depth -o "$tmp/layers.exr"
+compare 0 "EXR --channels N: the normal layer" layers.exr layers.exr --channels N
+like "$OUT" '^channels +N\.X,N\.Y,N\.Z of 16x12$' "--channels N: N.X,N.Y,N.Z"
+compare 0 "EXR --channels albedo,Z" layers.exr layers.exr --channels albedo,Z
+like "$OUT" '^channels +albedo\.R,albedo\.G,albedo\.B,Z of 16x12$' \
+    "--channels albedo,Z: in R,G,B order, then Z"
+compare 3 "EXR --channels N against a file without normals: mismatch" layers.exr q.exr --channels N
+like "$ERR" 'channel mismatch: N\.X is only in the first image' "mismatch: the missing channel is named"
+is_exit 0 "render a brighter EXR" -- "$EMERALD" render "$tmp/quad/scene.txt" -s 16x12 -q \
+    --aov normal,albedo,depth --ambient 0.5 -o "$tmp/brighter.exr"
+compare 1 "EXR: a brighter render fails on R,G,B" layers.exr brighter.exr
+compare 0 "EXR: ... but its normals are the same" layers.exr brighter.exr --channels N --json
+like "$OUT" '"channels": \["N\.X", "N\.Y", "N\.Z"\]' "--json lists the compared channels"
 
 done_testing

@@ -89,11 +89,15 @@ is_exit 0 "render with every shading option" \
     --time-step 0.5 --no-cull -o "$tmp/options.png"
 is_png "$tmp/options.png" 40x30 "every shading option: a 40x30 PNG"
 
-# --gpu 0 and EMERALD_GPU pick an EGL device: only checked where device 0 exists.
-if "$EMERALD" render "$SCENE" -q -s 32x24 --gpu 0 -o "$tmp/gpu0.png" 2>/dev/null; then
-    is_png "$tmp/gpu0.png" 32x24 "--gpu 0 renders on EGL device 0"
+# --gpu 0 and EMERALD_GPU pick an EGL device. Skipped only where emerald says (exit 5)
+# that there is no usable context on device 0; any other failure of --gpu fails.
+"$EMERALD" render "$SCENE" -q -s 32x24 --gpu 0 -o "$tmp/gpu0.png" 2>"$tmp/gpu0.err"
+gpu_status=$?
+if [ "$gpu_status" -eq 5 ] && grep -q 'no usable OpenGL context' "$tmp/gpu0.err"; then
+    skip "no EGL device 0 here: $(head -n 1 "$tmp/gpu0.err")" 2
 else
-    skip "no EGL device 0 here"
+    is "$gpu_status" 0 "--gpu 0 renders (exit 0)"
+    is_png "$tmp/gpu0.png" 32x24 "--gpu 0 renders on EGL device 0"
 fi
 
 # ------------------------------------------------------------------ info on the demo scene
@@ -129,21 +133,20 @@ like "$OUT" '^frame,time,position_x,position_y,position_z,target_x,target_y,targ
 is "$(grep -c '^[0-9]' "$OUT")" "3" "path: one row per frame"
 
 # ------------------------------------------------------------------ progress on a terminal
-# script(1) gives the command a pseudo-terminal, so stderr is a TTY as in a user's shell.
-if command -v script >/dev/null 2>&1; then
-    script -qec "$EMERALD render '$DEMO' -s 32x18 -f 0-3 -o '$tmp/tty/f_#.png'" "$tmp/tty.log" \
-        >/dev/null 2>&1
-    ok $? "render on a terminal succeeds"
-    like "$tmp/tty.log" '4/4 frames +[0-9.]+ frames/s +[0-9]+:[0-9]{2}:[0-9]{2} left' \
-        "a terminal gets a progress bar with frame count, frames/s and time left"
-    script -qec "$EMERALD render '$DEMO' -q -s 32x18 -f 0-1 -o '$tmp/tty/q_#.png'" "$tmp/tty-q.log" \
-        >/dev/null 2>&1
-    unlike "$tmp/tty-q.log" 'frames/s' "-q: no progress bar on a terminal"
-    is_exit 0 "render without a terminal" \
-        -- "$EMERALD" render "$DEMO" -s 32x18 -f 0-1 -o "$tmp/tty/p_#.png"
-    unlike "$ERR" 'frames/s' "no progress bar when stderr is not a terminal"
-else
-    skip "script(1) is not installed" 5
-fi
+# script(1) gives the command a pseudo-terminal, so stderr is a TTY as in a user's shell;
+# it comes with bsdutils, which scripts/install-deps.sh installs: missing, it fails.
+command -v script >/dev/null 2>&1
+ok $? "script(1) is installed (bsdutils, scripts/install-deps.sh)"
+script -qec "$EMERALD render '$DEMO' -s 32x18 -f 0-3 -o '$tmp/tty/f_#.png'" "$tmp/tty.log" \
+    >/dev/null 2>&1
+ok $? "render on a terminal succeeds"
+like "$tmp/tty.log" '4/4 frames +[0-9.]+ frames/s +[0-9]+:[0-9]{2}:[0-9]{2} left' \
+    "a terminal gets a progress bar with frame count, frames/s and time left"
+script -qec "$EMERALD render '$DEMO' -q -s 32x18 -f 0-1 -o '$tmp/tty/q_#.png'" "$tmp/tty-q.log" \
+    >/dev/null 2>&1
+unlike "$tmp/tty-q.log" 'frames/s' "-q: no progress bar on a terminal"
+is_exit 0 "render without a terminal" \
+    -- "$EMERALD" render "$DEMO" -s 32x18 -f 0-1 -o "$tmp/tty/p_#.png"
+unlike "$ERR" 'frames/s' "no progress bar when stderr is not a terminal"
 
 done_testing

@@ -38,6 +38,21 @@ for delay in 0.6 1.3 2.1; do
     unlike <(ls "$out" 2>/dev/null) '\.png$.+' "kill -9 after ${delay}s: no partial file under a frame's name"
 done
 
+# The kills above may come before the first frame is written (then they check nothing);
+# this one waits for the first frame file, so some frames are always there to check.
+out="$tmp/killed-after-first"
+"$EMERALD" render "$DEMO" -q -s $SIZE -f 0-99 -o "$out/f_###.png" &
+pid=$!
+for i in $(seq 600); do
+    ls "$out"/f_*.png >/dev/null 2>&1 && break
+    sleep 0.1
+done
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+read -r count broken < <(all_decode "$out")
+ok $([ "$count" -gt 0 ] && [ "$broken" -eq 0 ] && echo 0 || echo 1) \
+    "kill -9 once a frame is written: $count frame files left, all decode ($broken broken)"
+
 # ------------------------------------------------------------------ --skip-existing resumes
 serial="$tmp/serial"
 is_exit 0 "a serial run of 100 frames" -- "$EMERALD" render "$DEMO" -q -s $SIZE -f 0-99 -o "$serial/f_###.png"
@@ -53,19 +68,16 @@ ok $? "the resumed sequence is byte-identical to the serial run"
 is_exit 0 "--shard 2/3 renders list positions 1, 4, 7, ..." \
     -- "$EMERALD" render "$DEMO" -q -s 32x18 -f 10-19 --shard 2/3 -o "$tmp/shard/f_##.png"
 is "$(ls "$tmp/shard" | tr '\n' ' ')" "f_11.png f_14.png f_17.png " "shard 2/3 of 10-19"
-if command -v parallel >/dev/null 2>&1; then
-    EMERALD="$EMERALD" "$REPO_ROOT/scripts/render-parallel.sh" 2 "$DEMO" -s $SIZE -f 0-19 \
-        -o "$tmp/parallel/f_###.png" >/dev/null 2>&1
-    ok $? "GNU parallel renders two shards"
-    same=0
-    for f in "$serial"/f_0[01]?.png; do
-        cmp -s "$f" "$tmp/parallel/$(basename "$f")" || same=1
-    done
-    is "$(ls "$tmp/parallel" | wc -l | tr -d ' ')" "20" "the two shards wrote all 20 frames"
-    ok $same "frames of the two parallel shards are byte-identical to the serial run"
-else
-    skip "GNU parallel is not installed" 3
-fi
+# GNU parallel is a dependency (scripts/install-deps.sh): missing, this fails
+EMERALD="$EMERALD" "$REPO_ROOT/scripts/render-parallel.sh" 2 "$DEMO" -s $SIZE -f 0-19 \
+    -o "$tmp/parallel/f_###.png" >/dev/null 2>&1
+ok $? "GNU parallel renders two shards"
+same=0
+for f in "$serial"/f_0[01]?.png; do
+    cmp -s "$f" "$tmp/parallel/$(basename "$f")" || same=1
+done
+is "$(ls "$tmp/parallel" | wc -l | tr -d ' ')" "20" "the two shards wrote all 20 frames"
+ok $same "frames of the two parallel shards are byte-identical to the serial run"
 
 # ------------------------------------------------------------------ inputs are never replaced
 cp -r "$REPO_ROOT/scenes" "$tmp/scenes-copy"
