@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Timing logs and culling statistics: --timings CSV and JSON Lines rows, --trace JSON,
-# --no-write, --no-cull renders byte-identical frames, counts in -v.
+# --no-write, --no-cull renders byte-identical frames, counts in -v; the counts of a row are
+# the scene's (emerald info, or a generated scene with one mesh beyond each frustum plane).
 source "$(dirname "$0")/tap.sh"
 
 DEMO="$REPO_ROOT/scenes/demo.txt"
@@ -51,7 +52,9 @@ is_exit 2 "--timings must be .csv or .jsonl" \
 like "$ERR" '--timings: the name must end in \.csv or \.jsonl' "--timings: message"
 
 # counts of a generated scene whose contents are known: three 2-triangle quads in front
-# of the camera, two behind it (culled), four free lights and one attached to a quad
+# of the camera, six outside the view, one beyond each plane of the frustum (behind the
+# camera, left, right, above, below, beyond the far plane), so that each plane must cull
+# its own; four free lights and one attached to a quad
 C="$tmp/counts"
 mkdir -p "$C"
 printf 'v -0.5 -0.5 0\nv 0.5 -0.5 0\nv 0.5 0.5 0\nv -0.5 0.5 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n' \
@@ -71,16 +74,20 @@ quad.obj 0 0 0 | 0 0 0 | 1 | -1 0 | 1
 0 0 1 | 0.5 0.5 0.5
 quad.obj 0 0 0 | 2 0 0 | 1 | -1 0 | 0
 quad.obj 0 0 0 | 0 0 30 | 1 | -1 0 | 0
-quad.obj 0 0 0 | 3 0 40 | 1 | -1 0 | 0
+quad.obj 0 0 0 | -40 0 0 | 1 | -1 0 | 0
+quad.obj 0 0 0 | 40 0 0 | 1 | -1 0 | 0
+quad.obj 0 0 0 | 0 40 0 | 1 | -1 0 | 0
+quad.obj 0 0 0 | 0 -40 0 | 1 | -1 0 | 0
+quad.obj 0 0 0 | 0 0 -1500 | 1 | -1 0 | 0
 EOF
 is_exit 0 "info on the generated scene" -- "$EMERALD" info "$C/scene.txt"
-like "$OUT" '^meshes: 5 ' "info: 5 meshes, one per instance"
-like "$OUT" '^triangles: 10 ' "info: 10 triangles"
+like "$OUT" '^meshes: 9 ' "info: 9 meshes, one per instance"
+like "$OUT" '^triangles: 18 ' "info: 18 triangles"
 like "$OUT" '^lights: 5 ' "info: 5 lights"
 is_exit 0 "the generated scene with --timings" \
     -- "$EMERALD" render "$C/scene.txt" -q -s 64x36 -o "$C/f.png" --timings "$C/t.csv"
-like "$C/t.csv" '^0,.*,3,2,6,5,[1-9][0-9]*$' \
-    "timings: 3 meshes drawn, 2 culled behind the camera, 6 triangles, 5 lights"
+like "$C/t.csv" '^0,.*,3,6,6,5,[1-9][0-9]*$' \
+    "timings: 3 meshes drawn, 6 culled (one beyond each frustum plane), 6 triangles, 5 lights"
 
 # a close-up of the wall sees a quarter of the meshes: culling changes nothing visible
 CLOSEUP="$REPO_ROOT/golden/cameras/wall-closeup.txt"
