@@ -145,8 +145,8 @@ static void test_exr(void)
     int rc = em_exr_read(path, &image, &err);
     TAP_OK(rc == 0 && image.channel_count == 4 + 3 + 3 + 3 + 5, "the file reads back with 18 channels: %s",
            rc ? err.message : "ok");
-    if (rc)
-        return;
+    /* a file that did not read is an empty image: every channel check below fails (NaN)
+     * rather than vanishing */
     TAP_NEAR(exr_centre(&image, "N.Z"), 1.0, 1e-3, "N.Z of the plane is 1 (raw unit normal)");
     TAP_NEAR(exr_centre(&image, "Z"), 10.0, 0.01, "Z is the linear view depth: 10");
     TAP_NEAR(exr_centre(&image, "P.X"), 0.0, 0.01, "P is the world position: the origin");
