@@ -170,14 +170,15 @@ static int groups_distinct(const channel_answer *a)
     return 1;
 }
 
-static void check_pixel(const em_exr_image *image, int px, int py)
+static void check_pixel(const em_image *image, int px, int py)
 {
     channel_answer answers[14];
     int count = answers_at(px, py, answers);
     TAP_OK(groups_distinct(answers), "pixel (%d, %d): the answers of R G B, N, P and albedo "
            "differ from channel to channel", px, py);
     for (int i = 0; i < count; i++) {
-        const em_exr_channel *channel = em_exr_find_channel(image, answers[i].name);
+        int found = em_image_find_channel(image, answers[i].name);
+        const em_image_channel *channel = found >= 0 ? &image->channels[found] : NULL;
         double got = channel ? channel->values[(size_t)py * image->width + px] : NAN;
         TAP_NEAR(got, answers[i].expected, tolerance(answers[i].name, answers[i].expected),
                  "pixel (%d, %d): channel %s is %.4f", px, py, answers[i].name,
@@ -194,7 +195,7 @@ static void test_channels(void)
     TAP_OK(rc == 0, "the tilted plane renders to EXR with AOVs (exit %d)", rc);
     char path[1024];
     snprintf(path, sizeof path, "%s/tilted.exr", folder);
-    em_exr_image image = {0};
+    em_image image = {0};
     em_error err = {0};
     int read = em_exr_read(path, &image, &err);
     TAP_OK(read == 0, "the EXR reads back: %s", read ? err.message : "ok");
@@ -205,7 +206,7 @@ static void test_channels(void)
     static const int pixels[3][2] = {{SIZE / 2, SIZE / 2}, {10, 52}, {55, 8}};
     for (int i = 0; i < 3; i++)
         check_pixel(&image, pixels[i][0], pixels[i][1]);
-    em_exr_image_free(&image);
+    em_image_free(&image);
 }
 
 int main(void)

@@ -98,9 +98,10 @@ static void write_scene(void)
     free(scene);
 }
 
-static float value_at(const em_exr_image *image, const char *name, int px, int py)
+static float value_at(const em_image *image, const char *name, int px, int py)
 {
-    const em_exr_channel *channel = em_exr_find_channel(image, name);
+    int found = em_image_find_channel(image, name);
+    const em_image_channel *channel = found >= 0 ? &image->channels[found] : NULL;
     return channel ? channel->values[(size_t)py * image->width + px] : NAN;
 }
 
@@ -114,7 +115,7 @@ static double tolerance(double expected)
 /* Checks G and B of every pixel under a light against the sum of all lights, with the
  * pixel's own position and albedo as the file holds them (llvmpipe's sRGB8 albedo is
  * approximate; the place and colour of each pixel are not what is tested here). */
-static void check_lit_pixels(const em_exr_image *image)
+static void check_lit_pixels(const em_image *image)
 {
     int wrong = 0, weak = 0, worst_light = -1;
     double worst = 0;
@@ -158,15 +159,15 @@ static void test_grid(void)
     TAP_OK(rc == 0, "a plane under a grid of 1024 lights renders (exit %d)", rc);
     char path[1024];
     snprintf(path, sizeof path, "%s/grid.exr", folder);
-    em_exr_image image = {0};
+    em_image image = {0};
     em_error err = {0};
     int read = em_exr_read(path, &image, &err);
     TAP_OK(read == 0 && image.width == SIZE && image.height == SIZE &&
-               em_exr_find_channel(&image, "P.X") && em_exr_find_channel(&image, "albedo.G"),
+               (em_image_find_channel(&image, "P.X") >= 0) && (em_image_find_channel(&image, "albedo.G") >= 0),
            "the EXR reads back at %dx%d with P and albedo: %s", SIZE, SIZE,
            read ? err.message : "ok");
     check_lit_pixels(&image); /* a file that did not read fails every pixel (NaN) */
-    em_exr_image_free(&image);
+    em_image_free(&image);
 }
 
 int main(void)
