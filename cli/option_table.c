@@ -33,7 +33,7 @@ static const char *const MODES[] = {"deferred", "forward", "position", "normal",
 static const char *const BIT_DEPTHS[] = {"8", "16", NULL};
 static const char *const TRANSFERS[] = {"srgb", "linear", NULL};
 static const char *const TONEMAPS[] = {"none", "reinhard", "aces", NULL}; /* EM_TONEMAP_* */
-static const char *const COMPRESSIONS[] = {"zip", "piz", "none", NULL}; /* em_exr_compression */
+static const char *const COMPRESSIONS[] = {"zip", "piz", "none", "dwaa", "dwab", NULL}; /* em_exr_compression */
 static const char *const UP_AXES[] = {"y", "z", NULL};
 static const char *const PATH_PARAMS[] = {"uniform", "centripetal", "chordal", NULL};
 
@@ -307,9 +307,12 @@ const em_option em_options[] = {
      .section = OUTPUT, .show_default = true,
      .help = "scale the HDR image by 2^EV before tone mapping"},
     {"exr-float", 0, EM_OPT_FLAG, RENDER, R(batch.exr_float), .section = OUTPUT,
-     .help = "32-bit float EXR channels (default 16-bit half)"},
+     .help = "every EXR channel 32-bit float (default: data channels P, Z\n"
+             "and motion float, colour and the other channels 16-bit half)"},
+    {"exr-half", 0, EM_OPT_FLAG, RENDER, R(batch.exr_half), .section = OUTPUT,
+     .help = "every float EXR channel 16-bit half (id channels stay UINT)"},
     {"exr-compression", 0, EM_OPT_CHOICE, RENDER, R(batch.exr_compression),
-     .choices = COMPRESSIONS, .value_name = "zip|piz|none", .section = OUTPUT,
+     .choices = COMPRESSIONS, .value_name = "zip|piz|none|dwaa|dwab", .section = OUTPUT,
      .show_default = true, .help = ""},
     {"png-level", 0, EM_OPT_INT, RENDER, R(batch.png_level), 0, 9, .value_name = "N",
      .section = OUTPUT, .show_default = true,

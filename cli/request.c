@@ -257,6 +257,8 @@ int em_request_check_output(const em_request *r, long frame_count)
     const char *sheet_dot = sheet ? strrchr(sheet, '.') : NULL;
     if (sheet && (!sheet_dot || strcmp(sheet_dot, ".png") != 0))
         return em_usage_error("render", "--contact-sheet %s: the name must end in .png", sheet);
+    if (r->batch.exr_float && r->batch.exr_half)
+        return em_usage_error("render", "--exr-float and --exr-half exclude each other");
     return 0;
 }
 

@@ -232,12 +232,14 @@ void em_renderer_destroy(em_renderer *renderer);
 
 /* ---------------------------------------------------------------- batch */
 
-typedef enum { EM_EXR_ZIP, EM_EXR_PIZ, EM_EXR_NONE } em_exr_compression;
+typedef enum { EM_EXR_ZIP, EM_EXR_PIZ, EM_EXR_NONE, EM_EXR_DWAA, EM_EXR_DWAB } em_exr_compression;
 
 typedef struct {
     const char *pattern;       /* -o: '#' runs become the frame number; .png or .exr */
     unsigned aovs;             /* bits 1 << EM_AOV_* */
-    bool exr_float;            /* 32-bit EXR channels (default 16-bit half) */
+    bool exr_float;            /* every EXR channel 32-bit float (default: data channels
+                                  (P, Z, motion) float, colour and the others half) */
+    bool exr_half;             /* every float EXR channel 16-bit half (ids stay UINT) */
     em_exr_compression exr_compression;
     const char *contact_sheet; /* a PNG pattern or file; NULL: none */
     int png_level;             /* zlib level; 0 means 0, see EM_PNG_DEFAULT_LEVEL */

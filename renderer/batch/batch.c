@@ -15,7 +15,9 @@ static em_output_request output_request(const em_batch_desc *desc)
         .pattern = desc->pattern,
         .exr = dot && strcmp(dot, ".exr") == 0,
         .aovs = desc->aovs,
-        .exr_half = !desc->exr_float,
+        .exr_precision = desc->exr_float  ? EM_EXR_ALL_FLOAT
+                         : desc->exr_half ? EM_EXR_ALL_HALF
+                                          : EM_EXR_MIXED,
         .exr_compression = desc->exr_compression,
         .contact_sheet = desc->contact_sheet,
         .png_level = desc->png_level,
@@ -78,6 +80,12 @@ int em_batch_create(em_renderer *renderer, const em_world *world, const em_batch
     b->options = world->options;
     b->desc = *desc;
     em_output_request request = output_request(desc);
+    if (request.exr && !em_exr_can_compress(desc->exr_compression)) {
+        free(b);
+        return em_error_set(err, EM_EXIT_USAGE, NULL, 0, 0,
+                            "--exr-compression: the OpenEXRCore library here cannot write "
+                            "DWAA/DWAB files (OpenEXR 3.1 lacks them); use zip or piz");
+    }
     if (em_frame_output_init(&b->output, &request, &b->options, err)) {
         free(b);
         return -1;

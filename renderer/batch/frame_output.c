@@ -211,8 +211,8 @@ static int write_sheet(em_frame_output *output, long frame, const em_png_text *t
 static em_exr_metadata frame_metadata(const em_scene *scene, const em_frame_state *state,
                                       long frame)
 {
-    em_exr_metadata metadata = {"emerald " EM_VERSION, scene->file_path, frame, state->time,
-                                {0}, {0}};
+    em_exr_metadata metadata = {.software = "emerald " EM_VERSION, .scene = scene->file_path,
+                                .frame = frame, .time = state->time};
     memcpy(metadata.world_to_camera, state->camera.view, sizeof metadata.world_to_camera);
     memcpy(metadata.world_to_ndc, state->camera.view_projection, sizeof metadata.world_to_ndc);
     return metadata;
@@ -222,7 +222,7 @@ static void add_rgba_planes(em_exr_plane *planes, int *count, const float *rgba)
 {
     static const char *const names[4] = {"R", "G", "B", "A"};
     for (int c = 0; c < 4; c++)
-        planes[(*count)++] = (em_exr_plane){names[c], rgba + c, 4};
+        planes[(*count)++] = (em_exr_plane){names[c], rgba + c, 4, EM_EXR_COLOUR};
 }
 
 static void add_aov_planes(em_frame_output *output, em_pipeline *pipeline,
@@ -236,7 +236,8 @@ static void add_aov_planes(em_frame_output *output, em_pipeline *pipeline,
         em_pipeline_draw_aov(pipeline, (em_aov)a, false, state, &options->frame);
         read_float(output, pipeline, false, output->aov_values[a]);
         for (int c = 0; c < info->channel_count; c++)
-            planes[(*count)++] = (em_exr_plane){info->channels[c], output->aov_values[a] + c, 4};
+            planes[(*count)++] =
+                (em_exr_plane){info->channels[c], output->aov_values[a] + c, 4, info->sample};
     }
 }
 
@@ -271,7 +272,7 @@ static int write_exr_frame(em_frame_output *output, em_pipeline *pipeline,
     add_rgba_planes(planes, &count, output->beauty);
     add_aov_planes(output, pipeline, state, options, planes, &count);
     em_exr_metadata metadata = frame_metadata(scene, state, frame);
-    em_exr_format format = {output->width, output->height, output->request.exr_half,
+    em_exr_format format = {output->width, output->height, output->request.exr_precision,
                             output->request.exr_compression};
     if (output->request.no_write)
         return 0;
@@ -310,8 +311,8 @@ static int add_pending_file(em_frame_output *output, const void *pixels, em_erro
     static const char *const names[4] = {"R", "G", "B", "A"};
     em_exr_plane planes[4];
     for (int c = 0; c < 4; c++)
-        planes[c] = (em_exr_plane){names[c], (const float *)pixels + c, 4};
-    em_exr_format format = {output->width, output->height, output->request.exr_half,
+        planes[c] = (em_exr_plane){names[c], (const float *)pixels + c, 4, EM_EXR_COLOUR};
+    em_exr_format format = {output->width, output->height, output->request.exr_precision,
                             output->request.exr_compression};
     return em_write_batch_add_exr(output->batch, output->pending.path, &format, planes, 4, true,
                             &output->pending.metadata, err);

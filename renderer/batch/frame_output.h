@@ -21,7 +21,7 @@ typedef struct {
     const char *pattern;       /* -o */
     bool exr;                  /* the pattern ends in .exr */
     unsigned aovs;             /* bits by em_aov */
-    bool exr_half;
+    em_exr_precision exr_precision;
     em_exr_compression exr_compression;
     const char *contact_sheet; /* pattern or file; NULL for none */
     int png_level;             /* zlib level of PNG files */

@@ -174,7 +174,7 @@ int em_write_batch_add_exr(em_write_batch *batch, const char *path, const em_exr
             for (size_t x = 0; x < width; x++)
                 plane[(size_t)y * width + x] = planes[p].values[(from + x) * (size_t)planes[p].stride];
         }
-        file->planes[p] = (em_exr_plane){planes[p].name, plane, 1};
+        file->planes[p] = (em_exr_plane){planes[p].name, plane, 1, planes[p].sample};
     }
     file->exr = true;
     file->exr_format = *format;

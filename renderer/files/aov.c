@@ -5,12 +5,12 @@
 #include <string.h>
 
 static const em_aov_info AOVS[EM_AOV_COUNT] = {
-    [EM_AOV_POSITION] = {"position", {"P.X", "P.Y", "P.Z"}, 3, false},
+    [EM_AOV_POSITION] = {"position", {"P.X", "P.Y", "P.Z"}, 3, false, EM_EXR_DATA},
     [EM_AOV_NORMAL] = {"normal", {"N.X", "N.Y", "N.Z"}, 3, false},
     [EM_AOV_ALBEDO] = {"albedo", {"albedo.R", "albedo.G", "albedo.B"}, 3, true},
     [EM_AOV_SPECULAR] = {"specular", {"specular.Y"}, 1, false},
     [EM_AOV_SHININESS] = {"shininess", {"shininess.Y"}, 1, false},
-    [EM_AOV_DEPTH] = {"depth", {"Z"}, 1, false},
+    [EM_AOV_DEPTH] = {"depth", {"Z"}, 1, false, EM_EXR_DATA},
     [EM_AOV_SSAO] = {"ssao", {"AO.Y"}, 1, false},
     [EM_AOV_SSAO_RAW] = {"ssao-raw", {"AO_raw.Y"}, 1, false},
 };

@@ -9,6 +9,7 @@
 #include <stddef.h>
 
 #include "emerald.h"
+#include "exr.h"
 
 
 typedef struct {
@@ -16,6 +17,7 @@ typedef struct {
     const char *channels[3];  /* EXR channel names, NULL-padded */
     int channel_count;
     bool is_colour;           /* gets the file's transfer function in PNG visualisations */
+    em_exr_sample sample;     /* its EXR channels' kind: colour (half), data (float), ids */
 } em_aov_info;
 
 const em_aov_info *em_aov_describe(em_aov aov);

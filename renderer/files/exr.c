@@ -36,11 +36,23 @@ static const char *failure_text(const exr_failure *failure, exr_result_t code)
 
 /* ---------------------------------------------------------------- writing */
 
+int em_exr_pixel_type(em_exr_sample sample, em_exr_precision precision)
+{
+    switch (sample) {
+    case EM_EXR_UINT: return EXR_PIXEL_UINT;
+    case EM_EXR_FLOAT32: return EXR_PIXEL_FLOAT;
+    case EM_EXR_DATA: return precision == EM_EXR_ALL_HALF ? EXR_PIXEL_HALF : EXR_PIXEL_FLOAT;
+    default: return precision == EM_EXR_ALL_FLOAT ? EXR_PIXEL_FLOAT : EXR_PIXEL_HALF;
+    }
+}
+
 static exr_compression_t compression_code(em_exr_compression compression)
 {
     switch (compression) {
     case EM_EXR_PIZ: return EXR_COMPRESSION_PIZ;
     case EM_EXR_NONE: return EXR_COMPRESSION_NONE;
+    case EM_EXR_DWAA: return EXR_COMPRESSION_DWAA;
+    case EM_EXR_DWAB: return EXR_COMPRESSION_DWAB;
     default: return EXR_COMPRESSION_ZIP;
     }
 }
@@ -63,6 +75,9 @@ static exr_result_t write_metadata(exr_context_t context, const em_exr_metadata 
         rc = exr_attr_set_int(context, 0, "emerald:frame", (int32_t)metadata->frame);
     if (rc == EXR_ERR_SUCCESS)
         rc = exr_attr_set_double(context, 0, "emerald:time", metadata->time);
+    for (int i = 0; i < metadata->attribute_count && rc == EXR_ERR_SUCCESS; i++)
+        rc = exr_attr_set_string(context, 0, metadata->attributes[i].name,
+                                 metadata->attributes[i].value);
     return rc;
 }
 
@@ -75,9 +90,10 @@ static exr_result_t define_part(exr_context_t context, const em_exr_format *form
     if (rc == EXR_ERR_SUCCESS)
         rc = exr_initialize_required_attr_simple(context, part, format->width, format->height,
                                                  compression_code(format->compression));
-    exr_pixel_type_t type = format->half ? EXR_PIXEL_HALF : EXR_PIXEL_FLOAT;
     for (int i = 0; i < plane_count && rc == EXR_ERR_SUCCESS; i++)
-        rc = exr_add_channel(context, part, planes[i].name, type, EXR_PERCEPTUALLY_LINEAR, 1, 1);
+        rc = exr_add_channel(context, part, planes[i].name,
+                             (exr_pixel_type_t)em_exr_pixel_type(planes[i].sample, format->precision),
+                             EXR_PERCEPTUALLY_LINEAR, 1, 1);
     if (rc == EXR_ERR_SUCCESS && metadata)
         rc = write_metadata(context, metadata);
     if (rc == EXR_ERR_SUCCESS)
@@ -93,24 +109,48 @@ static const em_exr_plane *plane_named(const em_exr_plane *planes, int count, co
     return NULL;
 }
 
-/* Points the encoder's channels (in the file's sorted order) at the rows of this chunk. */
+/* Points the encoder's channels (in the file's sorted order) at the rows of this chunk:
+ * float planes as they are, UINT ones at their whole numbers (uints[plane index]). */
 static void aim_encoder(exr_encode_pipeline_t *encoder, const em_exr_plane *planes, int count,
-                        int width, int start_y)
+                        uint32_t *const *uints, int width, int start_y)
 {
     for (int c = 0; c < encoder->channel_count; c++) {
         exr_coding_channel_info_t *channel = &encoder->channels[c];
         const em_exr_plane *plane = plane_named(planes, count, channel->channel_name);
+        const uint32_t *whole = uints[plane - planes];
         channel->user_bytes_per_element = 4;
-        channel->user_data_type = EXR_PIXEL_FLOAT;
-        channel->user_pixel_stride = plane->stride * 4;
-        channel->user_line_stride = plane->stride * 4 * width;
+        channel->user_data_type = whole ? EXR_PIXEL_UINT : EXR_PIXEL_FLOAT;
+        channel->user_pixel_stride = whole ? 4 : plane->stride * 4;
+        channel->user_line_stride = whole ? 4 * width : plane->stride * 4 * width;
         channel->encode_from_ptr =
-            (const uint8_t *)(plane->values + (size_t)start_y * width * plane->stride);
+            whole ? (const uint8_t *)(whole + (size_t)start_y * width)
+                  : (const uint8_t *)(plane->values + (size_t)start_y * width * plane->stride);
     }
 }
 
+/* The UINT planes as packed whole numbers (NULL for the others). Returns -1 when memory
+ * runs out. */
+static int convert_uint_planes(const em_exr_format *format, const em_exr_plane *planes,
+                               int count, uint32_t **uints)
+{
+    size_t pixels = (size_t)format->width * format->height;
+    for (int p = 0; p < count; p++) {
+        uints[p] = NULL;
+        if (planes[p].sample != EM_EXR_UINT)
+            continue;
+        if (!(uints[p] = malloc(pixels * sizeof(uint32_t))))
+            return -1;
+        for (size_t i = 0; i < pixels; i++) {
+            float v = planes[p].values[i * (size_t)planes[p].stride];
+            uints[p][i] = v > 0.0f ? (uint32_t)(v + 0.5f) : 0u;
+        }
+    }
+    return 0;
+}
+
 static exr_result_t write_pixels(exr_context_t context, const em_exr_format *format,
-                                 const em_exr_plane *planes, int plane_count)
+                                 const em_exr_plane *planes, int plane_count,
+                                 uint32_t *const *uints)
 {
     int32_t rows_per_chunk = 1;
     exr_result_t rc = exr_get_scanlines_per_chunk(context, 0, &rows_per_chunk);
@@ -126,7 +166,7 @@ static exr_result_t write_pixels(exr_context_t context, const em_exr_format *for
                          : exr_encoding_initialize(context, 0, &chunk, &encoder);
         if (rc != EXR_ERR_SUCCESS)
             break;
-        aim_encoder(&encoder, planes, plane_count, format->width, y);
+        aim_encoder(&encoder, planes, plane_count, uints, format->width, y);
         if (!initialised) {
             initialised = true;
             rc = exr_encoding_choose_default_routines(context, 0, &encoder);
@@ -147,12 +187,19 @@ int em_exr_write(const char *path, const em_exr_format *format, const em_exr_pla
     exr_failure failure = {{0}};
     exr_context_initializer_t init = initializer_for(&failure);
     exr_context_t context = NULL;
-    exr_result_t rc = exr_start_write(&context, temporary, EXR_WRITE_FILE_DIRECTLY, &init);
+    uint32_t *uints[EM_EXR_MAX_PLANES_WRITTEN] = {NULL};
+    if (plane_count > EM_EXR_MAX_PLANES_WRITTEN)
+        return em_error_set(err, EM_EXIT_OUTPUT, path, 0, 0, "too many EXR channels");
+    exr_result_t rc = convert_uint_planes(format, planes, plane_count, uints)
+                          ? EXR_ERR_OUT_OF_MEMORY
+                          : exr_start_write(&context, temporary, EXR_WRITE_FILE_DIRECTLY, &init);
     if (rc == EXR_ERR_SUCCESS)
         rc = define_part(context, format, planes, plane_count, metadata);
     if (rc == EXR_ERR_SUCCESS)
-        rc = write_pixels(context, format, planes, plane_count);
+        rc = write_pixels(context, format, planes, plane_count, uints);
     exr_result_t finished = context ? exr_finish(&context) : EXR_ERR_SUCCESS;
+    for (int p = 0; p < plane_count; p++)
+        free(uints[p]);
     if (rc == EXR_ERR_SUCCESS)
         rc = finished;
     if (rc != EXR_ERR_SUCCESS) {
@@ -161,6 +208,37 @@ int em_exr_write(const char *path, const em_exr_format *format, const em_exr_pla
                             failure_text(&failure, rc));
     }
     return em_commit_temp(temporary, path, err);
+}
+
+/* ---------------------------------------------------------------- what the library can do */
+
+static int64_t discard_bytes(exr_const_context_t context, void *user_data, const void *buffer,
+                             uint64_t size, uint64_t offset, exr_stream_error_func_ptr_t on_error)
+{
+    (void)context, (void)user_data, (void)buffer, (void)offset, (void)on_error;
+    return (int64_t)size;
+}
+
+bool em_exr_can_compress(em_exr_compression compression)
+{
+    /* OpenEXRCore 3.1 declares DWAA/DWAB but cannot encode them: encode one pixel into
+     * nothing and see. */
+    exr_failure failure = {{0}};
+    exr_context_initializer_t init = initializer_for(&failure);
+    init.write_fn = discard_bytes;
+    exr_context_t context = NULL;
+    float value = 0.5f;
+    em_exr_plane plane = {"R", &value, 1, EM_EXR_COLOUR};
+    em_exr_format format = {1, 1, EM_EXR_MIXED, compression};
+    uint32_t *no_uints[1] = {NULL};
+    exr_result_t rc = exr_start_write(&context, "probe.exr", EXR_WRITE_FILE_DIRECTLY, &init);
+    if (rc == EXR_ERR_SUCCESS)
+        rc = define_part(context, &format, &plane, 1, NULL);
+    if (rc == EXR_ERR_SUCCESS)
+        rc = write_pixels(context, &format, &plane, 1, no_uints);
+    if (context)
+        exr_finish(&context);
+    return rc == EXR_ERR_SUCCESS;
 }
 
 /* ---------------------------------------------------------------- reading */

@@ -82,8 +82,10 @@ usage_error "--tonemap filmic" '--tonemap: expected one of none, reinhard, aces,
     -- "$EMERALD" render "$SCENE" --tonemap filmic -o "$U/a.png"
 usage_error "--exposure abc" '--exposure: expected a number from -64 to 64, found "abc"' \
     -- "$EMERALD" render "$SCENE" --exposure abc -o "$U/a.png"
-usage_error "--exr-compression lzma" '--exr-compression: expected one of zip, piz, none, found "lzma"' \
+usage_error "--exr-compression lzma" '--exr-compression: expected one of zip, piz, none, dwaa, dwab, found "lzma"' \
     -- "$EMERALD" render "$SCENE" --exr-compression lzma -o "$U/a.exr"
+usage_error "--exr-float with --exr-half" '--exr-float and --exr-half exclude each other' \
+    -- "$EMERALD" render "$SCENE" --exr-float --exr-half -o "$U/a.exr"
 usage_error "--depth-range 5,1" '--depth-range: expected NEAR,FAR with 0 <= NEAR < FAR, found "5,1"' \
     -- "$EMERALD" render "$SCENE" --depth-range 5,1 -o "$U/a.png"
 usage_error "--contact-sheet not a .png" '--contact-sheet .*s\.jpg: the name must end in \.png' \

@@ -255,8 +255,8 @@ static void test_exr_loading(const char *folder)
     float values[4 * 2 * 2];
     for (int i = 0; i < 16; i++)
         values[i] = 0.25f * (float)i - 1.0f; /* negative and above 1: EXR keeps them */
-    const em_exr_plane planes[2] = {{"N.X", values, 2}, {"N.Y", values + 1, 2}};
-    em_exr_format format = {4, 2, false, EM_EXR_ZIP};
+    const em_exr_plane planes[2] = {{"N.X", values, 2, EM_EXR_DATA}, {"N.Y", values + 1, 2, EM_EXR_DATA}};
+    em_exr_format format = {4, 2, EM_EXR_ALL_FLOAT, EM_EXR_ZIP};
     em_exr_metadata metadata = {.software = "test", .scene = "none"};
     char path[512];
     snprintf(path, sizeof path, "%s/layers.exr", folder);

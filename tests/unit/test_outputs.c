@@ -135,6 +135,15 @@ static int exrheader_says(const char *file, const char *words)
     return system(command) == 0;
 }
 
+/* exrheader lists channels as "    NAME, 16-bit floating-point, sampling 1 1". */
+static int exrheader_says_channel(const char *file, const char *channel, const char *type)
+{
+    char command[1024];
+    snprintf(command, sizeof command, "exrheader %s/%s | grep -q -- '^ *%s, %s'", folder, file,
+             channel, type);
+    return system(command) == 0;
+}
+
 static void test_exr(void)
 {
     TAP_OK(render("--aov all -f 3 -o ${T}/frame_####.exr") == 0, "EXR output with every AOV");
@@ -155,7 +164,35 @@ static void test_exr(void)
     TAP_NEAR(exr_centre(&image, "G"), centre_linear(0.5), 0.008, "G keeps the linear lit value");
     TAP_NEAR(exr_centre(&image, "A"), 1.0, 1e-6, "A is coverage");
     em_image_free(&image);
-    TAP_OK(exrheader_says("frame_0003.exr", "16-bit floating-point"), "channels are half by default");
+    /* issue 14: data channels (P, Z) float by default, colour and the others half */
+    TAP_OK(exrheader_says_channel("frame_0003.exr", "P.X", "32-bit floating-point") &&
+               exrheader_says_channel("frame_0003.exr", "Z", "32-bit floating-point"),
+           "data channels (P, Z) are 32-bit float by default");
+    TAP_OK(exrheader_says_channel("frame_0003.exr", "R", "16-bit floating-point") &&
+               exrheader_says_channel("frame_0003.exr", "N.X", "16-bit floating-point") &&
+               exrheader_says_channel("frame_0003.exr", "AO.Y", "16-bit floating-point"),
+           "colour and other channels (R, N, AO) are half by default");
+    TAP_OK(render("--aov position,normal --exr-half -o ${T}/half.exr") == 0 &&
+               exrheader_says_channel("half.exr", "P.X", "16-bit floating-point") &&
+               !exrheader_says("half.exr", "32-bit floating-point"),
+           "--exr-half makes every channel half, P included");
+    TAP_OK(render("--aov position,normal --exr-float -o ${T}/allfloat.exr") == 0 &&
+               exrheader_says_channel("allfloat.exr", "N.X", "32-bit floating-point") &&
+               !exrheader_says("allfloat.exr", "16-bit floating-point"),
+           "--exr-float makes every channel float");
+    /* OpenEXRCore 3.1 (Debian 12) declares DWA but cannot encode it: then the option
+     * must be refused before rendering, with a usage error that says why. */
+    if (em_exr_can_compress(EM_EXR_DWAA) && em_exr_can_compress(EM_EXR_DWAB))
+        TAP_OK(render("--exr-compression dwaa -o ${T}/dwaa.exr") == 0 &&
+                   exrheader_says("dwaa.exr", "compression (type compression): dwa, small scanline blocks") &&
+                   render("--exr-compression dwab -o ${T}/dwab.exr") == 0 &&
+                   exrheader_says("dwab.exr", "compression (type compression): dwa, medium scanline blocks"),
+               "--exr-compression dwaa and dwab");
+    else
+        TAP_OK(render("--exr-compression dwaa -o ${T}/dwaa.exr") == 2,
+               "--exr-compression dwaa: refused (exit 2) by an OpenEXRCore that cannot write it");
+    TAP_OK(em_exr_can_compress(EM_EXR_ZIP) && em_exr_can_compress(EM_EXR_PIZ),
+           "zip and piz can be written");
     TAP_OK(exrheader_says("frame_0003.exr", "worldToCamera (type m44f)") &&
                exrheader_says("frame_0003.exr", "worldToNDC (type m44f)"),
            "the header carries the camera matrices");
