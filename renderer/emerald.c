@@ -60,7 +60,9 @@ int em_renderer_create(em_device *device, const em_world *world, const em_render
 static em_pass_inputs inputs_of(const em_world *world, const em_frame_params *params,
                                 bool need_gbuffer)
 {
-    return (em_pass_inputs){&world->scene, &world->assets, &world->state, params, need_gbuffer};
+    /* the API's callers may read any AOV: the id and motion targets are always filled */
+    return (em_pass_inputs){&world->scene, &world->assets, &world->state, params, need_gbuffer,
+                            true};
 }
 
 void em_renderer_render(em_renderer *renderer, const em_world *world,

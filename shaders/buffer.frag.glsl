@@ -9,6 +9,8 @@ layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
 layout(binding = EM_UNIT_ALBEDO) uniform sampler2D g_albedo_specular;
 layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 layout(binding = EM_UNIT_AO_RAW) uniform sampler2D u_occlusion_raw;
+layout(binding = EM_UNIT_IDS) uniform usampler2D g_ids;
+layout(binding = EM_UNIT_MOTION) uniform sampler2D g_motion;
 
 uniform int u_buffer;
 uniform bool u_visualise;
@@ -18,6 +20,7 @@ uniform vec4 u_bounds;      // scene bounding sphere: centre, radius
 uniform vec2 u_depth_range; // shown as 0..1
 uniform float u_far;        // raw depth of background pixels
 uniform float u_shininess_range;
+uniform float u_motion_range; // pixels shown at full saturation
 
 vec4 raw_value(vec4 world)
 {
@@ -36,7 +39,38 @@ vec4 raw_value(vec4 world)
         return vec4(vec3(covered ? -(u_view * vec4(world.xyz, 1.0)).z : u_far), 1.0);
     if (u_buffer == EM_AOV_SSAO)
         return vec4(vec3(texture(u_occlusion, v_uv).r), 1.0);
-    return vec4(vec3(texture(u_occlusion_raw, v_uv).r), 1.0);
+    if (u_buffer == EM_AOV_SSAO_RAW)
+        return vec4(vec3(texture(u_occlusion_raw, v_uv).r), 1.0);
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    if (u_buffer == EM_AOV_MOTION)
+        return vec4(covered ? texelFetch(g_motion, pixel, 0).xy : vec2(0.0), 0.0, 1.0);
+    uvec3 ids = covered ? texelFetch(g_ids, pixel, 0).xyz : uvec3(0u);
+    uint id = u_buffer == EM_AOV_INSTANCE ? ids.x : u_buffer == EM_AOV_MESH ? ids.y : ids.z;
+    return vec4(vec3(float(id)), 1.0);
+}
+
+// A stable false colour per id, black for 0: the bytes of a hash of the id (C. Wellons'
+// lowbias32), each raised to 64..255. scene/ids.c (em_id_colour) has the same one.
+vec3 id_colour(uint id)
+{
+    if (id == 0u)
+        return vec3(0.0);
+    uint h = id;
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    h *= 0x846ca68bu;
+    h ^= h >> 16;
+    return vec3(uvec3(64u) + (uvec3(h, h >> 8, h >> 16) & 255u) * 3u / 4u) / 255.0;
+}
+
+// Optical-flow colours: hue the direction, saturation the length (u_motion_range full).
+vec3 motion_colour(vec2 motion)
+{
+    float hue = atan(-motion.y, motion.x) / 6.2831853 + 0.5;
+    float saturation = clamp(length(motion) / u_motion_range, 0.0, 1.0);
+    vec3 rgb = clamp(abs(mod(hue * 6.0 + vec3(0.0, 4.0, 2.0), 6.0) - 3.0) - 1.0, 0.0, 1.0);
+    return mix(vec3(1.0), rgb, saturation);
 }
 
 vec3 visualised(vec3 raw, bool covered)
@@ -51,6 +85,10 @@ vec3 visualised(vec3 raw, bool covered)
         return clamp(raw / u_shininess_range, 0.0, 1.0);
     if (u_buffer == EM_AOV_DEPTH)
         return clamp((raw - u_depth_range.x) / (u_depth_range.y - u_depth_range.x), 0.0, 1.0);
+    if (u_buffer == EM_AOV_INSTANCE || u_buffer == EM_AOV_MESH || u_buffer == EM_AOV_MATERIAL)
+        return id_colour(uint(raw.x + 0.5));
+    if (u_buffer == EM_AOV_MOTION)
+        return covered ? motion_colour(raw.xy) : vec3(0.0);
     return clamp(raw, 0.0, 1.0);
 }
 

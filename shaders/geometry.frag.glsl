@@ -1,8 +1,17 @@
 // geometry.frag: fills the G-buffer. Position w = 1 marks covered pixels (the clear
-// value 0 marks background), which the later passes test.
+// value 0 marks background), which the later passes test. The id and motion targets are
+// attached only when a frame writes them (pipeline.c); otherwise those outputs go nowhere.
+in vec4 v_clip_now;
+in vec4 v_clip_next;
+
 layout(location = 0) out vec4 g_position;           // world xyz, coverage
 layout(location = 1) out vec4 g_normal_shininess;   // world normal, shininess
 layout(location = 2) out vec4 g_albedo_specular;    // sRGB-stored albedo, specular
+layout(location = 3) out uvec4 g_ids;               // instance, mesh, material (from 1)
+layout(location = 4) out vec2 g_motion;             // to the next frame, pixels, +Y down
+
+uniform uvec3 u_ids;
+uniform vec2 u_frame_size; // pixels
 
 void main()
 {
@@ -10,4 +19,8 @@ void main()
     g_position = vec4(surface.position, 1.0);
     g_normal_shininess = vec4(surface.normal, surface.shininess);
     g_albedo_specular = vec4(surface.albedo, surface.specular);
+    g_ids = uvec4(u_ids, 0u);
+    // NDC y grows up, image rows down: the flow convention has +Y down
+    vec2 now = v_clip_now.xy / v_clip_now.w, next = v_clip_next.xy / v_clip_next.w;
+    g_motion = (next - now) * 0.5 * vec2(u_frame_size.x, -u_frame_size.y);
 }

@@ -1,5 +1,6 @@
 // geometry.vert: transforms a mesh into the G-buffer pass; world-space position and a
-// world-space tangent frame for normal mapping.
+// world-space tangent frame for normal mapping; the clip positions of this frame and of
+// the next (the next frame's model matrix and view-projection) for motion vectors.
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec2 in_uv;
@@ -8,11 +9,15 @@ layout(location = 3) in vec3 in_tangent;
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix; // inverse transpose of the model matrix's 3x3
 uniform mat4 u_view_projection;
+uniform mat4 u_next_model;
+uniform mat4 u_next_view_projection;
 
 out vec3 v_world_position;
 out vec3 v_normal;
 out vec3 v_tangent;
 out vec2 v_uv;
+out vec4 v_clip_now;
+out vec4 v_clip_next;
 
 void main()
 {
@@ -22,4 +27,6 @@ void main()
     v_tangent = mat3(u_model) * in_tangent;
     v_uv = in_uv;
     gl_Position = u_view_projection * world;
+    v_clip_now = gl_Position;
+    v_clip_next = u_next_view_projection * (u_next_model * vec4(in_position, 1.0));
 }

@@ -92,6 +92,15 @@ int em_batch_create(em_renderer *renderer, const em_world *world, const em_batch
     }
     b->output_ready = true;
     b->need_gbuffer = em_frame_output_needs_gbuffer(&b->output);
+    b->need_ids = em_frame_output_needs_ids(&b->output);
+    if (em_frame_output_writes_ids(&b->output)) {
+        b->id_manifest = em_id_manifest_json(&world->state.ids, &world->scene, &world->assets);
+        if (!b->id_manifest) {
+            em_batch_destroy(b);
+            return em_error_set(err, EM_EXIT_OUTPUT, NULL, 0, 0, "out of memory for the id manifest");
+        }
+        b->output.id_manifest = b->id_manifest;
+    }
     if (protect_inputs(&b->output, world, err) || open_logs(b, err)) {
         em_batch_destroy(b);
         return -1;
@@ -114,7 +123,7 @@ int em_batch_render(em_batch *b, em_world *world, long frame, em_frame_info *inf
         *info = shown;
     em_timer_begin_frame(timer, frame, world->state.time);
     em_pass_inputs inputs = {&world->scene, &world->assets, &world->state, &b->options.frame,
-                             b->need_gbuffer};
+                             b->need_gbuffer, b->need_ids};
     em_pipeline_render(&b->renderer->pipeline, &inputs, timer);
     if (em_frame_output_write(&b->output, &b->renderer->pipeline, &world->state, &world->scene,
                               &b->options, frame, err))
@@ -180,5 +189,6 @@ void em_batch_destroy(em_batch *b)
     if (b->output_ready)
         em_frame_output_free(&b->output);
     free(b->rows);
+    free(b->id_manifest);
     free(b);
 }

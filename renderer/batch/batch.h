@@ -24,6 +24,8 @@ struct em_batch {
     em_batch_desc desc;
     em_frame_output output;
     bool need_gbuffer;
+    bool need_ids;      /* id, motion or Cryptomatte AOVs */
+    char *id_manifest;  /* JSON, while id AOVs are written */
     em_timing_columns columns;
     em_timer timer;
     em_timing_log log;

@@ -47,6 +47,29 @@ static bool wants(unsigned set, em_aov aov)
     return (set >> aov) & 1u;
 }
 
+/* Cryptomatte layers are made from the instance and material ids. */
+static bool reads_aov(unsigned set, em_aov aov)
+{
+    bool crypto = wants(set, EM_AOV_CRYPTOMATTE);
+    return aov != EM_AOV_CRYPTOMATTE &&
+           (wants(set, aov) || (crypto && (aov == EM_AOV_INSTANCE || aov == EM_AOV_MATERIAL)));
+}
+
+/* The AOV pictures of a contact sheet: the G-buffer's always, the others when asked for. */
+static bool in_sheet(unsigned set, em_aov aov)
+{
+    const em_aov_info *info = em_aov_describe(aov);
+    return info->channel_count > 0 && (!info->on_request || wants(set, aov));
+}
+
+static int sheet_tiles(unsigned set)
+{
+    int tiles = 1;
+    for (int a = 0; a < EM_AOV_COUNT; a++)
+        tiles += in_sheet(set, (em_aov)a);
+    return tiles;
+}
+
 int em_frame_output_init(em_frame_output *output, const em_output_request *request,
                          const em_render_options *options, em_error *err)
 {
@@ -62,7 +85,7 @@ int em_frame_output_init(em_frame_output *output, const em_output_request *reque
         output->beauty = malloc(pixels * 4 * sizeof(float));
         ok = ok && output->beauty;
         for (int a = 0; a < EM_AOV_COUNT; a++) {
-            bool needed = wants(request->aovs, (em_aov)a) ||
+            bool needed = reads_aov(request->aovs, (em_aov)a) ||
                           (options->frame.mode == EM_MODE_VIEW && options->frame.view_aov == a);
             if (needed && !(output->aov_values[a] = malloc(pixels * 4 * sizeof(float))))
                 ok = false;
@@ -75,7 +98,8 @@ int em_frame_output_init(em_frame_output *output, const em_output_request *reque
                             options->renderer.height);
     }
     if ((request->contact_sheet &&
-         em_contact_sheet_init(&output->sheet, options->renderer.width, options->renderer.height, 1 + EM_AOV_COUNT, err)) ||
+         em_contact_sheet_init(&output->sheet, options->renderer.width, options->renderer.height,
+                               sheet_tiles(request->aovs), err)) ||
         em_writer_start(&output->writer, err)) {
         em_frame_output_free(output);
         return -1;
@@ -110,6 +134,20 @@ int em_frame_output_finish(em_frame_output *output, em_pipeline *pipeline, em_er
 bool em_frame_output_needs_gbuffer(const em_frame_output *output)
 {
     return output->request.aovs != 0 || output->request.contact_sheet != NULL;
+}
+
+bool em_frame_output_needs_ids(const em_frame_output *output)
+{
+    for (int a = 0; a < EM_AOV_COUNT; a++)
+        if (wants(output->request.aovs, (em_aov)a) && em_aov_describe((em_aov)a)->needs_ids)
+            return true;
+    return false;
+}
+
+bool em_frame_output_writes_ids(const em_frame_output *output)
+{
+    unsigned ids = 1u << EM_AOV_INSTANCE | 1u << EM_AOV_MESH | 1u << EM_AOV_MATERIAL;
+    return (output->request.aovs & ids) != 0;
 }
 
 /* A contact sheet named without '#' shows the first frame only. */
@@ -174,8 +212,10 @@ static int visualised_aovs(em_frame_output *output, em_pipeline *pipeline,
     int tile = 1;
     for (int a = 0; a < EM_AOV_COUNT; a++) {
         const em_aov_info *info = em_aov_describe((em_aov)a);
-        bool file = !output->request.exr && wants(output->request.aovs, (em_aov)a);
-        if (!file && !sheet)
+        bool file = !output->request.exr && wants(output->request.aovs, (em_aov)a) &&
+                    info->channel_count > 0;
+        bool tiled = sheet && in_sheet(output->request.aovs, (em_aov)a);
+        if (!file && !tiled)
             continue;
         em_pipeline_draw_aov(pipeline, (em_aov)a, true, state, &options->frame);
         read_output(output, pipeline);
@@ -184,7 +224,7 @@ static int visualised_aovs(em_frame_output *output, em_pipeline *pipeline,
             return em_error_set(err, EM_EXIT_OUTPUT, frame_path, 0, 0, "the file name is too long");
         if (file && write_output_png(output, path, info->is_colour && options->frame.srgb, text, err))
             return -1;
-        if (sheet)
+        if (tiled)
             em_contact_sheet_put(&output->sheet, tile++, output->pixels, output->bit_depth, info->name);
     }
     return 0;
@@ -203,6 +243,22 @@ static int write_sheet(em_frame_output *output, long frame, const em_png_text *t
         return -1;
     output->sheet_written = true;
     return 0;
+}
+
+/* PNG output with id AOVs: frame_0007.ids.json beside the frame says what each id is. */
+static int write_id_manifest(em_frame_output *output, const char *frame_path, em_error *err)
+{
+    if (!em_frame_output_writes_ids(output) || !output->id_manifest || output->request.no_write)
+        return 0;
+    char path[4200];
+    size_t length;
+    if (em_output_aov_path(frame_path, "ids", path, sizeof path - 8) ||
+        (length = strlen(path)) < 4 || strcmp(path + length - 4, ".png") != 0)
+        return em_error_set(err, EM_EXIT_OUTPUT, frame_path, 0, 0, "the file name is too long");
+    strcpy(path + length - 4, ".json");
+    if (refuse_input(output, path, err))
+        return -1;
+    return em_write_file_atomically(path, output->id_manifest, strlen(output->id_manifest), err);
 }
 
 /* ---------------------------------------------------------------- EXR */
@@ -230,12 +286,12 @@ static void add_aov_planes(em_frame_output *output, em_pipeline *pipeline,
                            em_exr_plane *planes, int *count)
 {
     for (int a = 0; a < EM_AOV_COUNT; a++) {
-        if (!wants(output->request.aovs, (em_aov)a))
+        if (!reads_aov(output->request.aovs, (em_aov)a))
             continue;
         const em_aov_info *info = em_aov_describe((em_aov)a);
         em_pipeline_draw_aov(pipeline, (em_aov)a, false, state, &options->frame);
         read_float(output, pipeline, false, output->aov_values[a]);
-        for (int c = 0; c < info->channel_count; c++)
+        for (int c = 0; c < info->channel_count && wants(output->request.aovs, (em_aov)a); c++)
             planes[(*count)++] =
                 (em_exr_plane){info->channels[c], output->aov_values[a] + c, 4, info->sample};
     }
@@ -267,11 +323,14 @@ static int write_exr_frame(em_frame_output *output, em_pipeline *pipeline,
         view_as_beauty(output, pipeline, state, options);
     else
         read_float(output, pipeline, true, output->beauty);
-    em_exr_plane planes[4 + 3 * EM_AOV_COUNT];
+    em_exr_plane planes[EM_EXR_MAX_PLANES_WRITTEN];
     int count = 0;
     add_rgba_planes(planes, &count, output->beauty);
     add_aov_planes(output, pipeline, state, options, planes, &count);
     em_exr_metadata metadata = frame_metadata(scene, state, frame);
+    if (em_frame_output_writes_ids(output) && output->id_manifest)
+        metadata.attributes[metadata.attribute_count++] =
+            (em_exr_attribute){"emerald:ids", output->id_manifest};
     em_exr_format format = {output->width, output->height, output->request.exr_precision,
                             output->request.exr_compression};
     if (output->request.no_write)
@@ -421,6 +480,8 @@ static int write_frame_files(em_frame_output *output, em_pipeline *pipeline,
         return -1;
     if (sheet)
         em_contact_sheet_put(&output->sheet, 0, output->pixels, output->bit_depth, beauty_label(options));
+    if (!output->request.exr && write_id_manifest(output, path, err))
+        return -1;
     if (output->request.exr && write_exr_frame(output, pipeline, state, scene, options, frame, path, err))
         return -1;
     if (visualised_aovs(output, pipeline, state, options, path, &text, sheet, err))

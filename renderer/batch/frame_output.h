@@ -53,6 +53,9 @@ typedef struct {
     } pending;
     int next_set;
     em_timer *timer;           /* read-back, encode and write times go here; may be NULL */
+    const char *id_manifest;   /* JSON (the caller's): the EXR's emerald:ids, PNG's .ids.json */
+    em_exr_attribute layer_attributes[EM_EXR_MAX_ATTRIBUTES]; /* Cryptomatte's header keys */
+    int layer_attribute_count;
 } em_frame_output;
 
 int em_frame_output_init(em_frame_output *output, const em_output_request *request,
@@ -65,6 +68,11 @@ int em_frame_output_protect(em_frame_output *output, const char *const *paths, i
 
 /* Whether the frame needs the G-buffer for what it writes (AOVs or a contact sheet). */
 bool em_frame_output_needs_gbuffer(const em_frame_output *output);
+/* Whether it writes an id, motion or Cryptomatte AOV (the geometry pass fills those
+ * targets only then). */
+bool em_frame_output_needs_ids(const em_frame_output *output);
+/* Whether it writes id AOVs (which carry a manifest). */
+bool em_frame_output_writes_ids(const em_frame_output *output);
 
 /* Reads back the frame the pipeline just rendered and hands its files to the writer
  * thread; an error of an earlier frame's writing may come back here. */

@@ -13,6 +13,12 @@ static const em_aov_info AOVS[EM_AOV_COUNT] = {
     [EM_AOV_DEPTH] = {"depth", {"Z"}, 1, false, EM_EXR_DATA},
     [EM_AOV_SSAO] = {"ssao", {"AO.Y"}, 1, false},
     [EM_AOV_SSAO_RAW] = {"ssao-raw", {"AO_raw.Y"}, 1, false},
+    [EM_AOV_INSTANCE] = {"instance", {"id.instance"}, 1, false, EM_EXR_UINT, true, true},
+    [EM_AOV_MESH] = {"mesh", {"id.mesh"}, 1, false, EM_EXR_UINT, true, true},
+    [EM_AOV_MATERIAL] = {"material", {"id.material"}, 1, false, EM_EXR_UINT, true, true},
+    [EM_AOV_MOTION] = {"motion", {"motion.X", "motion.Y"}, 2, false, EM_EXR_DATA, true, true},
+    /* channels made from the ids by files/cryptomatte.c */
+    [EM_AOV_CRYPTOMATTE] = {"cryptomatte", {NULL}, 0, false, EM_EXR_FLOAT32, true, true},
 };
 
 const em_aov_info *em_aov_describe(em_aov aov)
@@ -35,13 +41,14 @@ int em_aov_parse_list(const char *text, unsigned *set, char *message, size_t siz
         const char *comma = strchr(start, ',');
         size_t length = comma ? (size_t)(comma - start) : strlen(start);
         if (length == 3 && strncmp(start, "all", 3) == 0) {
-            *set |= (1u << EM_AOV_COUNT) - 1;
+            *set |= EM_AOV_ALL;
         } else {
             int aov = aov_by_name(start, length);
             if (aov < 0) {
                 snprintf(message, size,
                          "unknown AOV \"%.*s\" (known: position, normal, albedo, specular, "
-                         "shininess, depth, ssao, ssao-raw, all)",
+                         "shininess, depth, ssao, ssao-raw, instance, mesh, material, motion, "
+                         "cryptomatte, all)",
                          (int)length, start);
                 return -1;
             }

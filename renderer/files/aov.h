@@ -18,7 +18,12 @@ typedef struct {
     int channel_count;
     bool is_colour;           /* gets the file's transfer function in PNG visualisations */
     em_exr_sample sample;     /* its EXR channels' kind: colour (half), data (float), ids */
+    bool on_request;          /* in the contact sheet only when --aov names it */
+    bool needs_ids;           /* read from the id and motion targets */
 } em_aov_info;
+
+/* What "all" means: every AOV but cryptomatte (EXR layers, not a G-buffer quantity). */
+#define EM_AOV_ALL (((1u << EM_AOV_COUNT) - 1) & ~(1u << EM_AOV_CRYPTOMATTE))
 
 const em_aov_info *em_aov_describe(em_aov aov);
 

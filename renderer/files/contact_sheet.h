@@ -6,7 +6,7 @@
 #include "error.h"
 
 #define EM_SHEET_COLUMNS 3
-#define EM_SHEET_MAX_TILES 12
+#define EM_SHEET_MAX_TILES 16
 
 typedef struct {
     int tile_width, tile_height; /* each tile: the frame, halved while it is wider than 640 */

@@ -12,7 +12,7 @@ static void set_material(const em_pipeline *p, const em_material_uniforms *u,
                          const em_model *model, int material_index)
 {
     static const em_material default_material = {EM_NO_IMAGE, EM_NO_IMAGE, EM_NO_IMAGE,
-                                                 {1, 1, 1}, EM_DEFAULT_SHININESS};
+                                                 {1, 1, 1}, EM_DEFAULT_SHININESS, ""};
     const em_material *m =
         material_index >= 0 ? &model->materials[material_index] : &default_material;
     glUniform1i(u->has_diffuse_map, m->diffuse_image != EM_NO_IMAGE);
@@ -43,6 +43,9 @@ static void draw_lit_meshes(const em_pipeline *p, const em_material_uniforms *u,
                             const em_assets *assets, const em_frame_state *state)
 {
     glUniformMatrix4fv(u->view_projection, 1, GL_FALSE, (const float *)state->camera.view_projection);
+    glUniformMatrix4fv(u->next_view_projection, 1, GL_FALSE,
+                       (const float *)state->next_view_projection);
+    glUniform2f(u->frame_size, (float)p->width, (float)p->height);
     for (int d = 0; d < state->lit_draw_count; d++) {
         em_draw_item item = state->lit_draws[d];
         int model_index = assets->instance_model[item.instance];
@@ -55,6 +58,11 @@ static void draw_lit_meshes(const em_pipeline *p, const em_material_uniforms *u,
         glm_mat4_pick3(normal4, normal_matrix);
         glUniformMatrix4fv(u->model, 1, GL_FALSE, (const float *)model_matrix);
         glUniformMatrix3fv(u->normal_matrix, 1, GL_FALSE, (const float *)normal_matrix);
+        glUniformMatrix4fv(u->next_model, 1, GL_FALSE,
+                           (const float *)state->next_instance_matrices[item.instance]);
+        glUniform3ui(u->ids, (unsigned)item.instance + 1,
+                     em_id_mesh(&state->ids, assets, item.instance, item.mesh),
+                     em_id_material(&state->ids, assets, item.instance, item.mesh));
         set_material(p, u, model, model->meshes[item.mesh].material);
         draw_mesh(p, model_index, item.mesh);
     }
@@ -116,6 +124,8 @@ static void bind_gbuffer(const em_pipeline *p, const em_frame_params *params)
     glBindTextureUnit(EM_UNIT_ALBEDO, p->albedo_texture);
     glBindTextureUnit(EM_UNIT_AO, ao_result(p, params));
     glBindTextureUnit(EM_UNIT_AO_RAW, p->ao_texture);
+    glBindTextureUnit(EM_UNIT_IDS, p->ids_texture);
+    glBindTextureUnit(EM_UNIT_MOTION, p->motion_texture);
 }
 
 static const float OPEN[4] = {1, 1, 1, 1};
@@ -126,6 +136,12 @@ static const float ZERO[4] = {0, 0, 0, 0};
 static void geometry_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     begin_surface_pass(p, p->gbuffer_fbo, 3, ZERO);
+    if (in->need_ids) { /* the same G-buffer with the id and motion targets attached */
+        static const GLuint no_id[4] = {0, 0, 0, 0};
+        glBindFramebuffer(GL_FRAMEBUFFER, p->gbuffer_ids_fbo);
+        glClearBufferuiv(GL_COLOR, 3, no_id);
+        glClearBufferfv(GL_COLOR, 4, ZERO);
+    }
     glUseProgram(p->programs.geometry);
     draw_lit_meshes(p, &p->programs.geometry_material, in->assets, in->state);
 }
@@ -271,6 +287,7 @@ void em_pass_draw_aov(em_pipeline *p, em_aov aov, bool visualise, const em_frame
     glUniform2f(g->buffer_depth_range, low, high);
     glUniform1f(g->buffer_far, params->far_plane);
     glUniform1f(g->buffer_shininess_range, EM_SHININESS_VIEW_RANGE);
+    glUniform1f(g->buffer_motion_range, EM_MOTION_VIEW_FRACTION * (float)(p->width > p->height ? p->width : p->height));
     bind_gbuffer(p, params);
     fullscreen_pass(visualise ? p->output_fbo : p->aov_fbo, g->buffer, p);
 }

@@ -23,6 +23,7 @@ typedef struct {
     const em_frame_state *state;
     const em_frame_params *params;
     bool need_gbuffer; /* forward mode fills the G-buffer too (AOVs) */
+    bool need_ids;     /* the geometry pass fills the id and motion targets too */
 } em_pass_inputs;
 
 typedef struct {

@@ -14,7 +14,7 @@ static GLuint framebuffer_with(const GLuint *colors, int color_count, GLuint dep
 {
     GLuint fbo;
     glCreateFramebuffers(1, &fbo);
-    GLenum draw_buffers[4];
+    GLenum draw_buffers[5];
     for (int i = 0; i < color_count; i++) {
         glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0 + i, colors[i], 0);
         draw_buffers[i] = GL_COLOR_ATTACHMENT0 + i;
@@ -37,15 +37,21 @@ static int create_targets(em_pipeline *p, em_error *err)
     p->hdr_texture = em_gl_texture(GL_RGBA16F, w, h);
     p->output_texture = em_gl_texture(p->bit_depth == 16 ? GL_RGBA16 : GL_RGBA8, w, h);
     p->aov_texture = em_gl_texture(GL_RGBA32F, w, h);
+    p->ids_texture = em_gl_texture(GL_RGBA32UI, w, h);
+    p->motion_texture = em_gl_texture(GL_RG32F, w, h);
 
     GLuint gbuffer[3] = {p->position_texture, p->normal_texture, p->albedo_texture};
     p->gbuffer_fbo = framebuffer_with(gbuffer, 3, p->depth_texture);
+    GLuint with_ids[5] = {p->position_texture, p->normal_texture, p->albedo_texture,
+                          p->ids_texture, p->motion_texture};
+    p->gbuffer_ids_fbo = framebuffer_with(with_ids, 5, p->depth_texture);
     p->ao_fbo = framebuffer_with(&p->ao_texture, 1, 0);
     p->blur_fbo = framebuffer_with(&p->ao_blurred_texture, 1, 0);
     p->hdr_fbo = framebuffer_with(&p->hdr_texture, 1, p->depth_texture);
     p->output_fbo = framebuffer_with(&p->output_texture, 1, 0);
     p->aov_fbo = framebuffer_with(&p->aov_texture, 1, 0);
     if (em_gl_check_framebuffer(p->gbuffer_fbo, "G-buffer", err) ||
+        em_gl_check_framebuffer(p->gbuffer_ids_fbo, "G-buffer with ids", err) ||
         em_gl_check_framebuffer(p->ao_fbo, "SSAO", err) ||
         em_gl_check_framebuffer(p->blur_fbo, "SSAO blur", err) ||
         em_gl_check_framebuffer(p->hdr_fbo, "HDR", err) ||
@@ -177,9 +183,10 @@ void em_pipeline_destroy(em_pipeline *p)
     em_gpu_scene_free(&p->gpu);
     GLuint textures[] = {p->position_texture, p->normal_texture, p->albedo_texture,
                          p->depth_texture, p->ao_texture, p->ao_blurred_texture,
-                         p->hdr_texture, p->output_texture, p->aov_texture, p->noise_texture};
+                         p->hdr_texture, p->output_texture, p->aov_texture, p->noise_texture,
+                         p->ids_texture, p->motion_texture};
     glDeleteTextures(sizeof textures / sizeof textures[0], textures);
-    GLuint framebuffers[] = {p->gbuffer_fbo, p->ao_fbo, p->blur_fbo, p->hdr_fbo,
+    GLuint framebuffers[] = {p->gbuffer_fbo, p->gbuffer_ids_fbo, p->ao_fbo, p->blur_fbo, p->hdr_fbo,
                              p->output_fbo, p->aov_fbo};
     glDeleteFramebuffers(sizeof framebuffers / sizeof framebuffers[0], framebuffers);
     glDeleteBuffers(1, &p->light_buffer);

@@ -10,7 +10,9 @@
  *   ao, ao_blurred R16F  SSAO before and after the 4x4 blur
  *   hdr       RGBA16F  linear lit image, alpha = coverage
  *   output    RGBA8 or RGBA16 (--bit-depth): the image a PNG file gets
- *   aov       RGBA32F  raw values of one G-buffer quantity, for EXR files */
+ *   aov       RGBA32F  raw values of one G-buffer quantity, for EXR files
+ *   ids       RGBA32UI instance, mesh, material ids (0: background), when asked for
+ *   motion    RG32F    screen-space motion to the next frame in pixels, when asked for */
 #ifndef EM_PIPELINE_H
 #define EM_PIPELINE_H
 
@@ -29,11 +31,14 @@
 
 /* Shininess is shown as grey over 0..this in visualisations. */
 #define EM_SHININESS_VIEW_RANGE 100.0f
+/* Motion is shown at full saturation from this fraction of the frame's longer side. */
+#define EM_MOTION_VIEW_FRACTION 0.05f
 
 typedef struct em_pipeline {
     int width, height;
     int bit_depth;
     GLuint gbuffer_fbo, position_texture, normal_texture, albedo_texture, depth_texture;
+    GLuint gbuffer_ids_fbo, ids_texture, motion_texture; /* the G-buffer with ids and motion */
     GLuint ao_fbo, ao_texture, blur_fbo, ao_blurred_texture;
     GLuint hdr_fbo, hdr_texture;
     GLuint output_fbo, output_texture;

@@ -24,6 +24,10 @@ static void material_uniforms(GLuint program, em_material_uniforms *u)
     u->has_normal_map = uniform(program, "u_has_normal_map");
     u->diffuse_color = uniform(program, "u_diffuse_color");
     u->shininess = uniform(program, "u_shininess");
+    u->ids = uniform(program, "u_ids");
+    u->frame_size = uniform(program, "u_frame_size");
+    u->next_model = uniform(program, "u_next_model");
+    u->next_view_projection = uniform(program, "u_next_view_projection");
     glProgramUniform1i(program, uniform(program, "u_diffuse_map"), EM_UNIT_DIFFUSE_MAP);
     glProgramUniform1i(program, uniform(program, "u_specular_map"), EM_UNIT_SPECULAR_MAP);
     glProgramUniform1i(program, uniform(program, "u_normal_map"), EM_UNIT_NORMAL_MAP);
@@ -96,6 +100,7 @@ static int build_screen_programs(em_programs *p, em_error *err)
     p->buffer_depth_range = uniform(p->buffer, "u_depth_range");
     p->buffer_far = uniform(p->buffer, "u_far");
     p->buffer_shininess_range = uniform(p->buffer, "u_shininess_range");
+    p->buffer_motion_range = uniform(p->buffer, "u_motion_range");
     return 0;
 }
 

@@ -12,6 +12,7 @@
 typedef struct {
     GLint model, normal_matrix, view_projection;
     GLint has_diffuse_map, has_specular_map, has_normal_map, diffuse_color, shininess;
+    GLint ids, frame_size, next_model, next_view_projection; /* id and motion targets */
 } em_material_uniforms;
 
 /* Lighting uniforms (shaders/shading.glsl), shared by the lighting and forward programs. */
@@ -47,7 +48,7 @@ typedef struct {
 
     GLuint buffer;
     GLint buffer_which, buffer_visualise, buffer_srgb, buffer_view, buffer_bounds,
-        buffer_depth_range, buffer_far, buffer_shininess_range;
+        buffer_depth_range, buffer_far, buffer_shininess_range, buffer_motion_range;
 } em_programs;
 
 

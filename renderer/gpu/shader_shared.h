@@ -22,6 +22,8 @@
 #define EM_UNIT_SPECULAR_MAP 6
 #define EM_UNIT_NORMAL_MAP 7
 #define EM_UNIT_AO_RAW 8
+#define EM_UNIT_IDS 9    /* instance, mesh, material ids (unsigned) */
+#define EM_UNIT_MOTION 10 /* screen-space motion in pixels */
 #define EM_UNIT_HDR 0 /* resolve pass: the lit image */
 
 /* The G-buffer quantities a frame can write as AOVs (files/aov.c names them; the buffer
@@ -34,7 +36,12 @@
 #define EM_AOV_DEPTH 5
 #define EM_AOV_SSAO 6     /* blurred */
 #define EM_AOV_SSAO_RAW 7 /* before the blur */
-#define EM_AOV_COUNT 8
+#define EM_AOV_INSTANCE 8 /* ids: 0 background, scene order from 1 */
+#define EM_AOV_MESH 9
+#define EM_AOV_MATERIAL 10
+#define EM_AOV_MOTION 11      /* forward screen-space motion in pixels, +X right, +Y down */
+#define EM_AOV_CRYPTOMATTE 12 /* EXR layers computed from the ids, no picture */
+#define EM_AOV_COUNT 13
 
 /* Tone maps of the resolve pass. */
 #define EM_TONEMAP_NONE 0 /* clamp */

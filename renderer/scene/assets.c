@@ -320,6 +320,9 @@ static void read_material(em_assets *assets, const char *model_path,
         !(shininess > 0) || !isfinite(shininess))
         shininess = EM_DEFAULT_NS;
     material->shininess = EM_SHININESS_FROM_NS(shininess);
+    struct aiString name;
+    if (aiGetMaterialString(source, AI_MATKEY_NAME, &name) == aiReturn_SUCCESS)
+        snprintf(material->name, sizeof material->name, "%.63s", name.data);
 }
 
 /* ---------------------------------------------------------------- meshes */
@@ -533,6 +536,10 @@ static void add_node_meshes(node_walk *walk, const struct aiNode *node,
             free_mesh(mesh);
             continue;
         }
+        if (source->mName.length > 0)
+            snprintf(mesh->name, sizeof mesh->name, "%.63s", source->mName.data);
+        else
+            snprintf(mesh->name, sizeof mesh->name, "mesh %d", model->mesh_count);
         model->mesh_count++;
         model->triangle_count += mesh->index_count / 3;
     }

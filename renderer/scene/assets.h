@@ -55,6 +55,7 @@ typedef struct {
     int normal_image;
     float diffuse_color[3]; /* used when there is no diffuse image */
     float shininess;        /* already divided by 3 (original's rule) */
+    char name[64];          /* as the model file names it (may be empty), for the id AOVs */
 } em_material;
 
 typedef struct {
@@ -64,6 +65,7 @@ typedef struct {
     int material; /* index into the model's materials */
     float bounds_center[3]; /* model space, node transform applied */
     float bounds_radius;
+    char name[64]; /* as the model file names it, else "mesh N" (for the id AOVs) */
 } em_mesh;
 
 typedef struct {

@@ -91,12 +91,18 @@ int em_frame_state_init(em_frame_state *state, const em_scene *scene, const em_a
     state->lights = malloc(sizeof(em_light) * (size_t)(lights ? lights : 1));
     state->lit_draws = malloc(sizeof(em_draw_item) * (size_t)(meshes ? meshes : 1));
     state->flat_draws = malloc(sizeof(em_draw_item) * (size_t)(meshes ? meshes : 1));
-    if (!state->instance_matrices || !state->lights || !state->lit_draws || !state->flat_draws) {
+    state->next_instance_matrices = malloc(sizeof(mat4) * (size_t)(instances ? instances : 1));
+    if (!state->instance_matrices || !state->lights || !state->lit_draws || !state->flat_draws ||
+        !state->next_instance_matrices) {
         em_frame_state_free(state);
         return em_error_set(err, EM_EXIT_INPUT, scene->file_path, 0, 0,
                             "out of memory for %d instances and %d lights", instances, lights);
     }
     scene_bounds(state, scene, assets);
+    if (em_id_table_build(&state->ids, scene, assets, err)) {
+        em_frame_state_free(state);
+        return -1;
+    }
     return 0;
 }
 
@@ -106,6 +112,8 @@ void em_frame_state_free(em_frame_state *state)
     free(state->lights);
     free(state->lit_draws);
     free(state->flat_draws);
+    free(state->next_instance_matrices);
+    em_id_table_free(&state->ids);
     memset(state, 0, sizeof *state);
 }
 
@@ -249,6 +257,12 @@ void em_frame_evaluate(em_frame_state *state, const em_scene *scene, const em_as
                        const em_camera_source *camera_source,
                        const em_render_options *options, long frame)
 {
+    /* the next frame first: the camera it places is then replaced by this frame's */
+    state->time = (double)(frame + 1) * options->frame.time_step;
+    for (int i = 0; i < scene->instance_count; i++)
+        instance_matrix(scene, &scene->instances[i], state->time, state->next_instance_matrices[i]);
+    place_camera(state, camera_source, options);
+    glm_mat4_copy(state->camera.view_projection, state->next_view_projection);
     state->time = (double)frame * options->frame.time_step;
     for (int i = 0; i < scene->instance_count; i++)
         instance_matrix(scene, &scene->instances[i], state->time, state->instance_matrices[i]);

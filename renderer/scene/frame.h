@@ -11,6 +11,7 @@
 #include "assets.h"
 #include "camera.h"
 #include "error.h"
+#include "ids.h"
 #include "options.h"
 #include "scene.h"
 
@@ -53,6 +54,11 @@ typedef struct {
     long triangles_drawn; /* of the visible meshes */
     float scene_center[3]; /* bounding sphere of all instances at time 0 */
     float scene_radius;
+    /* the next frame (time + time_step), for motion vectors: where each instance and the
+     * camera will be */
+    mat4 *next_instance_matrices;
+    mat4 next_view_projection;
+    em_id_table ids; /* the numbers of the id AOVs */
 } em_frame_state;
 
 /* Allocates everything a frame needs once, so that rendering allocates nothing. */

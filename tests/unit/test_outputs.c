@@ -152,7 +152,8 @@ static void test_exr(void)
     char path[1024];
     snprintf(path, sizeof path, "%s/frame_0003.exr", folder);
     int rc = em_exr_read(path, &image, &err);
-    TAP_OK(rc == 0 && image.channel_count == 4 + 3 + 3 + 3 + 5, "the file reads back with 18 channels: %s",
+    /* issue 14: "all" has the ids (3) and motion (2) too */
+    TAP_OK(rc == 0 && image.channel_count == 4 + 3 + 3 + 3 + 5 + 3 + 2, "the file reads back with 23 channels: %s",
            rc ? err.message : "ok");
     if (rc)
         return;
