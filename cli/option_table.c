@@ -306,6 +306,10 @@ const em_option em_options[] = {
     {"exposure", 0, EM_OPT_FLOAT, RENDERS, O(frame.exposure), -64, 64, .value_name = "EV",
      .section = OUTPUT, .show_default = true,
      .help = "scale the HDR image by 2^EV before tone mapping"},
+    {"transparent", 0, EM_OPT_FLAG, RENDERS, O(frame.transparent), .section = OUTPUT,
+     .help = "no background: RGBA PNG files with alpha = coverage, EXR\n"
+             "colour premultiplied (RGB 0 where A = 0); --background is\n"
+             "then not drawn"},
     {"exr-float", 0, EM_OPT_FLAG, RENDER, R(batch.exr_float), .section = OUTPUT,
      .help = "every EXR channel 32-bit float (default: data channels P, Z\n"
              "and motion float, colour and the other channels 16-bit half)"},

@@ -78,6 +78,7 @@ typedef struct {
     float light_cutoff;   /* linear contribution below which a light is cut off */
     int light_limit;      /* shade only the first N lights; -1: all */
     float background[3];  /* linear */
+    bool transparent;     /* background RGBA 0 (premultiplied), RGBA PNG: alpha = coverage */
     float time_step;      /* path time per frame */
     bool cull;
     float fov_degrees;    /* vertical */

@@ -9,6 +9,7 @@ layout(binding = EM_UNIT_HDR) uniform sampler2D u_hdr;
 uniform float u_exposure_scale; // 2^exposure
 uniform int u_tonemap;          // EM_TONEMAP_*
 uniform bool u_srgb;
+uniform bool u_keep_alpha;      // --transparent: alpha is the coverage, else opaque
 
 vec3 tonemap(vec3 c)
 {
@@ -21,6 +22,7 @@ vec3 tonemap(vec3 c)
 
 void main()
 {
-    vec3 linear = tonemap(max(texture(u_hdr, v_uv).rgb, 0.0) * u_exposure_scale);
-    out_color = vec4(u_srgb ? em_linear_to_srgb(linear) : linear, 1.0);
+    vec4 hdr = texture(u_hdr, v_uv);
+    vec3 linear = tonemap(max(hdr.rgb, 0.0) * u_exposure_scale);
+    out_color = vec4(u_srgb ? em_linear_to_srgb(linear) : linear, u_keep_alpha ? hdr.a : 1.0);
 }

@@ -174,11 +174,11 @@ static int write_png_timed(em_frame_output *output, const char *path, const em_p
     return em_write_batch_add_png(output->batch, path, image, false, text, err);
 }
 
-static int write_output_png(em_frame_output *output, const char *path, bool srgb,
+static int write_output_png(em_frame_output *output, const char *path, bool srgb, bool alpha,
                             const em_png_text *text, em_error *err)
 {
     em_png_image image = {output->pixels, output->width, output->height, output->bit_depth,
-                          srgb, output->request.png_level};
+                          srgb, output->request.png_level, alpha};
     return write_png_timed(output, path, &image, text, err);
 }
 
@@ -222,7 +222,8 @@ static int visualised_aovs(em_frame_output *output, em_pipeline *pipeline,
         char path[4200];
         if (file && em_output_aov_path(frame_path, info->name, path, sizeof path))
             return em_error_set(err, EM_EXIT_OUTPUT, frame_path, 0, 0, "the file name is too long");
-        if (file && write_output_png(output, path, info->is_colour && options->frame.srgb, text, err))
+        if (file && write_output_png(output, path, info->is_colour && options->frame.srgb, false,
+                                     text, err))
             return -1;
         if (tiled)
             em_contact_sheet_put(&output->sheet, tile++, output->pixels, output->bit_depth, info->name);
@@ -238,7 +239,7 @@ static int write_sheet(em_frame_output *output, long frame, const em_png_text *t
         return em_error_set(err, EM_EXIT_OUTPUT, output->request.contact_sheet, 0, 0,
                             "the file name is too long");
     em_png_image image = {output->sheet.rgba, output->sheet.width, output->sheet.height, 8, 1,
-                          output->request.png_level};
+                          output->request.png_level, 0};
     if (em_make_parent_folders(path, err) || write_png_timed(output, path, &image, text, err))
         return -1;
     output->sheet_written = true;
@@ -363,7 +364,8 @@ static int add_pending_file(em_frame_output *output, const void *pixels, em_erro
         return 0;
     if (!output->request.exr) {
         em_png_image image = {pixels, output->width, output->height, output->bit_depth,
-                              output->pending.srgb, output->request.png_level};
+                              output->pending.srgb, output->request.png_level,
+                              output->pending.alpha};
         return em_write_batch_add_png(output->batch, output->pending.path, &image, true,
                                 &output->pending.text, err);
     }
@@ -437,6 +439,7 @@ static int capture_plain_frame(em_frame_output *output, em_pipeline *pipeline,
     snprintf(output->pending.path, sizeof output->pending.path, "%s", path);
     output->pending.text = *text;
     output->pending.srgb = options->frame.srgb;
+    output->pending.alpha = options->frame.transparent && options->frame.mode != EM_MODE_VIEW;
     output->pending.metadata = frame_metadata(scene, state, frame);
     output->next_set ^= 1;
     return 0;
@@ -476,7 +479,9 @@ static int write_frame_files(em_frame_output *output, em_pipeline *pipeline,
         read_output(output, pipeline);
     bool beauty_is_colour = options->frame.mode != EM_MODE_VIEW ||
                             em_aov_describe((em_aov)options->frame.view_aov)->is_colour;
-    if (!output->request.exr && write_output_png(output, path, beauty_is_colour && options->frame.srgb, &text, err))
+    bool alpha = options->frame.transparent && options->frame.mode != EM_MODE_VIEW;
+    if (!output->request.exr &&
+        write_output_png(output, path, beauty_is_colour && options->frame.srgb, alpha, &text, err))
         return -1;
     if (sheet)
         em_contact_sheet_put(&output->sheet, 0, output->pixels, output->bit_depth, beauty_label(options));

@@ -50,6 +50,7 @@ typedef struct {
         em_png_text text;
         em_exr_metadata metadata;
         bool srgb;
+        bool alpha;
     } pending;
     int next_set;
     em_timer *timer;           /* read-back, encode and write times go here; may be NULL */

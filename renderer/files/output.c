@@ -131,7 +131,8 @@ static int encode_png(em_byte_buffer *buffer, const em_png_image *image, const e
     png_set_write_fn(png, buffer, append_bytes, flush_nothing);
     png_set_compression_level(png, image->level);
     png_set_IHDR(png, info, (png_uint_32)image->width, (png_uint_32)image->height,
-                 image->bit_depth, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 image->bit_depth, image->alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
+                 PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     if (image->srgb)
         png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
@@ -140,7 +141,8 @@ static int encode_png(em_byte_buffer *buffer, const em_png_image *image, const e
     if (text)
         set_text(png, info, text);
     png_write_info(png, info);
-    png_set_filler(png, 0, PNG_FILLER_AFTER); /* rows are RGBA; the file is RGB */
+    if (!image->alpha)
+        png_set_filler(png, 0, PNG_FILLER_AFTER); /* rows are RGBA; the file is RGB */
     size_t sample_bytes = image->bit_depth == 16 ? 2 : 1;
     if (sample_bytes == 2 && is_little_endian())
         png_set_swap(png); /* PNG stores 16-bit samples big-endian */
@@ -178,7 +180,7 @@ int em_output_write_png(const char *path, const em_png_image *image, const em_pn
 int em_output_write_png_rgb8(const char *path, const unsigned char *rgba, int width, int height,
                              const em_png_text *text, em_error *err)
 {
-    em_png_image image = {rgba, width, height, 8, 1, EM_PNG_DEFAULT_LEVEL};
+    em_png_image image = {rgba, width, height, 8, 1, EM_PNG_DEFAULT_LEVEL, 0};
     return em_output_write_png(path, &image, text, err);
 }
 

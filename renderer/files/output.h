@@ -40,6 +40,7 @@ typedef struct {
     int bit_depth;      /* 8 or 16 */
     int srgb;           /* values are sRGB-encoded (sRGB chunk) or linear (gAMA 1.0) */
     int level;          /* zlib level 0-9 */
+    int alpha;          /* an RGBA file (--transparent), else RGB with alpha dropped */
 } em_png_image;
 
 /* A growing byte array, reused from frame to frame. */
@@ -48,7 +49,8 @@ typedef struct {
     size_t size, capacity;
 } em_byte_buffer;
 
-/* Encodes an RGB PNG (alpha dropped) into buffer (replacing its contents). */
+/* Encodes an RGB PNG (alpha dropped; RGBA with image->alpha) into buffer (replacing its
+ * contents). */
 int em_output_encode_png(const em_png_image *image, const em_png_text *text,
                          em_byte_buffer *buffer, em_error *err);
 

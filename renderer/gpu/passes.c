@@ -200,6 +200,14 @@ static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
     fullscreen_pass(p->blur_fbo, p->programs.blur, p);
 }
 
+/* What uncovered pixels show: the background colour, or 0 in a transparent frame (so
+ * that its colour is premultiplied by its alpha, the coverage). */
+static const float *background_of(const em_frame_params *params)
+{
+    static const float none[3] = {0, 0, 0};
+    return params->transparent ? none : params->background;
+}
+
 /* A compute pass over square tiles, writing the HDR target as an image. */
 static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 {
@@ -209,7 +217,7 @@ static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
     upload_lights(p, in->state);
     glUseProgram(g->lighting);
     set_shading(&g->lighting_shading, in->state, params);
-    glUniform3fv(g->lighting_background, 1, params->background);
+    glUniform3fv(g->lighting_background, 1, background_of(params));
     glUniformMatrix4fv(g->lighting_view, 1, GL_FALSE, (const float *)camera->view);
     glUniform2f(g->lighting_focal, camera->projection[0][0], camera->projection[1][1]);
     glUniform2i(g->lighting_size, p->width, p->height);
@@ -224,7 +232,7 @@ static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 
 static void forward_pass(em_pipeline *p, const em_pass_inputs *in)
 {
-    const float *b = in->params->background;
+    const float *b = background_of(in->params);
     const float background[4] = {b[0], b[1], b[2], 0.0f};
     begin_surface_pass(p, p->hdr_fbo, 1, background);
     upload_lights(p, in->state);
@@ -267,6 +275,7 @@ static void resolve_pass(em_pipeline *p, const em_pass_inputs *in)
     glUniform1f(g->resolve_exposure_scale, exp2f(in->params->exposure));
     glUniform1i(g->resolve_tonemap, (int)in->params->tonemap);
     glUniform1i(g->resolve_srgb, in->params->srgb);
+    glUniform1i(g->resolve_keep_alpha, in->params->transparent);
     glBindTextureUnit(EM_UNIT_HDR, p->hdr_texture);
     fullscreen_pass(p->output_fbo, g->resolve, p);
 }

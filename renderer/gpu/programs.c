@@ -88,6 +88,7 @@ static int build_screen_programs(em_programs *p, em_error *err)
     p->resolve_exposure_scale = uniform(p->resolve, "u_exposure_scale");
     p->resolve_tonemap = uniform(p->resolve, "u_tonemap");
     p->resolve_srgb = uniform(p->resolve, "u_srgb");
+    p->resolve_keep_alpha = uniform(p->resolve, "u_keep_alpha");
     if (!(p->floor = em_gl_program(screen, "floor.frag.glsl", NULL, err)))
         return -1;
     if (!(p->buffer = em_gl_program(screen, "buffer.frag.glsl", NULL, err)))

@@ -42,7 +42,7 @@ typedef struct {
     GLint flat_model, flat_view_projection, flat_color;
 
     GLuint resolve;
-    GLint resolve_exposure_scale, resolve_tonemap, resolve_srgb;
+    GLint resolve_exposure_scale, resolve_tonemap, resolve_srgb, resolve_keep_alpha;
 
     GLuint floor; /* --mode floor, the benchmark's reference */
 

@@ -289,6 +289,43 @@ static void test_motion(void)
     em_image_free(&image);
 }
 
+/* ---------------------------------------------------------------- transparent frames */
+
+static int load_png(const char *name, em_image *image)
+{
+    char path[1024];
+    em_error err = {0};
+    snprintf(path, sizeof path, "%s/%s", folder, name);
+    return em_image_load(path, image, &err);
+}
+
+static void test_transparent(void)
+{
+    em_image image;
+    TAP_OK(render("still.txt", "--transparent --background 1,0,0 -o ${T}/clear.png") == 0 &&
+               load_png("clear.png", &image) == 0,
+           "--transparent renders a PNG");
+    TAP_OK(image.channel_count == 4 && at(&image, "A", LEFT_X, TOP_Y) == 1.0f &&
+               at(&image, "A", 2, 2) == 0.0f,
+           "the PNG is RGBA with alpha = coverage (1 on a quad, 0 in a corner)");
+    TAP_OK(at(&image, "R", 2, 2) == 0.0f && at(&image, "G", 2, 2) == 0.0f &&
+               at(&image, "R", LEFT_X, TOP_Y) > 0.2f,
+           "uncovered pixels are RGBA 0 whatever --background says; the red quad is red");
+    em_image_free(&image);
+    TAP_OK(render("still.txt", "--background 1,0,0 -o ${T}/opaque.png") == 0 &&
+               load_png("opaque.png", &image) == 0 && image.channel_count == 3 &&
+               at(&image, "R", 2, 2) == 1.0f,
+           "without --transparent: an RGB PNG over the background colour");
+    em_image_free(&image);
+    TAP_OK(render("still.txt", "--transparent --background 1,0,0 -o ${T}/clear.exr") == 0 &&
+               load_exr("clear.exr", &image) == 0,
+           "--transparent renders an EXR");
+    TAP_OK(at(&image, "R", 2, 2) == 0.0f && at(&image, "A", 2, 2) == 0.0f &&
+               at(&image, "A", LEFT_X, TOP_Y) == 1.0f && at(&image, "R", LEFT_X, TOP_Y) > 0.05f,
+           "EXR colour is premultiplied: RGB 0 where A = 0, A 1 on the quads");
+    em_image_free(&image);
+}
+
 int main(void)
 {
     folder = make_temp_folder();
@@ -304,6 +341,7 @@ int main(void)
     test_id_channels();
     test_id_pictures();
     test_motion();
+    test_transparent();
     remove_temp_folder(folder);
     return tap_done();
 }
