@@ -12,7 +12,7 @@
 
 CC      ?= cc
 PREFIX  ?= /usr/local
-PKGS    := epoxy assimp cglm libpng egl OpenEXR
+PKGS    := epoxy assimp cglm libpng egl OpenEXR libmurmurhash
 VERSION := $(shell cat VERSION)
 
 ifeq ($(SAN),1)

@@ -259,6 +259,9 @@ int em_request_check_output(const em_request *r, long frame_count)
         return em_usage_error("render", "--contact-sheet %s: the name must end in .png", sheet);
     if (r->batch.exr_float && r->batch.exr_half)
         return em_usage_error("render", "--exr-float and --exr-half exclude each other");
+    if ((r->batch.aovs >> EM_AOV_CRYPTOMATTE & 1u) && strcmp(dot, ".exr") != 0)
+        return em_usage_error("render", "--aov cryptomatte: Cryptomatte layers need EXR "
+                                        "output (--output %s)", pattern);
     return 0;
 }
 

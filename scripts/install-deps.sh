@@ -19,6 +19,7 @@ done
 
 PACKAGES="build-essential pkg-config perl libegl-dev libegl-mesa0 libgl1-mesa-dri \
 libepoxy-dev libassimp-dev libcglm-dev libpng-dev libstb-dev libopenexr-dev openexr \
+libmurmurhash-dev \
 parallel bsdutils"
 
 missing=""

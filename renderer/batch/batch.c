@@ -101,6 +101,13 @@ int em_batch_create(em_renderer *renderer, const em_world *world, const em_batch
         }
         b->output.id_manifest = b->id_manifest;
     }
+    if ((desc->aovs >> EM_AOV_CRYPTOMATTE & 1u) && request.exr) {
+        if (em_cryptomatte_init(&b->crypto, &world->state.ids, &world->scene, &world->assets, err)) {
+            em_batch_destroy(b);
+            return -1;
+        }
+        b->output.crypto = &b->crypto;
+    }
     if (protect_inputs(&b->output, world, err) || open_logs(b, err)) {
         em_batch_destroy(b);
         return -1;
@@ -190,5 +197,6 @@ void em_batch_destroy(em_batch *b)
         em_frame_output_free(&b->output);
     free(b->rows);
     free(b->id_manifest);
+    em_cryptomatte_free(&b->crypto);
     free(b);
 }

@@ -26,6 +26,7 @@ struct em_batch {
     bool need_gbuffer;
     bool need_ids;      /* id, motion or Cryptomatte AOVs */
     char *id_manifest;  /* JSON, while id AOVs are written */
+    em_cryptomatte crypto; /* with --aov cryptomatte */
     em_timing_columns columns;
     em_timer timer;
     em_timing_log log;

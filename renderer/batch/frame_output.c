@@ -84,6 +84,9 @@ int em_frame_output_init(em_frame_output *output, const em_output_request *reque
     if (request->exr) {
         output->beauty = malloc(pixels * 4 * sizeof(float));
         ok = ok && output->beauty;
+        if (wants(request->aovs, EM_AOV_CRYPTOMATTE))
+            ok = ok && (output->crypto_values =
+                            malloc(pixels * 4 * EM_CRYPTO_LAYERS * sizeof(float)));
         for (int a = 0; a < EM_AOV_COUNT; a++) {
             bool needed = reads_aov(request->aovs, (em_aov)a) ||
                           (options->frame.mode == EM_MODE_VIEW && options->frame.view_aov == a);
@@ -282,6 +285,20 @@ static void add_rgba_planes(em_exr_plane *planes, int *count, const float *rgba)
         planes[(*count)++] = (em_exr_plane){names[c], rgba + c, 4, EM_EXR_COLOUR};
 }
 
+/* Cryptomatte layers from the instance and material ids just read. */
+static void add_cryptomatte_planes(em_frame_output *output, em_exr_plane *planes, int *count)
+{
+    size_t pixels = (size_t)output->width * output->height;
+    const em_aov sources[EM_CRYPTO_LAYERS] = {EM_AOV_INSTANCE, EM_AOV_MATERIAL};
+    for (int l = 0; l < EM_CRYPTO_LAYERS; l++) {
+        float *values = output->crypto_values + pixels * 4 * (size_t)l;
+        em_cryptomatte_fill(output->crypto, l, output->aov_values[sources[l]], 4, pixels, values);
+        for (int c = 0; c < EM_CRYPTO_CHANNELS; c++)
+            planes[(*count)++] = (em_exr_plane){output->crypto->layers[l].channel_names[c],
+                                                values + c, 4, EM_EXR_FLOAT32};
+    }
+}
+
 static void add_aov_planes(em_frame_output *output, em_pipeline *pipeline,
                            const em_frame_state *state, const em_render_options *options,
                            em_exr_plane *planes, int *count)
@@ -296,6 +313,8 @@ static void add_aov_planes(em_frame_output *output, em_pipeline *pipeline,
             planes[(*count)++] =
                 (em_exr_plane){info->channels[c], output->aov_values[a] + c, 4, info->sample};
     }
+    if (wants(output->request.aovs, EM_AOV_CRYPTOMATTE) && output->crypto)
+        add_cryptomatte_planes(output, planes, count);
 }
 
 /* In a --mode view the EXR's R G B are the chosen buffer's raw values. */
@@ -332,6 +351,9 @@ static int write_exr_frame(em_frame_output *output, em_pipeline *pipeline,
     if (em_frame_output_writes_ids(output) && output->id_manifest)
         metadata.attributes[metadata.attribute_count++] =
             (em_exr_attribute){"emerald:ids", output->id_manifest};
+    if (wants(output->request.aovs, EM_AOV_CRYPTOMATTE) && output->crypto)
+        metadata.attribute_count += em_cryptomatte_attributes(
+            output->crypto, metadata.attributes + metadata.attribute_count);
     em_exr_format format = {output->width, output->height, output->request.exr_precision,
                             output->request.exr_compression};
     if (output->request.no_write)
@@ -498,6 +520,7 @@ void em_frame_output_free(em_frame_output *output)
 {
     free(output->pixels);
     free(output->beauty);
+    free(output->crypto_values);
     for (int a = 0; a < EM_AOV_COUNT; a++)
         free(output->aov_values[a]);
     em_contact_sheet_free(&output->sheet);

@@ -8,6 +8,7 @@
 
 #include "aov.h"
 #include "contact_sheet.h"
+#include "cryptomatte.h"
 #include "error.h"
 #include "exr.h"
 #include "frame.h"
@@ -55,8 +56,8 @@ typedef struct {
     int next_set;
     em_timer *timer;           /* read-back, encode and write times go here; may be NULL */
     const char *id_manifest;   /* JSON (the caller's): the EXR's emerald:ids, PNG's .ids.json */
-    em_exr_attribute layer_attributes[EM_EXR_MAX_ATTRIBUTES]; /* Cryptomatte's header keys */
-    int layer_attribute_count;
+    const em_cryptomatte *crypto; /* the caller's, with --aov cryptomatte */
+    float *crypto_values;         /* its layers: 4 floats a pixel each, layer after layer */
 } em_frame_output;
 
 int em_frame_output_init(em_frame_output *output, const em_output_request *request,

@@ -7,8 +7,10 @@
  * mesh "right" of material "blue"), instanced twice, one above the other, seen from 10
  * units in front. */
 #include <math.h>
+#include <murmurhash.h>
 #include <openexr.h>
 
+#include "cryptomatte.h"
 #include "exr.h"
 #include "job.h"
 #include "render_util.h"
@@ -326,6 +328,89 @@ static void test_transparent(void)
     em_image_free(&image);
 }
 
+/* ---------------------------------------------------------------- Cryptomatte */
+
+/* The name whose manifest entry is the hex of value's bits ("" when none). */
+static const char *decode(const char *manifest, float value, char *name, size_t size)
+{
+    uint32_t bits;
+    memcpy(&bits, &value, sizeof bits);
+    char hex[32];
+    snprintf(hex, sizeof hex, "\":\"%08x\"", bits);
+    const char *hit = manifest ? strstr(manifest, hex) : NULL;
+    name[0] = 0;
+    if (!hit)
+        return name;
+    const char *start = hit;
+    while (start > manifest && start[-1] != '"')
+        start--;
+    snprintf(name, size, "%.*s", (int)(hit - start), start);
+    return name;
+}
+
+static void test_cryptomatte(void)
+{
+    uint32_t bits;
+    em_crypto_hash("hello", &bits);
+    TAP_OK(bits == 0x248bfa47u, "MurmurHash3_x86_32(\"hello\", 0) = 248bfa47: %08x", bits);
+    uint32_t raw[1]; /* a layer's key: the first 7 hex digits of its name's hash */
+    lmmh_x86_32("CryptoObject", 12, 0, raw);
+    char key[16];
+    snprintf(key, sizeof key, "%07x", raw[0] >> 4);
+    TAP_OK(render("still.txt", "--aov instance,cryptomatte -o ${T}/crypto.exr") == 0,
+           "--aov cryptomatte renders an EXR");
+    TAP_OK(channel_type_is("crypto.exr", "CryptoObject00.R", "32-bit floating-point") &&
+               channel_type_is("crypto.exr", "CryptoMaterial00.A", "32-bit floating-point"),
+           "CryptoObject00 and CryptoMaterial00 channels are 32-bit float");
+    char attribute[128];
+    snprintf(attribute, sizeof attribute, "cryptomatte/%s/name", key);
+    char *name = exr_string("crypto.exr", attribute);
+    snprintf(attribute, sizeof attribute, "cryptomatte/%s/hash", key);
+    char *hash = exr_string("crypto.exr", attribute);
+    snprintf(attribute, sizeof attribute, "cryptomatte/%s/conversion", key);
+    char *conversion = exr_string("crypto.exr", attribute);
+    snprintf(attribute, sizeof attribute, "cryptomatte/%s/manifest", key);
+    char *objects = exr_string("crypto.exr", attribute);
+    TAP_OK(name && strcmp(name, "CryptoObject") == 0 && hash && strcmp(hash, "MurmurHash3_32") == 0 &&
+               conversion && strcmp(conversion, "uint32_to_float32") == 0 && objects,
+           "cryptomatte/%s/{name,hash,conversion,manifest} for CryptoObject", key);
+    lmmh_x86_32("CryptoMaterial", 14, 0, raw);
+    snprintf(attribute, sizeof attribute, "cryptomatte/%07x/manifest", raw[0] >> 4);
+    char *materials = exr_string("crypto.exr", attribute);
+    em_image image;
+    if (load_exr("crypto.exr", &image)) {
+        TAP_OK(0, "the Cryptomatte EXR reads back");
+        return;
+    }
+    int covered = 0, wrong_sum = 0, wrong_name = 0;
+    char decoded[256], expected[64];
+    for (int y = 0; y < SIZE; y++)
+        for (int x = 0; x < SIZE; x++) {
+            int instance = (int)at(&image, "id.instance", x, y);
+            double sum = at(&image, "CryptoObject00.G", x, y) + at(&image, "CryptoObject00.A", x, y);
+            double material_sum =
+                at(&image, "CryptoMaterial00.G", x, y) + at(&image, "CryptoMaterial00.A", x, y);
+            covered += instance > 0;
+            wrong_sum += sum != (instance > 0) || material_sum != (instance > 0);
+            if (instance == 0)
+                continue;
+            snprintf(expected, sizeof expected, "pair.obj#%d", instance);
+            decode(objects, at(&image, "CryptoObject00.R", x, y), decoded, sizeof decoded);
+            wrong_name += strcmp(decoded, expected) != 0;
+            decode(materials, at(&image, "CryptoMaterial00.R", x, y), decoded, sizeof decoded);
+            wrong_name += strcmp(decoded, x < SIZE / 2 ? "red" : "blue") != 0;
+        }
+    TAP_OK(covered > 100 && wrong_sum == 0,
+           "coverage sums to 1 on each of %d covered pixels, 0 on the background (%d wrong)",
+           covered, wrong_sum);
+    TAP_OK(wrong_name == 0, "ids decode through the manifests to pair.obj#N and red/blue (%d wrong)",
+           wrong_name);
+    em_image_free(&image);
+    free(name), free(hash), free(conversion), free(objects), free(materials);
+    TAP_OK(render("still.txt", "--aov cryptomatte -o ${T}/crypto.png") == 2,
+           "--aov cryptomatte with PNG output is a usage error");
+}
+
 int main(void)
 {
     folder = make_temp_folder();
@@ -342,6 +427,7 @@ int main(void)
     test_id_pictures();
     test_motion();
     test_transparent();
+    test_cryptomatte();
     remove_temp_folder(folder);
     return tap_done();
 }
