@@ -283,9 +283,12 @@ const em_option em_options[] = {
     {"aov", 0, EM_OPT_CUSTOM, RENDERS, R(batch.aovs), .value_name = "LIST", .section = OUTPUT,
      .parse = parse_aov,
      .help = "also write G-buffer AOVs: position, normal, albedo, specular,\n"
-             "shininess, depth, ssao, ssao-raw, or all; PNG output writes\n"
-             "frame_0007.normal.png beside the frame, EXR output adds\n"
-             "channels to the frame's file"},
+             "shininess, depth, ssao, ssao-raw, instance, mesh, material\n"
+             "(ids), motion (pixels to the next frame), cryptomatte (EXR\n"
+             "only), or all (all but cryptomatte); PNG output writes\n"
+             "frame_0007.normal.png beside the frame (and the id manifest\n"
+             "frame_0007.ids.json), EXR output adds channels to the frame's\n"
+             "file"},
     {"depth-range", 0, EM_OPT_CUSTOM, RENDERS, O(frame), .value_name = "N,F",
      .section = OUTPUT, .parse = parse_depth_range,
      .help = "depth AOV pictures show N..F as black..white (default the\n"
