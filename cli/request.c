@@ -292,8 +292,10 @@ int em_request_load(const em_request *r, em_frame_spec *frames, em_world **world
     memset(frames, 0, sizeof *frames);
     *world = NULL;
     int status = parse_frames(r, frames);
-    if (status)
+    if (status) { /* a usage error about the output names comes after the frames parsed */
+        em_frame_spec_free(frames);
         return status;
+    }
     em_error err = {0};
     if (em_world_load(&r->world, world, &err) == 0 && em_request_options(r, *world, options, &err) == 0 &&
         em_world_prepare(*world, options, &err) == 0)

@@ -6,6 +6,14 @@
 
 #include "ids.h"
 
+/* A mesh's slot among its model's materials: 0 for the default material (and for an
+ * index the model does not have), else its index + 1. */
+static int material_slot(const em_model *model, int mesh)
+{
+    int material = model->meshes[mesh].material;
+    return material >= 0 && material < model->material_count ? material + 1 : 0;
+}
+
 int em_id_table_build(em_id_table *ids, const em_scene *scene, const em_assets *assets,
                       em_error *err)
 {
@@ -32,7 +40,7 @@ int em_id_table_build(em_id_table *ids, const em_scene *scene, const em_assets *
         ids->mesh_first[m] = ids->mesh_count + 1;
         ids->mesh_count += model->mesh_count;
         for (int k = 0; k < model->mesh_count; k++) {
-            int *id = &ids->material_id[ids->material_first[m] + model->meshes[k].material + 1];
+            int *id = &ids->material_id[ids->material_first[m] + material_slot(model, k)];
             if (*id == 0)
                 *id = ++ids->material_count;
         }
@@ -56,7 +64,7 @@ unsigned em_id_mesh(const em_id_table *ids, const em_assets *assets, int instanc
 unsigned em_id_material(const em_id_table *ids, const em_assets *assets, int instance, int mesh)
 {
     int m = assets->instance_model[instance];
-    return (unsigned)ids->material_id[ids->material_first[m] + assets->models[m].meshes[mesh].material + 1];
+    return (unsigned)ids->material_id[ids->material_first[m] + material_slot(&assets->models[m], mesh)];
 }
 
 const char *em_id_instance_name(const em_scene *scene, int instance_id, char *out, size_t size)
