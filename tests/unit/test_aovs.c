@@ -27,6 +27,23 @@ static const char PAIR_OBJ[] =
     "o left\nusemtl red\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n"
     "o right\nusemtl blue\nf 5//1 6//1 7//1\nf 5//1 7//1 8//1\n";
 
+/* Three quads, the outer two red, the middle one blue: three meshes, two materials. */
+static const char TRIO_OBJ[] =
+    "mtllib pair.mtl\n"
+    "v -1.5 -0.5 0\nv -0.5 -0.5 0\nv -0.5 0.5 0\nv -1.5 0.5 0\n"
+    "v -0.4 -0.5 0\nv 0.4 -0.5 0\nv 0.4 0.5 0\nv -0.4 0.5 0\n"
+    "v 0.5 -0.5 0\nv 1.5 -0.5 0\nv 1.5 0.5 0\nv 0.5 0.5 0\nvn 0 0 1\n"
+    "o left\nusemtl red\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n"
+    "o middle\nusemtl blue\nf 5//1 6//1 7//1\nf 5//1 7//1 8//1\n"
+    "o right\nusemtl red\nf 9//1 10//1 11//1\nf 9//1 11//1 12//1\n";
+
+/* The pair above, the trio below: a second model numbers its meshes and materials after
+ * the first's. */
+static const char MIXED_SCENE[] =
+    "[camera]\nposition 0 0 10\nlook_at 0 0 0\n"
+    "[lights]\n0 0 6 | 1 1 1\n"
+    "[models]\npair.obj 0 0 0 | 0 1.2 0 | 1 | -1 0 | 0\ntrio.obj 0 0 0 | 0 -1.2 0 | 1 | -1 0 | 0\n";
+
 static const char PAIR_MTL[] = "newmtl red\nKd 0.8 0.1 0.1\nnewmtl blue\nKd 0.1 0.1 0.8\n";
 
 /* Instance 1 above (y = 1.2), instance 2 below (y = -1.2). */
@@ -173,6 +190,29 @@ static void test_id_channels(void)
     TAP_OK(json && manifest && strcmp(json, manifest) == 0,
            "ids_7.ids.json beside the PNG holds the same manifest");
     free(manifest);
+}
+
+static void test_id_numbering(void)
+{
+    em_image image;
+    if (render("mixed.txt", "--aov instance,mesh,material -o ${T}/mixed.exr") != 0 ||
+        load_exr("mixed.exr", &image)) {
+        TAP_OK(0, "two models render with id AOVs");
+        return;
+    }
+    /* trio: meshes 3 (left), 4 (middle), 5 (right); materials: red 3, blue 4, red 3 */
+    TAP_OK(at(&image, "id.mesh", LEFT_X, BOTTOM_Y) == 3 && at(&image, "id.mesh", 32, BOTTOM_Y) == 4 &&
+               at(&image, "id.mesh", RIGHT_X + 2, BOTTOM_Y) == 5,
+           "the second model's meshes follow the first's: 3 4 5 (got %g %g %g)",
+           at(&image, "id.mesh", LEFT_X, BOTTOM_Y), at(&image, "id.mesh", 32, BOTTOM_Y),
+           at(&image, "id.mesh", RIGHT_X + 2, BOTTOM_Y));
+    TAP_OK(at(&image, "id.material", LEFT_X, BOTTOM_Y) == 3 &&
+               at(&image, "id.material", 32, BOTTOM_Y) == 4 &&
+               at(&image, "id.material", RIGHT_X + 2, BOTTOM_Y) == 3,
+           "materials are numbered per material, not per mesh: 3 4 3 (got %g %g %g)",
+           at(&image, "id.material", LEFT_X, BOTTOM_Y), at(&image, "id.material", 32, BOTTOM_Y),
+           at(&image, "id.material", RIGHT_X + 2, BOTTOM_Y));
+    em_image_free(&image);
 }
 
 static void test_id_pictures(void)
@@ -423,7 +463,10 @@ int main(void)
     write_text_file(folder, "pair.mtl", PAIR_MTL);
     write_text_file(folder, "still.txt", STILL_SCENE);
     write_text_file(folder, "moving.txt", MOVING_SCENE);
+    write_text_file(folder, "trio.obj", TRIO_OBJ);
+    write_text_file(folder, "mixed.txt", MIXED_SCENE);
     test_id_channels();
+    test_id_numbering();
     test_id_pictures();
     test_motion();
     test_transparent();
