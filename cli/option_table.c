@@ -33,7 +33,7 @@ static const char *const MODES[] = {"deferred", "forward", "position", "normal",
 static const char *const BIT_DEPTHS[] = {"8", "16", NULL};
 static const char *const TRANSFERS[] = {"srgb", "linear", NULL};
 static const char *const TONEMAPS[] = {"none", "reinhard", "aces", NULL}; /* EM_TONEMAP_* */
-static const char *const COMPRESSIONS[] = {"zip", "piz", "none", NULL}; /* em_exr_compression */
+static const char *const COMPRESSIONS[] = {"zip", "piz", "none", "dwaa", "dwab", NULL}; /* em_exr_compression */
 static const char *const UP_AXES[] = {"y", "z", NULL};
 /* em_png_filter */
 static const char *const PNG_FILTERS[] = {"sub", "none", "up", "average", "paeth", "adaptive", NULL};
@@ -285,9 +285,12 @@ const em_option em_options[] = {
     {"aov", 0, EM_OPT_CUSTOM, RENDERS, R(batch.aovs), .value_name = "LIST", .section = OUTPUT,
      .parse = parse_aov,
      .help = "also write G-buffer AOVs: position, normal, albedo, specular,\n"
-             "shininess, depth, ssao, ssao-raw, or all; PNG output writes\n"
-             "frame_0007.normal.png beside the frame, EXR output adds\n"
-             "channels to the frame's file"},
+             "shininess, depth, ssao, ssao-raw, instance, mesh, material\n"
+             "(ids), motion (pixels to the next frame), cryptomatte (EXR\n"
+             "only), or all (all but cryptomatte); PNG output writes\n"
+             "frame_0007.normal.png beside the frame (and the id manifest\n"
+             "frame_0007.ids.json), EXR output adds channels to the frame's\n"
+             "file"},
     {"depth-range", 0, EM_OPT_CUSTOM, RENDERS, O(frame), .value_name = "N,F",
      .section = OUTPUT, .parse = parse_depth_range,
      .help = "depth AOV pictures show N..F as black..white (default the\n"
@@ -308,10 +311,17 @@ const em_option em_options[] = {
     {"exposure", 0, EM_OPT_FLOAT, RENDERS, O(frame.exposure), -64, 64, .value_name = "EV",
      .section = OUTPUT, .show_default = true,
      .help = "scale the HDR image by 2^EV before tone mapping"},
+    {"transparent", 0, EM_OPT_FLAG, RENDERS, O(frame.transparent), .section = OUTPUT,
+     .help = "no background: RGBA PNG files with alpha = coverage, EXR\n"
+             "colour premultiplied (RGB 0 where A = 0); --background is\n"
+             "then not drawn"},
     {"exr-float", 0, EM_OPT_FLAG, RENDER, R(batch.exr_float), .section = OUTPUT,
-     .help = "32-bit float EXR channels (default 16-bit half)"},
+     .help = "every EXR channel 32-bit float (default: data channels P, Z\n"
+             "and motion float, colour and the other channels 16-bit half)"},
+    {"exr-half", 0, EM_OPT_FLAG, RENDER, R(batch.exr_half), .section = OUTPUT,
+     .help = "every float EXR channel 16-bit half (id channels stay UINT)"},
     {"exr-compression", 0, EM_OPT_CHOICE, RENDER, R(batch.exr_compression),
-     .choices = COMPRESSIONS, .value_name = "zip|piz|none", .section = OUTPUT,
+     .choices = COMPRESSIONS, .value_name = "zip|piz|none|dwaa|dwab", .section = OUTPUT,
      .show_default = true, .help = ""},
     {"png-level", 0, EM_OPT_INT, RENDER, R(batch.png_level), 0, 9, .value_name = "N",
      .section = OUTPUT, .show_default = true,

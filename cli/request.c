@@ -257,6 +257,11 @@ int em_request_check_output(const em_request *r, long frame_count)
     const char *sheet_dot = sheet ? strrchr(sheet, '.') : NULL;
     if (sheet && (!sheet_dot || strcmp(sheet_dot, ".png") != 0))
         return em_usage_error("render", "--contact-sheet %s: the name must end in .png", sheet);
+    if (r->batch.exr_float && r->batch.exr_half)
+        return em_usage_error("render", "--exr-float and --exr-half exclude each other");
+    if ((r->batch.aovs >> EM_AOV_CRYPTOMATTE & 1u) && strcmp(dot, ".exr") != 0)
+        return em_usage_error("render", "--aov cryptomatte: Cryptomatte layers need EXR "
+                                        "output (--output %s)", pattern);
     return 0;
 }
 
@@ -287,7 +292,7 @@ int em_request_load(const em_request *r, em_frame_spec *frames, em_world **world
     memset(frames, 0, sizeof *frames);
     *world = NULL;
     int status = parse_frames(r, frames);
-    if (status) {
+    if (status) { /* a usage error about the output names comes after the frames parsed */
         em_frame_spec_free(frames);
         return status;
     }

@@ -15,7 +15,9 @@ static em_output_request output_request(const em_batch_desc *desc)
         .pattern = desc->pattern,
         .exr = dot && strcmp(dot, ".exr") == 0,
         .aovs = desc->aovs,
-        .exr_half = !desc->exr_float,
+        .exr_precision = desc->exr_float  ? EM_EXR_ALL_FLOAT
+                         : desc->exr_half ? EM_EXR_ALL_HALF
+                                          : EM_EXR_MIXED,
         .exr_compression = desc->exr_compression,
         .contact_sheet = desc->contact_sheet,
         .png_level = desc->png_level,
@@ -79,12 +81,34 @@ int em_batch_create(em_renderer *renderer, const em_world *world, const em_batch
     b->options = world->options;
     b->desc = *desc;
     em_output_request request = output_request(desc);
+    if (request.exr && !em_exr_can_compress(desc->exr_compression)) {
+        free(b);
+        return em_error_set(err, EM_EXIT_USAGE, NULL, 0, 0,
+                            "--exr-compression: the OpenEXRCore library here cannot write "
+                            "DWAA/DWAB files (OpenEXR 3.1 lacks them); use zip or piz");
+    }
     if (em_frame_output_init(&b->output, &request, &b->options, err)) {
         free(b);
         return -1;
     }
     b->output_ready = true;
     b->need_gbuffer = em_frame_output_needs_gbuffer(&b->output);
+    b->need_ids = em_frame_output_needs_ids(&b->output);
+    if (em_frame_output_writes_ids(&b->output)) {
+        b->id_manifest = em_id_manifest_json(&world->state.ids, &world->scene, &world->assets);
+        if (!b->id_manifest) {
+            em_batch_destroy(b);
+            return em_error_set(err, EM_EXIT_OUTPUT, NULL, 0, 0, "out of memory for the id manifest");
+        }
+        b->output.id_manifest = b->id_manifest;
+    }
+    if ((desc->aovs >> EM_AOV_CRYPTOMATTE & 1u) && request.exr) {
+        if (em_cryptomatte_init(&b->crypto, &world->state.ids, &world->scene, &world->assets, err)) {
+            em_batch_destroy(b);
+            return -1;
+        }
+        b->output.crypto = &b->crypto;
+    }
     if (protect_inputs(&b->output, world, err) || open_logs(b, err)) {
         em_batch_destroy(b);
         return -1;
@@ -107,7 +131,7 @@ int em_batch_render(em_batch *b, em_world *world, long frame, em_frame_info *inf
         *info = shown;
     em_timer_begin_frame(timer, frame, world->state.time);
     em_pass_inputs inputs = {&world->scene, &world->assets, &world->state, &b->options.frame,
-                             b->need_gbuffer};
+                             b->need_gbuffer, b->need_ids};
     em_pipeline_render(&b->renderer->pipeline, &inputs, timer);
     if (em_frame_output_write(&b->output, &b->renderer->pipeline, &world->state, &world->scene,
                               &b->options, frame, err))
@@ -173,5 +197,7 @@ void em_batch_destroy(em_batch *b)
     if (b->output_ready)
         em_frame_output_free(&b->output);
     free(b->rows);
+    free(b->id_manifest);
+    em_cryptomatte_free(&b->crypto);
     free(b);
 }

@@ -47,6 +47,29 @@ static bool wants(unsigned set, em_aov aov)
     return (set >> aov) & 1u;
 }
 
+/* Cryptomatte layers are made from the instance and material ids. */
+static bool reads_aov(unsigned set, em_aov aov)
+{
+    bool crypto = wants(set, EM_AOV_CRYPTOMATTE);
+    return aov != EM_AOV_CRYPTOMATTE &&
+           (wants(set, aov) || (crypto && (aov == EM_AOV_INSTANCE || aov == EM_AOV_MATERIAL)));
+}
+
+/* The AOV pictures of a contact sheet: the G-buffer's always, the others when asked for. */
+static bool in_sheet(unsigned set, em_aov aov)
+{
+    const em_aov_info *info = em_aov_describe(aov);
+    return info->channel_count > 0 && (!info->on_request || wants(set, aov));
+}
+
+static int sheet_tiles(unsigned set)
+{
+    int tiles = 1;
+    for (int a = 0; a < EM_AOV_COUNT; a++)
+        tiles += in_sheet(set, (em_aov)a);
+    return tiles;
+}
+
 int em_frame_output_init(em_frame_output *output, const em_output_request *request,
                          const em_render_options *options, em_error *err)
 {
@@ -61,8 +84,11 @@ int em_frame_output_init(em_frame_output *output, const em_output_request *reque
     if (request->exr) {
         output->beauty = malloc(pixels * 4 * sizeof(float));
         ok = ok && output->beauty;
+        if (wants(request->aovs, EM_AOV_CRYPTOMATTE))
+            ok = ok && (output->crypto_values =
+                            malloc(pixels * 4 * EM_CRYPTO_LAYERS * sizeof(float)));
         for (int a = 0; a < EM_AOV_COUNT; a++) {
-            bool needed = wants(request->aovs, (em_aov)a) ||
+            bool needed = reads_aov(request->aovs, (em_aov)a) ||
                           (options->frame.mode == EM_MODE_VIEW && options->frame.view_aov == a);
             if (needed && !(output->aov_values[a] = malloc(pixels * 4 * sizeof(float))))
                 ok = false;
@@ -75,7 +101,8 @@ int em_frame_output_init(em_frame_output *output, const em_output_request *reque
                             options->renderer.height);
     }
     if ((request->contact_sheet &&
-         em_contact_sheet_init(&output->sheet, options->renderer.width, options->renderer.height, 1 + EM_AOV_COUNT, err)) ||
+         em_contact_sheet_init(&output->sheet, options->renderer.width, options->renderer.height,
+                               sheet_tiles(request->aovs), err)) ||
         em_writer_start(&output->writer, err)) {
         em_frame_output_free(output);
         return -1;
@@ -112,6 +139,20 @@ bool em_frame_output_needs_gbuffer(const em_frame_output *output)
     return output->request.aovs != 0 || output->request.contact_sheet != NULL;
 }
 
+bool em_frame_output_needs_ids(const em_frame_output *output)
+{
+    for (int a = 0; a < EM_AOV_COUNT; a++)
+        if (wants(output->request.aovs, (em_aov)a) && em_aov_describe((em_aov)a)->needs_ids)
+            return true;
+    return false;
+}
+
+bool em_frame_output_writes_ids(const em_frame_output *output)
+{
+    unsigned ids = 1u << EM_AOV_INSTANCE | 1u << EM_AOV_MESH | 1u << EM_AOV_MATERIAL;
+    return (output->request.aovs & ids) != 0;
+}
+
 /* A contact sheet named without '#' shows the first frame only. */
 static bool sheet_due(const em_frame_output *output)
 {
@@ -136,11 +177,11 @@ static int write_png_timed(em_frame_output *output, const char *path, const em_p
     return em_write_batch_add_png(output->batch, path, image, false, text, err);
 }
 
-static int write_output_png(em_frame_output *output, const char *path, bool srgb,
+static int write_output_png(em_frame_output *output, const char *path, bool srgb, bool alpha,
                             const em_png_text *text, em_error *err)
 {
     em_png_image image = {output->pixels, output->width, output->height, output->bit_depth,
-                          srgb, output->request.png_level, output->request.png_filter};
+                          srgb, output->request.png_level, output->request.png_filter, alpha};
     return write_png_timed(output, path, &image, text, err);
 }
 
@@ -174,17 +215,20 @@ static int visualised_aovs(em_frame_output *output, em_pipeline *pipeline,
     int tile = 1;
     for (int a = 0; a < EM_AOV_COUNT; a++) {
         const em_aov_info *info = em_aov_describe((em_aov)a);
-        bool file = !output->request.exr && wants(output->request.aovs, (em_aov)a);
-        if (!file && !sheet)
+        bool file = !output->request.exr && wants(output->request.aovs, (em_aov)a) &&
+                    info->channel_count > 0;
+        bool tiled = sheet && in_sheet(output->request.aovs, (em_aov)a);
+        if (!file && !tiled)
             continue;
         em_pipeline_draw_aov(pipeline, (em_aov)a, true, state, &options->frame);
         read_output(output, pipeline);
         char path[4200];
         if (file && em_output_aov_path(frame_path, info->name, path, sizeof path))
             return em_error_set(err, EM_EXIT_OUTPUT, frame_path, 0, 0, "the file name is too long");
-        if (file && write_output_png(output, path, info->is_colour && options->frame.srgb, text, err))
+        if (file && write_output_png(output, path, info->is_colour && options->frame.srgb, false,
+                                     text, err))
             return -1;
-        if (sheet)
+        if (tiled)
             em_contact_sheet_put(&output->sheet, tile++, output->pixels, output->bit_depth, info->name);
     }
     return 0;
@@ -198,11 +242,27 @@ static int write_sheet(em_frame_output *output, long frame, const em_png_text *t
         return em_error_set(err, EM_EXIT_OUTPUT, output->request.contact_sheet, 0, 0,
                             "the file name is too long");
     em_png_image image = {output->sheet.rgba, output->sheet.width, output->sheet.height, 8, 1,
-                          output->request.png_level, output->request.png_filter};
+                          output->request.png_level, output->request.png_filter, 0};
     if (em_make_parent_folders(path, err) || write_png_timed(output, path, &image, text, err))
         return -1;
     output->sheet_written = true;
     return 0;
+}
+
+/* PNG output with id AOVs: frame_0007.ids.json beside the frame says what each id is. */
+static int write_id_manifest(em_frame_output *output, const char *frame_path, em_error *err)
+{
+    if (!em_frame_output_writes_ids(output) || !output->id_manifest || output->request.no_write)
+        return 0;
+    char path[4200];
+    size_t length;
+    if (em_output_aov_path(frame_path, "ids", path, sizeof path - 8) ||
+        (length = strlen(path)) < 4 || strcmp(path + length - 4, ".png") != 0)
+        return em_error_set(err, EM_EXIT_OUTPUT, frame_path, 0, 0, "the file name is too long");
+    strcpy(path + length - 4, ".json");
+    if (refuse_input(output, path, err))
+        return -1;
+    return em_write_file_atomically(path, output->id_manifest, strlen(output->id_manifest), err);
 }
 
 /* ---------------------------------------------------------------- EXR */
@@ -211,8 +271,8 @@ static int write_sheet(em_frame_output *output, long frame, const em_png_text *t
 static em_exr_metadata frame_metadata(const em_scene *scene, const em_frame_state *state,
                                       long frame)
 {
-    em_exr_metadata metadata = {"emerald " EM_VERSION, scene->file_path, frame, state->time,
-                                {0}, {0}};
+    em_exr_metadata metadata = {.software = "emerald " EM_VERSION, .scene = scene->file_path,
+                                .frame = frame, .time = state->time};
     memcpy(metadata.world_to_camera, state->camera.view, sizeof metadata.world_to_camera);
     memcpy(metadata.world_to_ndc, state->camera.view_projection, sizeof metadata.world_to_ndc);
     return metadata;
@@ -222,7 +282,21 @@ static void add_rgba_planes(em_exr_plane *planes, int *count, const float *rgba)
 {
     static const char *const names[4] = {"R", "G", "B", "A"};
     for (int c = 0; c < 4; c++)
-        planes[(*count)++] = (em_exr_plane){names[c], rgba + c, 4};
+        planes[(*count)++] = (em_exr_plane){names[c], rgba + c, 4, EM_EXR_COLOUR};
+}
+
+/* Cryptomatte layers from the instance and material ids just read. */
+static void add_cryptomatte_planes(em_frame_output *output, em_exr_plane *planes, int *count)
+{
+    size_t pixels = (size_t)output->width * output->height;
+    const em_aov sources[EM_CRYPTO_LAYERS] = {EM_AOV_INSTANCE, EM_AOV_MATERIAL};
+    for (int l = 0; l < EM_CRYPTO_LAYERS; l++) {
+        float *values = output->crypto_values + pixels * 4 * (size_t)l;
+        em_cryptomatte_fill(output->crypto, l, output->aov_values[sources[l]], 4, pixels, values);
+        for (int c = 0; c < EM_CRYPTO_CHANNELS; c++)
+            planes[(*count)++] = (em_exr_plane){output->crypto->layers[l].channel_names[c],
+                                                values + c, 4, EM_EXR_FLOAT32};
+    }
 }
 
 static void add_aov_planes(em_frame_output *output, em_pipeline *pipeline,
@@ -230,14 +304,17 @@ static void add_aov_planes(em_frame_output *output, em_pipeline *pipeline,
                            em_exr_plane *planes, int *count)
 {
     for (int a = 0; a < EM_AOV_COUNT; a++) {
-        if (!wants(output->request.aovs, (em_aov)a))
+        if (!reads_aov(output->request.aovs, (em_aov)a))
             continue;
         const em_aov_info *info = em_aov_describe((em_aov)a);
         em_pipeline_draw_aov(pipeline, (em_aov)a, false, state, &options->frame);
         read_float(output, pipeline, false, output->aov_values[a]);
-        for (int c = 0; c < info->channel_count; c++)
-            planes[(*count)++] = (em_exr_plane){info->channels[c], output->aov_values[a] + c, 4};
+        for (int c = 0; c < info->channel_count && wants(output->request.aovs, (em_aov)a); c++)
+            planes[(*count)++] =
+                (em_exr_plane){info->channels[c], output->aov_values[a] + c, 4, info->sample};
     }
+    if (wants(output->request.aovs, EM_AOV_CRYPTOMATTE) && output->crypto)
+        add_cryptomatte_planes(output, planes, count);
 }
 
 /* In a --mode view the EXR's R G B are the chosen buffer's raw values. */
@@ -266,12 +343,18 @@ static int write_exr_frame(em_frame_output *output, em_pipeline *pipeline,
         view_as_beauty(output, pipeline, state, options);
     else
         read_float(output, pipeline, true, output->beauty);
-    em_exr_plane planes[4 + 3 * EM_AOV_COUNT];
+    em_exr_plane planes[EM_EXR_MAX_PLANES_WRITTEN];
     int count = 0;
     add_rgba_planes(planes, &count, output->beauty);
     add_aov_planes(output, pipeline, state, options, planes, &count);
     em_exr_metadata metadata = frame_metadata(scene, state, frame);
-    em_exr_format format = {output->width, output->height, output->request.exr_half,
+    if (em_frame_output_writes_ids(output) && output->id_manifest)
+        metadata.attributes[metadata.attribute_count++] =
+            (em_exr_attribute){"emerald:ids", output->id_manifest};
+    if (wants(output->request.aovs, EM_AOV_CRYPTOMATTE) && output->crypto)
+        metadata.attribute_count += em_cryptomatte_attributes(
+            output->crypto, metadata.attributes + metadata.attribute_count);
+    em_exr_format format = {output->width, output->height, output->request.exr_precision,
                             output->request.exr_compression};
     if (output->request.no_write)
         return 0;
@@ -304,15 +387,15 @@ static int add_pending_file(em_frame_output *output, const void *pixels, em_erro
     if (!output->request.exr) {
         em_png_image image = {pixels, output->width, output->height, output->bit_depth,
                               output->pending.srgb, output->request.png_level,
-                              output->request.png_filter};
+                              output->request.png_filter, output->pending.alpha};
         return em_write_batch_add_png(output->batch, output->pending.path, &image, true,
                                 &output->pending.text, err);
     }
     static const char *const names[4] = {"R", "G", "B", "A"};
     em_exr_plane planes[4];
     for (int c = 0; c < 4; c++)
-        planes[c] = (em_exr_plane){names[c], (const float *)pixels + c, 4};
-    em_exr_format format = {output->width, output->height, output->request.exr_half,
+        planes[c] = (em_exr_plane){names[c], (const float *)pixels + c, 4, EM_EXR_COLOUR};
+    em_exr_format format = {output->width, output->height, output->request.exr_precision,
                             output->request.exr_compression};
     return em_write_batch_add_exr(output->batch, output->pending.path, &format, planes, 4, true,
                             &output->pending.metadata, err);
@@ -378,6 +461,7 @@ static int capture_plain_frame(em_frame_output *output, em_pipeline *pipeline,
     snprintf(output->pending.path, sizeof output->pending.path, "%s", path);
     output->pending.text = *text;
     output->pending.srgb = options->frame.srgb;
+    output->pending.alpha = options->frame.transparent && options->frame.mode != EM_MODE_VIEW;
     output->pending.metadata = frame_metadata(scene, state, frame);
     output->next_set ^= 1;
     return 0;
@@ -417,10 +501,14 @@ static int write_frame_files(em_frame_output *output, em_pipeline *pipeline,
         read_output(output, pipeline);
     bool beauty_is_colour = options->frame.mode != EM_MODE_VIEW ||
                             em_aov_describe((em_aov)options->frame.view_aov)->is_colour;
-    if (!output->request.exr && write_output_png(output, path, beauty_is_colour && options->frame.srgb, &text, err))
+    bool alpha = options->frame.transparent && options->frame.mode != EM_MODE_VIEW;
+    if (!output->request.exr &&
+        write_output_png(output, path, beauty_is_colour && options->frame.srgb, alpha, &text, err))
         return -1;
     if (sheet)
         em_contact_sheet_put(&output->sheet, 0, output->pixels, output->bit_depth, beauty_label(options));
+    if (!output->request.exr && write_id_manifest(output, path, err))
+        return -1;
     if (output->request.exr && write_exr_frame(output, pipeline, state, scene, options, frame, path, err))
         return -1;
     if (visualised_aovs(output, pipeline, state, options, path, &text, sheet, err))
@@ -432,6 +520,7 @@ void em_frame_output_free(em_frame_output *output)
 {
     free(output->pixels);
     free(output->beauty);
+    free(output->crypto_values);
     for (int a = 0; a < EM_AOV_COUNT; a++)
         free(output->aov_values[a]);
     em_contact_sheet_free(&output->sheet);

@@ -8,6 +8,7 @@
 
 #include "aov.h"
 #include "contact_sheet.h"
+#include "cryptomatte.h"
 #include "error.h"
 #include "exr.h"
 #include "frame.h"
@@ -21,7 +22,7 @@ typedef struct {
     const char *pattern;       /* -o */
     bool exr;                  /* the pattern ends in .exr */
     unsigned aovs;             /* bits by em_aov */
-    bool exr_half;
+    em_exr_precision exr_precision;
     em_exr_compression exr_compression;
     const char *contact_sheet; /* pattern or file; NULL for none */
     int png_level;             /* zlib level of PNG files */
@@ -51,9 +52,13 @@ typedef struct {
         em_png_text text;
         em_exr_metadata metadata;
         bool srgb;
+        bool alpha;
     } pending;
     int next_set;
     em_timer *timer;           /* read-back, encode and write times go here; may be NULL */
+    const char *id_manifest;   /* JSON (the caller's): the EXR's emerald:ids, PNG's .ids.json */
+    const em_cryptomatte *crypto; /* the caller's, with --aov cryptomatte */
+    float *crypto_values;         /* its layers: 4 floats a pixel each, layer after layer */
 } em_frame_output;
 
 int em_frame_output_init(em_frame_output *output, const em_output_request *request,
@@ -66,6 +71,11 @@ int em_frame_output_protect(em_frame_output *output, const char *const *paths, i
 
 /* Whether the frame needs the G-buffer for what it writes (AOVs or a contact sheet). */
 bool em_frame_output_needs_gbuffer(const em_frame_output *output);
+/* Whether it writes an id, motion or Cryptomatte AOV (the geometry pass fills those
+ * targets only then). */
+bool em_frame_output_needs_ids(const em_frame_output *output);
+/* Whether it writes id AOVs (which carry a manifest). */
+bool em_frame_output_writes_ids(const em_frame_output *output);
 
 /* Reads back the frame the pipeline just rendered and hands its files to the writer
  * thread; an error of an earlier frame's writing may come back here. */

@@ -9,6 +9,7 @@
 #include <stddef.h>
 
 #include "emerald.h"
+#include "exr.h"
 
 
 typedef struct {
@@ -16,7 +17,13 @@ typedef struct {
     const char *channels[3];  /* EXR channel names, NULL-padded */
     int channel_count;
     bool is_colour;           /* gets the file's transfer function in PNG visualisations */
+    em_exr_sample sample;     /* its EXR channels' kind: colour (half), data (float), ids */
+    bool on_request;          /* in the contact sheet only when --aov names it */
+    bool needs_ids;           /* read from the id and motion targets */
 } em_aov_info;
+
+/* What "all" means: every AOV but cryptomatte (EXR layers, not a G-buffer quantity). */
+#define EM_AOV_ALL (((1u << EM_AOV_COUNT) - 1) & ~(1u << EM_AOV_CRYPTOMATTE))
 
 const em_aov_info *em_aov_describe(em_aov aov);
 

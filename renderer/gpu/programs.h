@@ -12,6 +12,7 @@
 typedef struct {
     GLint model, normal_matrix, view_projection;
     GLint has_diffuse_map, has_specular_map, has_normal_map, diffuse_color, shininess;
+    GLint ids, frame_size, next_model, next_view_projection; /* id and motion targets */
 } em_material_uniforms;
 
 /* Lighting uniforms (shaders/shading.glsl), shared by the lighting and forward programs. */
@@ -41,13 +42,13 @@ typedef struct {
     GLint flat_model, flat_view_projection, flat_color;
 
     GLuint resolve;
-    GLint resolve_exposure_scale, resolve_tonemap, resolve_srgb;
+    GLint resolve_exposure_scale, resolve_tonemap, resolve_srgb, resolve_keep_alpha;
 
     GLuint floor; /* --mode floor, the benchmark's reference */
 
     GLuint buffer;
     GLint buffer_which, buffer_visualise, buffer_srgb, buffer_view, buffer_bounds,
-        buffer_depth_range, buffer_far, buffer_shininess_range;
+        buffer_depth_range, buffer_far, buffer_shininess_range, buffer_motion_range;
 } em_programs;
 
 
