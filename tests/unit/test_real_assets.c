@@ -60,10 +60,10 @@ static void write_scene(const char *scene_name, const char *model)
 }
 
 /* The value of an EXR channel at pixel (x, y), or NAN. */
-static double exr_value(const em_exr_image *image, const char *channel, int x, int y)
+static double exr_value(const em_image *image, const char *channel, int x, int y)
 {
-    const em_exr_channel *c = em_exr_find_channel(image, channel);
-    return c ? c->values[(size_t)y * image->width + x] : NAN;
+    int c = em_image_find_channel(image, channel);
+    return c >= 0 ? image->channels[c].values[(size_t)y * image->width + x] : NAN;
 }
 
 /* ---------------------------------------------------------------- tangent handedness */
@@ -91,7 +91,7 @@ static void test_mirrored_normal_map(void)
                          folder, WIDTH, HEIGHT, folder);
     char path[1024];
     snprintf(path, sizeof path, "%s/n.exr", folder);
-    em_exr_image image = {0};
+    em_image image = {0};
     em_error err = {0};
     TAP_OK(rc == 0 && em_exr_read(path, &image, &err) == 0,
            "the mirrored quads render to an EXR with a normal AOV (%d)", rc);
@@ -114,7 +114,7 @@ static void test_mirrored_normal_map(void)
              "mirrored quad: N.Y equal, the bitangent follows the handedness (%.3f, %.3f)",
              right[1], left[1]);
     TAP_NEAR(right[2], left[2], 0.02, "mirrored quad: N.Z equal");
-    em_exr_image_free(&image);
+    em_image_free(&image);
 }
 
 /* ---------------------------------------------------------------- alpha cut-outs */
@@ -142,7 +142,7 @@ static const char HALF_OBJ[] =
 
 /* Renders scene_name to an EXR with the given options and reads it. */
 static int render_exr(const char *scene_name, const char *options, const char *exr_name,
-                      em_exr_image *image)
+                      em_image *image)
 {
     int rc = run_emerald("render %s/%s -s %dx%d --ssao off -q %s -o %s/%s", folder, scene_name,
                          WIDTH, HEIGHT, options, folder, exr_name);
@@ -168,7 +168,7 @@ static void expect_left_half_cut(const char *scene_name, const char *what)
         {"--aov albedo,normal", "normal AOV", "N.Z", 1.0},
     };
     for (size_t r = 0; r < sizeof runs / sizeof runs[0]; r++) {
-        em_exr_image image;
+        em_image image;
         char exr[256];
         snprintf(exr, sizeof exr, "%s-%zu.exr", scene_name, r);
         TAP_OK(render_exr(scene_name, runs[r].options, exr, &image) == 0, "%s (%s) renders",
@@ -177,7 +177,7 @@ static void expect_left_half_cut(const char *scene_name, const char *what)
                  "%s (%s): the left half is cut away (%s)", what, runs[r].mode, runs[r].channel);
         TAP_NEAR(exr_value(&image, runs[r].channel, rx, ry), runs[r].covered, 1e-3,
                  "%s (%s): the right half is drawn (%s)", what, runs[r].mode, runs[r].channel);
-        em_exr_image_free(&image);
+        em_image_free(&image);
     }
 }
 
@@ -260,7 +260,7 @@ static void test_gltf_material(void)
                     "\"alphaMode\":\"MASK\",\"alphaCutoff\":0.6}");
     write_scene("gltf.txt", "half.gltf");
     expect_left_half_cut("gltf.txt", "glTF alphaMode MASK, alphaCutoff 0.6");
-    em_exr_image image;
+    em_image image;
     TAP_OK(render_exr("gltf.txt", "--aov albedo,specular,shininess,emission", "pbr.exr",
                       &image) == 0,
            "the glTF quad renders with its material AOVs");
@@ -273,7 +273,7 @@ static void test_gltf_material(void)
     TAP_NEAR(exr_value(&image, "specular.Y", x, y), 0.04, 0.005, "metallic 0: specular F0 0.04");
     TAP_NEAR(exr_value(&image, "emission.R", x, y), 0.25, 0.002, "emission AOV: R factor");
     TAP_NEAR(exr_value(&image, "emission.G", x, y), 0.5, 0.002, "emission AOV: G factor");
-    em_exr_image_free(&image);
+    em_image_free(&image);
 }
 
 /* ---------------------------------------------------------------- OBJ Ks and Ke */
@@ -290,7 +290,7 @@ static void test_obj_factors(void)
     project((const float[]){1, 0, 0}, &x, &y);
     const char *modes[2] = {"--aov specular", "--mode forward"};
     for (int m = 0; m < 2; m++) {
-        em_exr_image image;
+        em_image image;
         char exr[64];
         snprintf(exr, sizeof exr, "ke%d.exr", m);
         TAP_OK(render_exr("ke.txt", modes[m], exr, &image) == 0, "the Ke quad renders (%s)",
@@ -299,18 +299,18 @@ static void test_obj_factors(void)
         TAP_NEAR(exr_value(&image, "G", x, y), 0.25, 0.002, "Ke is added unlit: G (%s)", modes[m]);
         if (m == 0)
             TAP_NEAR(exr_value(&image, "specular.Y", x, y), 0.0, 1e-4, "Ks 0: no specular");
-        em_exr_image_free(&image);
+        em_image_free(&image);
     }
     write_half_obj("ks.obj", "ks.mtl", "newmtl surface\nKd 0.5 0.5 0.5\nKs 0.5 0.5 0.5\nNs 0\n");
     write_scene("ks.txt", "ks.obj");
-    em_exr_image image;
+    em_image image;
     TAP_OK(render_exr("ks.txt", "--aov specular,shininess", "ks.exr", &image) == 0,
            "the Ks 0.5 quad renders");
     TAP_NEAR(exr_value(&image, "specular.Y", x, y), 0.5 * srgb_encode(0.5), 0.005,
              "Ks 0.5 scales the original's specular (the stored diffuse red)");
     TAP_NEAR(exr_value(&image, "shininess.Y", x, y), 86.0 / 3.0, 0.05,
              "Ns 0: the original's 86 / 3");
-    em_exr_image_free(&image);
+    em_image_free(&image);
 }
 
 /* ---------------------------------------------------------------- model tone map */

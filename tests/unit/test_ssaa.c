@@ -13,7 +13,7 @@
 
 static const char *folder;
 
-static int render(const char *options, const char *name, em_exr_image *image)
+static int render(const char *options, const char *name, em_image *image)
 {
     int rc = run_emerald("render scenes/demo.txt -f 60 --ssao off -q --aov albedo,normal %s "
                          "-o %s/%s",
@@ -31,11 +31,12 @@ static double clamp01(double x)
 }
 
 /* PSNR (peak 1, values clamped to 0..1) of small's channel against big's box-filtered. */
-static double psnr_filtered(const em_exr_image *small, const em_exr_image *big,
+static double psnr_filtered(const em_image *small, const em_image *big,
                             const char *channel)
 {
-    const em_exr_channel *s = em_exr_find_channel(small, channel);
-    const em_exr_channel *b = em_exr_find_channel(big, channel);
+    int si = em_image_find_channel(small, channel), bi = em_image_find_channel(big, channel);
+    const em_image_channel *s = si >= 0 ? &small->channels[si] : NULL;
+    const em_image_channel *b = bi >= 0 ? &big->channels[bi] : NULL;
     if (!s || !b || small->width != W || big->width != W * N)
         return 0;
     double squared = 0;
@@ -53,11 +54,12 @@ static double psnr_filtered(const em_exr_image *small, const em_exr_image *big,
 }
 
 /* Largest difference of small's channel from big's sample (N/2, N/2) of each block. */
-static double sampled_difference(const em_exr_image *small, const em_exr_image *big,
+static double sampled_difference(const em_image *small, const em_image *big,
                                  const char *channel)
 {
-    const em_exr_channel *s = em_exr_find_channel(small, channel);
-    const em_exr_channel *b = em_exr_find_channel(big, channel);
+    int si = em_image_find_channel(small, channel), bi = em_image_find_channel(big, channel);
+    const em_image_channel *s = si >= 0 ? &small->channels[si] : NULL;
+    const em_image_channel *b = bi >= 0 ? &big->channels[bi] : NULL;
     if (!s || !b || small->width != W || big->width != W * N)
         return INFINITY;
     double worst = 0;
@@ -108,7 +110,7 @@ int main(void)
         TAP_OK(0, "cannot make a temporary folder");
         return tap_done();
     }
-    em_exr_image small, big, plain;
+    em_image small, big, plain;
     TAP_OK(render("-s 320x180 --ssaa 4 --exr-float", "small.exr", &small) == 0 &&
                small.width == W && small.height == H,
            "--ssaa 4 renders a 320x180 EXR");
@@ -130,9 +132,9 @@ int main(void)
                        folder) == 2,
            "--ssaa 5 is a usage error (exit 2)");
     test_scene_key();
-    em_exr_image_free(&small);
-    em_exr_image_free(&big);
-    em_exr_image_free(&plain);
+    em_image_free(&small);
+    em_image_free(&big);
+    em_image_free(&plain);
     remove_temp_folder(folder);
     return tap_done();
 }
