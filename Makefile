@@ -9,6 +9,8 @@
 #                        for FUZZ_SECONDS (60) seconds; needs `install-deps.sh --fuzz`
 #   make valgrind        a short render under valgrind; fails on a definite leak or an
 #                        invalid access outside the GL driver (tests/valgrind.supp)
+#   make farm-check      a one-node Slurm cluster on localhost renders job arrays through
+#                        scripts/render-slurm.sh; needs `install-deps.sh --farm`
 
 CC      ?= cc
 PREFIX  ?= /usr/local
@@ -51,7 +53,8 @@ else
 TARGET := emerald
 endif
 
-.PHONY: all check unit install clean deps demo golden-check golden-update bench fuzz valgrind
+.PHONY: all check unit install clean deps demo golden-check golden-update bench fuzz valgrind \
+        farm-check
 all: $(TARGET)
 
 $(TARGET): $(BUILD)/cli/main.o $(CLI_LIB_OBJ) $(LIB)
@@ -156,6 +159,12 @@ valgrind: $(TARGET)
 	@mkdir -p $(BUILD)/valgrind
 	valgrind $(VALGRIND_FLAGS) ./$(TARGET) render scenes/demo.txt -s 64x36 -f 0-1 \
 	    -o $(BUILD)/valgrind/v_#.png
+
+# A real Slurm run (scripts/farm-check.sh): munged, slurmctld and slurmd on localhost with
+# a generated configuration in a temporary folder; `--array=0-3` and `--array=1-4` jobs of
+# scripts/render-slurm.sh must write the bytes of a serial run. Daemons always stopped.
+farm-check: $(TARGET)
+	EMERALD=$(abspath $(TARGET)) sh scripts/farm-check.sh
 
 demo: $(TARGET)
 	./$(TARGET) render scenes/demo.txt -f 0-239 -o out/demo/frame_####.png

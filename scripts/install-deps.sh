@@ -4,16 +4,19 @@
 #   --fuzz      also what `make fuzz` needs: clang and its libFuzzer/sanitizer runtime
 #               (nothing else in the build or in `make check` uses clang)
 #   --valgrind  also valgrind, for `make valgrind`
+#   --farm      also Slurm (slurmctld, slurmd, sbatch) and munge, for `make farm-check`
 set -eu
 
 FUZZ_PACKAGES="clang libclang-rt-14-dev"
 VALGRIND_PACKAGES="valgrind"
+FARM_PACKAGES="slurm-wlm munge"
 EXTRA_PACKAGES=""
 for arg in "$@"; do
     case "$arg" in
         --fuzz) EXTRA_PACKAGES="$EXTRA_PACKAGES $FUZZ_PACKAGES" ;;
         --valgrind) EXTRA_PACKAGES="$EXTRA_PACKAGES $VALGRIND_PACKAGES" ;;
-        *) echo "usage: install-deps.sh [--fuzz] [--valgrind]" >&2; exit 2 ;;
+        --farm) EXTRA_PACKAGES="$EXTRA_PACKAGES $FARM_PACKAGES" ;;
+        *) echo "usage: install-deps.sh [--fuzz] [--valgrind] [--farm]" >&2; exit 2 ;;
     esac
 done
 
