@@ -21,6 +21,7 @@
 #include "job.h"
 #include "render.h"
 #include "render_args.h"
+#include "signals.h"
 #include "timing.h"
 
 static void print_settings(const em_render_request *r, const em_context *context,
@@ -109,6 +110,17 @@ static long selected_count(const frame_loop *loop)
     return count;
 }
 
+/* 0, or 128 + the signal that stopped the loop once the frames begun were written. */
+static int stop_status(long written)
+{
+    int signal_number = em_signals_caught();
+    if (!signal_number)
+        return 0;
+    fprintf(stderr, "emerald: %s: stopped after %ld frames, each written and logged\n",
+            em_signal_name(signal_number), written);
+    return 128 + signal_number;
+}
+
 static int render_frames(frame_loop *loop)
 {
     em_progress progress;
@@ -118,7 +130,7 @@ static int render_frames(frame_loop *loop)
     long culled = 0, drawn = 0;
     bool need_gbuffer = em_frame_output_needs_gbuffer(loop->output);
     em_error err = {0};
-    for (long i = 0, frame; i < loop->frames->frame_count; i++) {
+    for (long i = 0, frame; i < loop->frames->frame_count && !em_signals_caught(); i++) {
         if (!frame_selected(loop, i, &frame))
             continue;
         if (render_one(loop, frame, need_gbuffer, &err)) {
@@ -138,7 +150,7 @@ static int render_frames(frame_loop *loop)
         return err.exit_code;
     }
     print_summary(loop, done, em_now_seconds() - start, culled, drawn);
-    return 0;
+    return stop_status(done);
 }
 
 /* Runs the frames with the timer and logs of --timings / --trace. */
@@ -153,16 +165,19 @@ static int render_logged(const em_render_request *r, frame_loop *loop, em_pipeli
         return err.exit_code;
     }
     em_timer_init(&timer, timed, r->timings_sync);
+    em_signals_catch(); /* after this, a stop keeps the logs: nothing is left half-written */
     loop->pipeline = pipeline;
     loop->timer = &timer;
     loop->log = &log;
     loop->output->timer = &timer;
     int status = render_frames(loop);
     em_timer_destroy(&timer);
-    if (em_timing_log_close(&log, status == 0, &err) && status == 0) {
+    bool stopped = status > 128;
+    if (em_timing_log_close(&log, status == 0 || stopped, &err) && (status == 0 || stopped)) {
         em_error_print(&err);
         status = err.exit_code;
     }
+    em_signals_release();
     return status;
 }
 

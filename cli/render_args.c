@@ -115,7 +115,8 @@ static const char RENDER_HELP[] =
     "  -h, --help              show this help\n"
     "\n"
     "Exit status: 0 done, 2 usage error, 3 bad scene/model, 4 cannot write output,\n"
-    "5 no usable OpenGL context. See emerald(1) and emerald-scene(5).\n";
+    "5 no usable OpenGL context, 128+N stopped by signal N (SIGTERM 143, SIGINT 130,\n"
+    "SIGHUP 129) once the frame in flight is written and logged. See emerald(1).\n";
 
 enum {
     OPT_SSAO = 256, OPT_SSAO_SAMPLES, OPT_SSAO_RADIUS, OPT_SSAO_BIAS, OPT_SSAO_BLUR,
