@@ -44,15 +44,18 @@ static const char COMPARE_HELP[] =
     "                         yellow, to white at the max error (so both T and the\n"
     "                         worst pixel show)\n"
     "      --json             print the figures as one JSON object instead\n"
+    "      --idiff-exit       exit as idiff does: 0 pass, 1 warning, 2 failure, 3 size\n"
+    "                         or channel mismatch, 4 unreadable image or --diff file\n"
     "  -q, --quiet            print nothing (--json still prints its object)\n"
     "  -h, --help             show this help\n"
     "\n"
-    "Exit status: 0 pass (also with a warning), 1 fail, 2 usage error, 3 unreadable\n"
-    "image or a size/channel mismatch, 4 cannot write the --diff file. See emerald(1).\n";
+    "Exit status: 0 pass (also with a warning, which is printed), 1 fail, 2 usage error,\n"
+    "3 unreadable image or a size/channel mismatch, 4 cannot write the --diff file;\n"
+    "with --idiff-exit idiff's codes instead. See emerald(1).\n";
 
 enum {
     OPT_FAIL = 256, OPT_FAIL_PERCENT, OPT_HARD_FAIL, OPT_WARN, OPT_WARN_PERCENT, OPT_CHANNELS,
-    OPT_DIFF, OPT_JSON,
+    OPT_DIFF, OPT_JSON, OPT_IDIFF_EXIT,
 };
 
 /* The idiff spellings (--failpercent ...) are accepted too. */
@@ -68,6 +71,7 @@ static const struct option COMPARE_OPTIONS[] = {
     {"channels", required_argument, 0, OPT_CHANNELS},
     {"diff", required_argument, 0, OPT_DIFF},
     {"json", no_argument, 0, OPT_JSON},
+    {"idiff-exit", no_argument, 0, OPT_IDIFF_EXIT},
     {"quiet", no_argument, 0, 'q'},
     {"help", no_argument, 0, 'h'},
     {0, 0, 0, 0},
@@ -80,6 +84,7 @@ typedef struct {
     double hard_fail, warn, warn_percent;
     const char *channels, *diff_path;
     bool json, quiet;
+    bool idiff_exit; /* idiff's exit codes (idiff_status) */
 } compare_options;
 
 #define MAX_THRESHOLD 1e30
@@ -155,6 +160,9 @@ static int take_option(int code, const char *value, compare_options *options)
         return check_diff_path(value);
     case OPT_JSON:
         options->json = true;
+        return 0;
+    case OPT_IDIFF_EXIT:
+        options->idiff_exit = true;
         return 0;
     default: /* 'q' */
         options->quiet = true;
@@ -374,6 +382,35 @@ static void print_json(const compare_options *options, const compare_result *res
     printf("\"result\": \"%s\"}\n", VERDICT_NAMES[result->verdict]);
 }
 
+/* ------------------------------------------------------------------ exit status */
+
+/* idiff's codes (OpenImageIO): 0 pass, 1 warning, 2 failure, 3 the images cannot be
+ * compared (size, or here channels too), 4 a file cannot be read or written. */
+enum { IDIFF_OK, IDIFF_WARNING, IDIFF_FAILURE, IDIFF_SIZE, IDIFF_FILE };
+
+/* status: emerald's; stage: where it came from (loading, comparing, done). */
+static int idiff_status(int status, int stage, const compare_result *result)
+{
+    if (status == 0)
+        return result->verdict == FAILURE   ? IDIFF_FAILURE
+               : result->verdict == WARNING ? IDIFF_WARNING
+                                            : IDIFF_OK;
+    if (stage == 0 || status == EM_EXIT_OUTPUT)
+        return IDIFF_FILE;
+    return IDIFF_SIZE;
+}
+
+/* Emerald's codes pass a warning with 0, so it is said on stderr too. */
+static void warn_if_warning(const compare_options *options, const compare_result *result)
+{
+    if (result->verdict != WARNING || options->quiet)
+        return;
+    fprintf(stderr, "emerald: warning: %s, %s: %.4g%% of the pixels differ by more than %g "
+                    "(at most %g%% allowed)\n", options->paths[0], options->paths[1],
+            100.0 * (double)result->over_warn / (double)result->diff.pixels, options->warn,
+            options->warn_percent);
+}
+
 /* ------------------------------------------------------------------ the command */
 
 int em_command_compare(int argc, char **argv)
@@ -386,7 +423,7 @@ int em_command_compare(int argc, char **argv)
     memset(images, 0, sizeof images);
     status = load_images(&options, images);
     if (status)
-        return status;
+        return options.idiff_exit ? idiff_status(status, 0, NULL) : status;
     compare_result result;
     memset(&result, 0, sizeof result);
     status = compare_images(&options, images, &result);
@@ -395,8 +432,11 @@ int em_command_compare(int argc, char **argv)
             print_json(&options, &result);
         else if (!options.quiet)
             print_text(&options, &result);
+        warn_if_warning(&options, &result);
         status = result.verdict == FAILURE ? EM_EXIT_COMPARE_FAILED : EM_EXIT_OK;
     }
+    if (options.idiff_exit)
+        status = idiff_status(status == EM_EXIT_COMPARE_FAILED ? 0 : status, 1, &result);
     em_image_diff_free(&result.diff);
     em_image_free(&images[0]);
     em_image_free(&images[1]);

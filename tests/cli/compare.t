@@ -197,4 +197,23 @@ else
     skip "render does not write EXR yet: $(head -n 1 "$tmp/exr.err")" 12
 fi
 
+# ------------------------------------------------------------------ --idiff-exit
+compare 0 "--idiff-exit: identical images pass with 0" a.png a.png --idiff-exit
+compare 1 "--idiff-exit: a warning exits 1, as in idiff" a.png b.png --fail 0.05 --warn 0.01 --idiff-exit
+compare 2 "--idiff-exit: a failure exits 2, as in idiff" a.png b.png --idiff-exit
+compare 3 "--idiff-exit: a size mismatch exits 3, as in idiff" a.png small.png --idiff-exit
+compare 4 "--idiff-exit: an unreadable image exits 4, as in idiff" a.png text.png --idiff-exit
+compare 4 "--idiff-exit: a missing image exits 4" a.png missing.png --idiff-exit
+compare 2 "--idiff-exit: a usage error is still 2" a.png --idiff-exit
+compare 0 "without --idiff-exit a warning exits 0 ..." a.png b.png --fail 0.05 --warn 0.01
+like "$ERR" '^emerald: warning: a\.png, b\.png: 0\.5% of the pixels differ by more than 0\.01' \
+    "... and says so on stderr"
+compare 0 "a warning under -q" a.png b.png --fail 0.05 --warn 0.01 -q
+empty "$ERR" "-q: the warning is silenced too"
+compare 1 "without --idiff-exit a failure is 1" a.png b.png
+compare 3 "without --idiff-exit a size mismatch is 3" a.png small.png
+compare 3 "without --idiff-exit an unreadable image is 3" a.png text.png
+"$EMERALD" compare --help >"$OUT"
+like "$OUT" '^ +--idiff-exit +exit as idiff does: 0 pass, 1 warning, 2 failure, 3 size' "--help lists --idiff-exit"
+
 done_testing
