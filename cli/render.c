@@ -22,6 +22,7 @@
 #include "render.h"
 #include "render_args.h"
 #include "signals.h"
+#include "size_limits.h"
 #include "timing.h"
 
 static void print_settings(const em_render_request *r, const em_context *context,
@@ -193,8 +194,10 @@ static int render_on_gpu(const em_render_request *r, frame_loop *loop)
     }
     print_settings(r, &context, loop->options, loop->scene, loop->frames->frame_count);
     em_pipeline pipeline;
+    memset(&pipeline, 0, sizeof pipeline);
     int status;
-    if (em_pipeline_create(&pipeline, loop->options, loop->assets,
+    if (em_limits_check_targets(loop->options, &err) ||
+        em_pipeline_create(&pipeline, loop->options, loop->assets,
                            em_scene_light_count(loop->scene), &err)) {
         em_error_print(&err);
         status = err.exit_code;
@@ -256,6 +259,8 @@ int em_render_measure(const em_render_request *request, em_job *job, long warmup
     em_timer timer;
     int failed = em_timing_log_open(log, NULL, NULL, &err) ||
                  em_timing_log_keep_rows(log, repeat * job->frames.frame_count, &err) ||
+                 em_limits_check_memory(&job->options, &output_request, &err) ||
+                 em_limits_check_targets(&job->options, &err) ||
                  em_frame_output_init(&output, &output_request, &job->options, &err);
     if (!failed && em_pipeline_create(&pipeline, &job->options, &job->assets,
                                       em_scene_light_count(&job->scene), &err) == 0) {
@@ -289,6 +294,11 @@ int em_command_render(int argc, char **argv)
         return status;
     em_error err = {0};
     em_frame_output output;
+    if (em_limits_check_memory(&job.options, &request.output, &err)) {
+        em_error_print(&err);
+        em_job_free(&job);
+        return err.exit_code;
+    }
     if (em_frame_output_init(&output, &request.output, &job.options, &err) ||
         protect_inputs(&output, &job, &err)) {
         em_error_print(&err);

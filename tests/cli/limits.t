@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# A frame size that cannot work is refused at once with exit 2, before any buffer is
+# allocated, naming the size asked for and the limit: the driver's largest texture (a
+# proxy-texture check, under the GL limits) and the memory available (ulimit -v here,
+# MemAvailable and the cgroup's memory.max elsewhere). Sizes that fit still render.
+source "$(dirname "$0")/tap.sh"
+
+write_quad_scene "$tmp/quad"
+SCENE="$tmp/quad/scene.txt"
+
+# ------------------------------------------------------------------ the driver's limit
+is_exit 2 "-s 12000x12000: over what llvmpipe takes for one RGBA32F texture" \
+    -- "$EMERALD" render "$SCENE" -s 12000x12000 -o "$tmp/big/f.png"
+like "$ERR" '^emerald: error: --size 12000x12000: the driver refuses a 12000x12000 GL_RGBA32F .*target \([0-9.]+ GiB\); at this width it takes at most 12000x[0-9]+$' \
+    "the message names the size and the largest one the driver takes"
+ok $([ ! -e "$tmp/big" ] && echo 0 || echo 1) "nothing is written"
+is_exit 2 "sweep --set size=12000x12000 is refused the same way" \
+    -- "$EMERALD" sweep "$SCENE" --set size=64x36,12000x12000 --repeat 1 --warmup 0
+like "$ERR" '^emerald: error: --size 12000x12000: the driver refuses' "sweep: the message names the size"
+
+# ------------------------------------------------------------------ memory
+# 8000x8000 is within every GL limit of llvmpipe but needs about 5.5 GiB
+if (ulimit -v 4000000 && "$EMERALD" --version) >/dev/null 2>&1; then
+    is_exit 2 "-s 8000x8000 under ulimit -v 4000000: not enough memory" \
+        -- bash -c 'ulimit -v 4000000 && exec "$0" render "$1" -s 8000x8000 -o "$2"' \
+        "$EMERALD" "$SCENE" "$tmp/mem/f.png"
+    like "$ERR" '^emerald: error: --size 8000x8000: the render targets and frame buffers need about 5\.[0-9]+ GiB, but [0-3]\.[0-9]+ GiB of memory is available \(left under ulimit -v\)$' \
+        "the message names both numbers and where the limit comes from"
+    ok $([ ! -e "$tmp/mem" ] && echo 0 || echo 1) "nothing is written"
+    is_exit 0 "a small frame under the same ulimit -v renders" \
+        -- bash -c 'ulimit -v 4000000 && exec "$0" render "$1" -q -s 64x36 -o "$2"' \
+        "$EMERALD" "$SCENE" "$tmp/small/f.png"
+else
+    skip "this build cannot start under ulimit -v (a sanitizer build reserves more)" 4
+fi
+
+# ------------------------------------------------------------------ what fits
+is_exit 0 "a 16384x8 frame (the longest side) still renders" \
+    -- "$EMERALD" render "$SCENE" -q -s 16384x8 -o "$tmp/wide.png"
+is_png "$tmp/wide.png" 16384x8 "the wide frame is written"
+
+done_testing
