@@ -1,13 +1,15 @@
 /* path: `emerald path SCENE --dump FILE.csv`: the camera of every frame as CSV, computed
  * exactly as `emerald render` places it, without any GL work. */
-#include <errno.h>
 #include <stdio.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "commands.h"
 #include "job.h"
+#include "output_file.h"
+#include "shortest_float.h"
 
+/* Each number the shortest text that reads back to the same float: 0.1, not
+ * 0.100000001. */
 static void write_rows(FILE *file, em_job *job)
 {
     fputs("frame,time,position_x,position_y,position_z,target_x,target_y,target_z\n", file);
@@ -16,35 +18,31 @@ static void write_rows(FILE *file, em_job *job)
         em_frame_evaluate(&job->state, &job->scene, &job->assets, &job->camera, &job->options,
                           frame);
         const em_camera *c = &job->state.camera;
-        fprintf(file, "%ld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", frame, job->state.time,
-                c->position[0], c->position[1], c->position[2], c->target[0], c->target[1],
-                c->target[2]);
+        const float values[7] = {(float)job->state.time, c->position[0], c->position[1],
+                                 c->position[2], c->target[0], c->target[1], c->target[2]};
+        fprintf(file, "%ld", frame);
+        for (int v = 0; v < 7; v++) {
+            char text[32];
+            em_format_shortest_float(values[v], text, sizeof text);
+            fprintf(file, ",%s", text);
+        }
+        fputc('\n', file);
     }
 }
 
-/* Written to a temporary name and renamed, like frames. */
+/* Written to a temporary name and renamed, like frames; folders are created. */
 static int dump(const char *path, em_job *job)
 {
     if (strcmp(path, "-") == 0) {
         write_rows(stdout, job);
         return fflush(stdout) == 0 ? 0 : EM_EXIT_OUTPUT;
     }
-    char temporary[4200];
-    snprintf(temporary, sizeof temporary, "%s.tmp%ld", path, (long)getpid());
-    FILE *file = fopen(temporary, "w");
-    if (!file) {
-        fprintf(stderr, "emerald: error: %s: cannot write: %s\n", path, strerror(errno));
-        return EM_EXIT_OUTPUT;
-    }
-    write_rows(file, job);
-    int failed = ferror(file);
-    failed |= fclose(file) != 0;
-    if (failed || rename(temporary, path) != 0) {
-        fprintf(stderr, "emerald: error: %s: cannot write: %s\n", path, strerror(errno));
-        remove(temporary);
-        return EM_EXIT_OUTPUT;
-    }
-    return 0;
+    em_output_file out;
+    int status = em_output_file_open(&out, path);
+    if (status)
+        return status;
+    write_rows(out.file, job);
+    return em_output_file_close(&out, true);
 }
 
 int em_command_path(int argc, char **argv)

@@ -10,6 +10,7 @@
 #include "args.h"
 #include "commands.h"
 #include "context.h"
+#include "output_file.h"
 #include "render.h"
 
 #define MAX_SETS 8
@@ -31,6 +32,7 @@ static const char SWEEP_HELP[] =
     "      --repeat N          times each combination's frames are timed (default 3)\n"
     "      --warmup N          untimed renders of its first frame before (default 1)\n"
     "      --csv FILE          write the table to FILE instead of standard output\n"
+    "                          (folders created; renamed into place when complete)\n"
     "  -h, --help              show this help\n"
     "Any other option is passed to every render unchanged.\n"
     "\n"
@@ -282,14 +284,11 @@ int em_command_sweep(int argc, char **argv)
     sweep_request s;
     int status = parse_sweep_arguments(argc, argv, &s);
     if (status < 0 && (status = check_combinations(&s)) == 0) {
-        FILE *out = s.csv_path ? fopen(s.csv_path, "w") : stdout;
-        if (!out) {
-            fprintf(stderr, "emerald: error: %s: cannot write: %s\n", s.csv_path, strerror(errno));
-            status = EM_EXIT_OUTPUT;
-        } else {
-            status = run_sweep(&s, out);
-            if (out != stdout && fclose(out) != 0 && status == 0)
-                status = EM_EXIT_OUTPUT;
+        em_output_file csv = {0};
+        if (!s.csv_path || (status = em_output_file_open(&csv, s.csv_path)) == 0) {
+            status = run_sweep(&s, s.csv_path ? csv.file : stdout);
+            int closed = em_output_file_close(&csv, status == 0);
+            status = status ? status : closed;
         }
     }
     for (int k = 0; k < s.set_count; k++)
