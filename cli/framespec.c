@@ -107,6 +107,52 @@ long em_frame_spec_at(const em_frame_spec *spec, long index)
     return -1;
 }
 
+static bool range_holds(const em_frame_range *range, long frame)
+{
+    return frame >= range->first && frame <= range->last &&
+           (frame - range->first) % range->step == 0;
+}
+
+static long range_count(const em_frame_range *range)
+{
+    return (range->last - range->first) / range->step + 1;
+}
+
+bool em_frame_spec_repeats(const em_frame_spec *spec, long index)
+{
+    for (int r = 0; r < spec->range_count; r++) {
+        const em_frame_range *range = &spec->ranges[r];
+        long count = range_count(range);
+        if (index < count) { /* a range itself never repeats a frame: its step is >= 1 */
+            long frame = range->first + index * range->step;
+            for (int earlier = 0; earlier < r; earlier++)
+                if (range_holds(&spec->ranges[earlier], frame))
+                    return true;
+            return false;
+        }
+        index -= count;
+    }
+    return false;
+}
+
+long em_frame_spec_first_repeat(const em_frame_spec *spec)
+{
+    for (int a = 0; a < spec->range_count; a++)
+        for (int b = a + 1; b < spec->range_count; b++) {
+            const em_frame_range *shorter = &spec->ranges[a], *other = &spec->ranges[b];
+            if (range_count(other) < range_count(shorter)) {
+                shorter = &spec->ranges[b];
+                other = &spec->ranges[a];
+            }
+            if (shorter->last < other->first || other->last < shorter->first)
+                continue;
+            for (long frame = shorter->first; frame <= shorter->last; frame += shorter->step)
+                if (range_holds(other, frame))
+                    return frame;
+        }
+    return -1;
+}
+
 void em_frame_spec_free(em_frame_spec *spec)
 {
     free(spec->ranges);

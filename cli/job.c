@@ -126,11 +126,27 @@ static int load_camera_file(const em_render_request *r, em_job *job)
     return 0;
 }
 
+/* A scene that draws nothing is a mistake, not a black sequence (`path` still follows
+ * its camera). */
+static int check_scene_draws(const em_render_request *r, const em_scene *scene)
+{
+    if (scene->instance_count > 0 || strcmp(r->command, "path") == 0)
+        return 0;
+    fprintf(stderr, "emerald: error: %s: the scene has no [models] and no [flat] instance: "
+                    "nothing to render\n", scene->file_path);
+    return EM_EXIT_INPUT;
+}
+
 static int load_inputs(const em_render_request *r, em_job *job)
 {
     job->model_only = is_model_file(r->scene_path);
-    if (!job->model_only)
-        return em_load_scene_and_assets(r->scene_path, &r->load, &job->scene, &job->assets);
+    if (!job->model_only && r->up_given)
+        return em_usage_error(r->command, "--up: only for a model file; %s is a scene file, "
+                              "whose [models] lines give each model's rotation", r->scene_path);
+    if (!job->model_only) {
+        int status = em_load_scene_and_assets(r->scene_path, &r->load, &job->scene, &job->assets);
+        return status ? status : check_scene_draws(r, &job->scene);
+    }
     int status = model_scene(r->scene_path, r->z_up, &job->scene);
     if (status)
         return status;

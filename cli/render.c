@@ -12,6 +12,7 @@
 #include "context.h"
 #include "frame.h"
 #include "frame_output.h"
+#include "frame_selection.h"
 #include "framespec.h"
 #include "load.h"
 #include "options.h"
@@ -62,8 +63,6 @@ typedef struct {
 static void print_summary(const frame_loop *loop, long frames, double seconds, long culled,
                           long drawn)
 {
-    if (loop->request->verbose && frames == 0)
-        fprintf(stderr, "emerald: 0 frames to render (every frame file exists)\n");
     if (loop->request->verbose && frames > 0)
         fprintf(stderr, "emerald: %ld frames in %.2f s (%.3f s per frame); per frame %.1f meshes "
                         "drawn, %.1f culled\n",
@@ -90,27 +89,6 @@ static int render_one(frame_loop *loop, long frame, bool need_gbuffer, em_error 
     return em_timer_log_ready(loop->timer, loop->log, false, err);
 }
 
-/* Whether list position i is this process's to render (--shard, --skip-existing); a
- * frame file exists only complete, since files are renamed into place. */
-static bool frame_selected(const frame_loop *loop, long i, long *frame)
-{
-    const em_render_request *r = loop->request;
-    if (r->shard_count && i % r->shard_count != r->shard_index - 1)
-        return false;
-    *frame = em_frame_spec_at(loop->frames, i);
-    char path[4096];
-    return !(r->skip_existing && em_output_path(r->output.pattern, *frame, path, sizeof path) == 0 &&
-             access(path, F_OK) == 0);
-}
-
-static long selected_count(const frame_loop *loop)
-{
-    long count = 0, frame;
-    for (long i = 0; i < loop->frames->frame_count; i++)
-        count += frame_selected(loop, i, &frame);
-    return count;
-}
-
 /* 0, or 128 + the signal that stopped the loop once the frames begun were written. */
 static int stop_status(long written)
 {
@@ -125,14 +103,17 @@ static int stop_status(long written)
 static int render_frames(frame_loop *loop)
 {
     em_progress progress;
-    long total = selected_count(loop), done = 0;
+    em_frame_counts counts;
+    em_frame_count(loop->request, loop->frames, &counts);
+    em_frame_counts_print(loop->request, &counts);
+    long total = counts.selected, done = 0;
     em_progress_start(&progress, total, loop->request->quiet);
     double start = em_now_seconds();
     long culled = 0, drawn = 0;
     bool need_gbuffer = em_frame_output_needs_gbuffer(loop->output);
     em_error err = {0};
     for (long i = 0, frame; i < loop->frames->frame_count && !em_signals_caught(); i++) {
-        if (!frame_selected(loop, i, &frame))
+        if (!em_frame_selected(loop->request, loop->frames, i, &frame))
             continue;
         if (render_one(loop, frame, need_gbuffer, &err)) {
             em_progress_finish(&progress);
@@ -192,7 +173,9 @@ static int render_on_gpu(const em_render_request *r, frame_loop *loop)
         em_error_print(&err);
         return err.exit_code;
     }
-    print_settings(r, &context, loop->options, loop->scene, loop->frames->frame_count);
+    em_frame_counts counts; /* -v says what this process renders, not the whole list */
+    em_frame_count(r, loop->frames, &counts);
+    print_settings(r, &context, loop->options, loop->scene, counts.selected);
     em_pipeline pipeline;
     memset(&pipeline, 0, sizeof pipeline);
     int status;
@@ -292,6 +275,7 @@ int em_command_render(int argc, char **argv)
     em_job job;
     if ((status = em_job_prepare(&request, &job)))
         return status;
+    em_frame_warn_repeats(&request, &job.frames);
     em_error err = {0};
     em_frame_output output;
     if (em_limits_check_memory(&job.options, &request.output, &err)) {

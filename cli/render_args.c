@@ -21,7 +21,8 @@
     "      --camera-position X,Y,Z  a fixed camera position\n" \
     "      --look-at X,Y,Z     a fixed point to look at\n" \
     "      --fov DEGREES       vertical field of view (default 58.31)\n" \
-    "      --up y|z            the model's up axis (default y; z turns +Z to +Y)\n" \
+    "      --up y|z            a model file's up axis (default y; z turns +Z to +Y);\n" \
+    "                          not for scene files, which place their models themselves\n" \
     "      --light X,Y,Z,R,G,B  a point light (repeatable; for a model, instead of the rig)\n" \
     "      --path-param uniform|centripetal|chordal  Catmull-Rom knot spacing (default\n" \
     "                          uniform, as the original scenes were made with)\n" \
@@ -332,6 +333,7 @@ static int parse_camera_option(int code, const char *value, em_render_request *r
         if (parse_choice("--up", value, ups, 2, &choice))
             return -1;
         r->z_up = choice == 1;
+        r->up_given = true;
         return 0;
     case OPT_LIGHT: return parse_light(value, r);
     case OPT_PATH_PARAM:

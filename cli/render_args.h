@@ -41,6 +41,7 @@ typedef struct {
     em_light_def lights[EM_MAX_COMMAND_LIGHTS];
     int light_count;
     bool z_up; /* --up z: the model's +Z is turned to +Y */
+    bool up_given; /* --up was given: only for a model file */
     const char *dump_path; /* `emerald path --dump FILE` */
     /* which of the listed frames this process renders */
     int shard_index, shard_count; /* --shard K/N; shard_count 0: all */

@@ -27,7 +27,9 @@ static const char SWEEP_HELP[] =
     "frame count, then the median, min and max milliseconds per frame and per pass.\n"
     "Passes are timed on the CPU clock with a finish after each (--timings-sync).\n"
     "\n"
-    "      --set NAME=V1,V2    the values of one option (repeatable, up to 8)\n"
+    "      --set NAME=V1,V2    the values of one option (repeatable, up to 8); values\n"
+    "                          that hold commas are split at ';' instead:\n"
+    "                          --set 'background=0,0,0;1,1,1'\n"
     "  -f, --frames SPEC       the frames of each combination (default 0)\n"
     "      --repeat N          times each combination's frames are timed (default 3)\n"
     "      --warmup N          untimed renders of its first frame before (default 1)\n"
@@ -70,7 +72,9 @@ static int parse_set(const char *text, sweep_request *s)
     set->storage = strdup(equals + 1);
     if (!set->storage)
         return em_usage_error("sweep", "out of memory");
-    for (char *value = strtok(set->storage, ","); value; value = strtok(NULL, ",")) {
+    /* values that hold commas themselves (background=0,0,0;1,1,1) are split at ';' */
+    const char *separator = strchr(set->storage, ';') ? ";" : ",";
+    for (char *value = strtok(set->storage, separator); value; value = strtok(NULL, separator)) {
         if (set->value_count == MAX_VALUES)
             return em_usage_error("sweep", "--set %s: at most %d values", set->name, MAX_VALUES);
         set->values[set->value_count++] = value;
@@ -208,8 +212,8 @@ static void print_row(FILE *out, const sweep_request *s, long index, const em_ti
         snprintf(cells[k], sizeof cells[k], "%s", s->sets[k].values[rest % s->sets[k].value_count]);
         rest /= s->sets[k].value_count;
     }
-    for (int k = 0; k < s->set_count; k++)
-        fprintf(out, "%s,", cells[k]);
+    for (int k = 0; k < s->set_count; k++) /* a value with a comma is one quoted CSV cell */
+        fprintf(out, strchr(cells[k], ',') ? "\"%s\"," : "%s,", cells[k]);
     double *values = malloc(sizeof *values * (size_t)(log->row_count ? log->row_count : 1));
     if (!values)
         return;

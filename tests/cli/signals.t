@@ -56,13 +56,14 @@ done
 out="$tmp/nohup"
 (
     trap '' HUP
-    exec "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-59 -o "$out/f_##.png" </dev/null 2>/dev/null
+    exec "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-399 -o "$out/f_###.png" </dev/null 2>/dev/null
 ) &
 pid=$!
 wait_for_frames "$out" 1
-kill -s HUP "$pid"
+kill -s HUP "$pid" 2>/dev/null
+ok $? "SIGHUP sent while the nohup render runs"
 wait "$pid"
 is "$?" "0" "SIGHUP ignored at the start (nohup): the render goes on (exit 0)"
-is "$(count_files "$out")" "60" "SIGHUP ignored at the start: all 60 frames are written"
+is "$(count_files "$out")" "400" "SIGHUP ignored at the start: all 400 frames are written"
 
 done_testing
