@@ -20,7 +20,7 @@ like "$ERR" '^emerald: error: --size 12000x12000: the driver refuses' "sweep: th
 
 # ------------------------------------------------------------------ memory
 # 8000x8000 is within every GL limit of llvmpipe but needs about 5.5 GiB
-if (ulimit -v 4000000 && "$EMERALD" --version) >/dev/null 2>&1; then
+if { bash -c 'ulimit -v 4000000 && exec "$0" --version' "$EMERALD"; } >/dev/null 2>&1; then
     is_exit 2 "-s 8000x8000 under ulimit -v 4000000: not enough memory" \
         -- bash -c 'ulimit -v 4000000 && exec "$0" render "$1" -s 8000x8000 -o "$2"' \
         "$EMERALD" "$SCENE" "$tmp/mem/f.png"
