@@ -4,22 +4,21 @@
 #include <stdio.h>
 #include <unistd.h>
 
-#include "error.h"
-#include "output.h"
+#include "emerald.h"
 
-static bool in_shard(const em_render_request *r, long i)
+static bool in_shard(const em_request *r, long i)
 {
     return !r->shard_count || i % r->shard_count == r->shard_index - 1;
 }
 
-static bool written(const em_render_request *r, long frame)
+static bool written(const em_request *r, long frame)
 {
     char path[4096];
-    return r->skip_existing && em_output_path(r->output.pattern, frame, path, sizeof path) == 0 &&
+    return r->skip_existing && em_frame_path(r->batch.pattern, frame, path, sizeof path) == 0 &&
            access(path, F_OK) == 0;
 }
 
-bool em_frame_selected(const em_render_request *request, const em_frame_spec *frames, long i,
+bool em_frame_selected(const em_request *request, const em_frame_spec *frames, long i,
                        long *frame)
 {
     if (!in_shard(request, i) || em_frame_spec_repeats(frames, i))
@@ -28,7 +27,7 @@ bool em_frame_selected(const em_render_request *request, const em_frame_spec *fr
     return !written(request, *frame);
 }
 
-void em_frame_count(const em_render_request *request, const em_frame_spec *frames,
+void em_frame_count(const em_request *request, const em_frame_spec *frames,
                     em_frame_counts *counts)
 {
     *counts = (em_frame_counts){.listed = frames->frame_count};
@@ -47,7 +46,7 @@ void em_frame_count(const em_render_request *request, const em_frame_spec *frame
     }
 }
 
-void em_frame_warn_repeats(const em_render_request *request, const em_frame_spec *frames)
+void em_frame_warn_repeats(const em_request *request, const em_frame_spec *frames)
 {
     long frame = em_frame_spec_first_repeat(frames);
     if (frame >= 0)
@@ -55,7 +54,7 @@ void em_frame_warn_repeats(const em_render_request *request, const em_frame_spec
                 request->frames ? request->frames : "", frame);
 }
 
-void em_frame_counts_print(const em_render_request *r, const em_frame_counts *c)
+void em_frame_counts_print(const em_request *r, const em_frame_counts *c)
 {
     if (c->in_shard == 0 && r->shard_count)
         em_warn("--shard %d/%d: the list has %ld distinct frames, none of them at this "

@@ -8,7 +8,7 @@
 #include <stdbool.h>
 
 #include "framespec.h"
-#include "render_args.h"
+#include "request.h"
 
 typedef struct {
     long listed;   /* positions of the list */
@@ -20,17 +20,17 @@ typedef struct {
 
 /* Whether list position i is to be rendered; *frame is its frame number. A frame file
  * exists only complete, since files are renamed into place. */
-bool em_frame_selected(const em_render_request *request, const em_frame_spec *frames, long i,
+bool em_frame_selected(const em_request *request, const em_frame_spec *frames, long i,
                        long *frame);
 
-void em_frame_count(const em_render_request *request, const em_frame_spec *frames,
+void em_frame_count(const em_request *request, const em_frame_spec *frames,
                     em_frame_counts *counts);
 
 /* Warns once when a frame is listed more than once. */
-void em_frame_warn_repeats(const em_render_request *request, const em_frame_spec *frames);
+void em_frame_warn_repeats(const em_request *request, const em_frame_spec *frames);
 
 /* Says why nothing is rendered (a warning for an empty shard, -v for frames all
  * written), and with -v how the listed frames came down to the ones rendered. */
-void em_frame_counts_print(const em_render_request *request, const em_frame_counts *counts);
+void em_frame_counts_print(const em_request *request, const em_frame_counts *counts);
 
 #endif

@@ -4,23 +4,34 @@
 #include <string.h>
 
 #include "commands.h"
-#include "job.h"
-#include "output_file.h"
+#include "emerald.h"
+#include "request.h"
 #include "shortest_float.h"
+
+static const char PATH_HELP[] =
+    "Usage: emerald path SCENE|MODEL --dump FILE.csv [options]\n"
+    "\n"
+    "Writes the camera position and target of every frame as CSV (frame, time, position\n"
+    "x, y, z, target x, y, z), so a path can be plotted or checked before rendering.\n"
+    "Takes the camera options of 'emerald render'. FILE '-' is standard output; its\n"
+    "folders are created. Each number is the shortest that reads back to the same float.\n";
+
+static const char PATH_FOOTER[] =
+    "\n"
+    "Exit status: 0 done, 2 usage error, 3 bad scene/model, 4 cannot write the file.\n";
 
 /* Each number the shortest text that reads back to the same float: 0.1, not
  * 0.100000001. */
-static void write_rows(FILE *file, em_job *job)
+static void write_rows(FILE *file, em_world *world, const em_frame_spec *frames)
 {
     fputs("frame,time,position_x,position_y,position_z,target_x,target_y,target_z\n", file);
-    for (long i = 0; i < job->frames.frame_count; i++) {
-        long frame = em_frame_spec_at(&job->frames, i);
-        em_frame_evaluate(&job->state, &job->scene, &job->assets, &job->camera, &job->options,
-                          frame);
-        const em_camera *c = &job->state.camera;
-        const float values[7] = {(float)job->state.time, c->position[0], c->position[1],
-                                 c->position[2], c->target[0], c->target[1], c->target[2]};
-        fprintf(file, "%ld", frame);
+    for (long i = 0; i < frames->frame_count; i++) {
+        em_frame_info c;
+        em_world_evaluate(world, em_frame_spec_at(frames, i), &c);
+        const float values[7] = {(float)c.time, c.camera_position[0], c.camera_position[1],
+                                 c.camera_position[2], c.camera_target[0], c.camera_target[1],
+                                 c.camera_target[2]};
+        fprintf(file, "%ld", c.frame);
         for (int v = 0; v < 7; v++) {
             char text[32];
             em_format_shortest_float(values[v], text, sizeof text);
@@ -30,31 +41,37 @@ static void write_rows(FILE *file, em_job *job)
     }
 }
 
-/* Written to a temporary name and renamed, like frames; folders are created. */
-static int dump(const char *path, em_job *job)
+/* Written to a temporary name and renamed, like frames. */
+static int dump(const char *path, em_world *world, const em_frame_spec *frames)
 {
     if (strcmp(path, "-") == 0) {
-        write_rows(stdout, job);
+        write_rows(stdout, world, frames);
         return fflush(stdout) == 0 ? 0 : EM_EXIT_OUTPUT;
     }
-    em_output_file out;
-    int status = em_output_file_open(&out, path);
-    if (status)
-        return status;
-    write_rows(out.file, job);
-    return em_output_file_close(&out, true);
+    em_error err = {0};
+    em_atomic_file file;
+    if (em_atomic_open(&file, path, "w", &err) == 0) {
+        write_rows(file.file, world, frames);
+        if (em_atomic_close(&file, true, &err) == 0)
+            return 0;
+    }
+    em_error_print(&err);
+    return err.exit_code;
 }
 
 int em_command_path(int argc, char **argv)
 {
-    em_render_request request;
-    int status = em_render_parse_arguments("path", argc, argv, &request);
+    em_request request;
+    int status = em_request_parse("path", PATH_HELP, PATH_FOOTER, argc, argv, &request);
     if (status >= 0)
         return status;
-    em_job job;
-    if ((status = em_job_prepare(&request, &job)))
+    em_frame_spec frames;
+    em_world *world;
+    em_render_options options;
+    if ((status = em_request_load(&request, &frames, &world, &options)))
         return status;
-    status = dump(request.dump_path, &job);
-    em_job_free(&job);
+    status = dump(request.dump_path, world, &frames);
+    em_world_destroy(world);
+    em_frame_spec_free(&frames);
     return status;
 }

@@ -8,23 +8,23 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include "target_limits.h"
-
 #define GIB (1024.0 * 1024.0 * 1024.0)
 
-size_t em_limits_estimate_bytes(const em_render_options *options,
-                                const em_output_request *output)
+size_t em_limits_estimate_bytes(const em_render_options *options, const em_batch_desc *batch)
 {
-    size_t pixels = (size_t)options->width * (size_t)options->height;
-    size_t sample = options->bit_depth == 16 ? 2 : 1;
-    size_t frame = output->exr ? 16 : 4 * sample; /* one read-back of the beauty image */
-    size_t aovs = (size_t)__builtin_popcount(output->aovs) + (options->mode == EM_MODE_VIEW);
-    size_t aov_file = output->exr ? 16 : 4;
-    size_t per_pixel = em_target_bytes_per_pixel(options->bit_depth)
-                       + 2 * frame                            /* pixel pack buffers */
-                       + 4 * sample + (output->exr ? 16 + 16 * aovs : 0) /* frame buffers */
+    em_renderer_desc renderer = em_renderer_desc_resolve(&options->renderer);
+    size_t pixels = (size_t)renderer.width * (size_t)renderer.height;
+    size_t sample = renderer.bit_depth == 16 ? 2 : 1;
+    const char *dot = batch->pattern ? strrchr(batch->pattern, '.') : NULL;
+    bool exr = dot && strcmp(dot, ".exr") == 0;
+    size_t frame = exr ? 16 : 4 * sample; /* one read-back of the beauty image */
+    size_t aovs = (size_t)__builtin_popcount(batch->aovs) + (options->frame.mode == EM_MODE_VIEW);
+    size_t aov_file = exr ? 16 : 4;
+    size_t per_pixel = em_renderer_bytes_per_pixel(&renderer)
+                       + 2 * frame                                  /* pixel pack buffers */
+                       + 4 * sample + (exr ? 16 + 16 * aovs : 0)     /* frame buffers */
                        + 2 * (frame + aovs * aov_file + 4 * sample); /* two writer batches */
-    if (output->contact_sheet)
+    if (batch->contact_sheet)
         per_pixel += 4 * (1 + EM_AOV_COUNT);
     return pixels * per_pixel;
 }
@@ -102,10 +102,10 @@ static size_t cgroup_left(void)
     return left;
 }
 
-int em_limits_check_memory(const em_render_options *options, const em_output_request *output,
-                           em_error *err)
+int em_limits_check_memory(const em_render_options *options, const em_batch_desc *batch)
 {
-    size_t needed = em_limits_estimate_bytes(options, output);
+    size_t needed = em_limits_estimate_bytes(options, batch);
+    em_renderer_desc renderer = em_renderer_desc_resolve(&options->renderer);
     const struct {
         size_t bytes;
         const char *source;
@@ -115,17 +115,12 @@ int em_limits_check_memory(const em_render_options *options, const em_output_req
         {cgroup_left(), "left under the cgroup's memory.max"},
     };
     for (int i = 0; i < 3; i++)
-        if (needed > available[i].bytes)
-            return em_error_set(err, EM_EXIT_USAGE, NULL, 0, 0,
-                                "--size %dx%d: the render targets and frame buffers need "
-                                "about %.2f GiB, but %.2f GiB of memory is available (%s)",
-                                options->width, options->height, (double)needed / GIB,
-                                (double)available[i].bytes / GIB, available[i].source);
+        if (needed > available[i].bytes) {
+            fprintf(stderr, "emerald: error: --size %dx%d: the render targets and frame buffers "
+                            "need about %.2f GiB, but %.2f GiB of memory is available (%s)\n",
+                    renderer.width, renderer.height, (double)needed / GIB,
+                    (double)available[i].bytes / GIB, available[i].source);
+            return EM_EXIT_USAGE;
+        }
     return 0;
-}
-
-int em_limits_check_targets(const em_render_options *options, em_error *err)
-{
-    return em_target_check_size("--size", options->width, options->height, options->bit_depth,
-                                err);
 }
