@@ -280,8 +280,8 @@ const em_option em_options[] = {
              "rendered once"},
     {"size", 's', EM_OPT_SIZE, CAMERA, O(renderer.width), .value_name = "WxH",
      .section = OUTPUT, .show_default = true,
-     .help = "image size in pixels; a size over the GL limits or the\n"
-             "memory available is refused (exit 2)"},
+     .help = "image size in pixels, refused (exit 2) over the GL limits\n"
+             "or the memory available"},
     {"mode", 0, EM_OPT_CUSTOM, RENDERS, O(frame), .choices = MODES, .value_name = "MODE",
      .section = OUTPUT, .parse = parse_mode,
      .help = "deferred (default), forward (no G-buffer, no SSAO), or one\n"
