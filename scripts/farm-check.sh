@@ -118,7 +118,9 @@ AccountingStorageType=accounting_storage/none
 JobCompType=jobcomp/none
 SwitchType=switch/none
 MpiDefault=none
-SchedulerType=sched/backfill
+# FIFO, scheduled on every job end: the backfill scheduler left array tasks waiting for
+# its 30 s cycle
+SchedulerType=sched/builtin
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 ReturnToService=2
