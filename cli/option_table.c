@@ -220,11 +220,11 @@ static int parse_gpu(const em_option *o, const char *name, const char *value, vo
 static int parse_up(const em_option *o, const char *name, const char *value, void *field,
                     em_request *r, em_error *err)
 {
-    (void)r;
     int choice;
     if (em_arg_choice(name, value, o->choices, 2, &choice, err))
         return -1;
     *(bool *)field = choice == 1;
+    r->up_given = true; /* only for a model file: checked once the input is known */
     return 0;
 }
 
@@ -251,7 +251,9 @@ static int parse_set(const em_option *o, const char *name, const char *text, voi
                             "value", name, text, set->name);
     if (!(set->storage = strdup(equals + 1)))
         return em_error_set(err, EM_EXIT_USAGE, NULL, 0, 0, "out of memory");
-    for (char *value = strtok(set->storage, ","); value; value = strtok(NULL, ",")) {
+    /* values that hold commas themselves (background=0,0,0;1,1,1) are split at ';' */
+    const char *separator = strchr(set->storage, ';') ? ";" : ",";
+    for (char *value = strtok(set->storage, separator); value; value = strtok(NULL, separator)) {
         if (set->value_count == EM_SWEEP_MAX_VALUES)
             return em_error_set(err, EM_EXIT_USAGE, NULL, 0, 0, "%s %s: at most %d values",
                                 name, set->name, EM_SWEEP_MAX_VALUES);
@@ -274,9 +276,12 @@ const em_option em_options[] = {
      .help = "the CSV file to write ('-' is standard output)"},
     {"frames", 'f', EM_OPT_STRING, CAMERA, R(frames), .value_name = "SPEC", .section = OUTPUT,
      .help = "frames to render: 7, 0-99, 0-99:2, 1,5,9-12 (default 0,\n"
-             "or every frame of an --orbit)"},
+             "or every frame of an --orbit); a frame listed twice is\n"
+             "rendered once"},
     {"size", 's', EM_OPT_SIZE, CAMERA, O(renderer.width), .value_name = "WxH",
-     .section = OUTPUT, .show_default = true, .help = "image size in pixels"},
+     .section = OUTPUT, .show_default = true,
+     .help = "image size in pixels, refused (exit 2) over the GL limits\n"
+             "or the memory available"},
     {"mode", 0, EM_OPT_CUSTOM, RENDERS, O(frame), .choices = MODES, .value_name = "MODE",
      .section = OUTPUT, .parse = parse_mode,
      .help = "deferred (default), forward (no G-buffer, no SSAO), or one\n"
@@ -398,7 +403,8 @@ const em_option em_options[] = {
      .section = CAMERA_SECTION, .show_default = true, .help = "vertical field of view"},
     {"up", 0, EM_OPT_CUSTOM, CAMERA, R(world.z_up), .choices = UP_AXES, .value_name = "y|z",
      .section = CAMERA_SECTION, .parse = parse_up,
-     .help = "the model's up axis (default y; z turns +Z to +Y)"},
+     .help = "a model file's up axis (default y; z turns +Z to +Y);\n"
+             "not for scene files, which place their models themselves"},
     {"light", 0, EM_OPT_CUSTOM, CAMERA, R(world.lights), .value_name = "X,Y,Z,R,G,B",
      .section = CAMERA_SECTION, .parse = parse_light,
      .help = "a point light (repeatable; for a model, instead of the rig)"},
@@ -435,7 +441,10 @@ const em_option em_options[] = {
 
     /* Sweep */
     {"set", 0, EM_OPT_CUSTOM, SWEEP, R(sets), .value_name = "NAME=V1,V2", .section = SWEEPING,
-     .parse = parse_set, .help = "the values of one option (repeatable, up to 8)"},
+     .parse = parse_set,
+     .help = "the values of one option (repeatable, up to 8); values\n"
+             "that hold commas are split at ';' instead:\n"
+             "--set 'background=0,0,0;1,1,1'"},
     {"repeat", 0, EM_OPT_INT, SWEEP, R(repeat), 1, 10000, .value_name = "N",
      .section = SWEEPING, .show_default = true,
      .help = "times each combination's frames are timed"},
@@ -443,7 +452,8 @@ const em_option em_options[] = {
      .section = SWEEPING, .show_default = true,
      .help = "untimed renders of its first frame before"},
     {"csv", 0, EM_OPT_STRING, SWEEP, R(csv_path), .value_name = "FILE", .section = SWEEPING,
-     .help = "write the table to FILE instead of standard output"},
+     .help = "write the table to FILE instead of standard output\n"
+             "(folders created; renamed into place when complete)"},
 
     {"quiet", 'q', EM_OPT_FLAG, CAMERA, R(quiet), .section = GENERAL,
      .help = "no progress bar and no warnings"},

@@ -6,27 +6,38 @@
 #include "commands.h"
 #include "emerald.h"
 #include "request.h"
+#include "shortest_float.h"
 
 static const char PATH_HELP[] =
     "Usage: emerald path SCENE|MODEL --dump FILE.csv [options]\n"
     "\n"
     "Writes the camera position and target of every frame as CSV (frame, time, position\n"
     "x, y, z, target x, y, z), so a path can be plotted or checked before rendering.\n"
-    "Takes the camera options of 'emerald render'. FILE '-' is standard output.\n";
+    "Takes the camera options of 'emerald render'. FILE '-' is standard output; its\n"
+    "folders are created. Each number is the shortest that reads back to the same float.\n";
 
 static const char PATH_FOOTER[] =
     "\n"
     "Exit status: 0 done, 2 usage error, 3 bad scene/model, 4 cannot write the file.\n";
 
+/* Each number the shortest text that reads back to the same float: 0.1, not
+ * 0.100000001. */
 static void write_rows(FILE *file, em_world *world, const em_frame_spec *frames)
 {
     fputs("frame,time,position_x,position_y,position_z,target_x,target_y,target_z\n", file);
     for (long i = 0; i < frames->frame_count; i++) {
         em_frame_info c;
         em_world_evaluate(world, em_frame_spec_at(frames, i), &c);
-        fprintf(file, "%ld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", c.frame, c.time,
-                c.camera_position[0], c.camera_position[1], c.camera_position[2],
-                c.camera_target[0], c.camera_target[1], c.camera_target[2]);
+        const float values[7] = {(float)c.time, c.camera_position[0], c.camera_position[1],
+                                 c.camera_position[2], c.camera_target[0], c.camera_target[1],
+                                 c.camera_target[2]};
+        fprintf(file, "%ld", c.frame);
+        for (int v = 0; v < 7; v++) {
+            char text[32];
+            em_format_shortest_float(values[v], text, sizeof text);
+            fprintf(file, ",%s", text);
+        }
+        fputc('\n', file);
     }
 }
 

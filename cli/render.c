@@ -9,9 +9,12 @@
 #include <unistd.h>
 
 #include "emerald.h"
+#include "frame_selection.h"
 #include "framespec.h"
 #include "progress.h"
 #include "request.h"
+#include "signals.h"
+#include "size_limits.h"
 
 static const char RENDER_HELP[] =
     "Usage: emerald render SCENE|MODEL [options]\n"
@@ -24,7 +27,8 @@ static const char RENDER_HELP[] =
 static const char RENDER_FOOTER[] =
     "\n"
     "Exit status: 0 done, 2 usage error, 3 bad scene/model, 4 cannot write output,\n"
-    "5 no usable OpenGL context. See emerald(1) and emerald-scene(5).\n";
+    "5 no usable OpenGL context, 128+N stopped by signal N (SIGTERM 143, SIGINT 130,\n"
+    "SIGHUP 129) once the frame in flight is written and logged. See emerald(1).\n";
 
 typedef struct {
     const em_request *request;
@@ -34,7 +38,7 @@ typedef struct {
     em_batch *batch;
 } frame_loop;
 
-static void print_settings(const frame_loop *loop, const em_device *device)
+static void print_settings(const frame_loop *loop, const em_device *device, long frame_count)
 {
     if (!loop->request->verbose)
         return;
@@ -46,7 +50,7 @@ static void print_settings(const frame_loop *loop, const em_device *device)
     fprintf(stderr, "emerald: %s: %d instances, %d lights; %ld frames at %dx%d; SSAO %s "
                     "(%d samples, radius %g, bias %g, blur %s)\n",
             em_world_scene(loop->world)->file_path, world.instance_count, world.light_count,
-            loop->frames->frame_count, o->renderer.width, o->renderer.height,
+            frame_count, o->renderer.width, o->renderer.height,
             o->frame.ssao ? "on" : "off", o->renderer.ssao_samples, o->frame.ssao_radius,
             o->frame.ssao_bias, o->frame.ssao_blur ? "on" : "off");
     if (o->frame.light_limit >= 0 && o->frame.light_limit < world.light_count)
@@ -57,8 +61,6 @@ static void print_settings(const frame_loop *loop, const em_device *device)
 static void print_summary(const frame_loop *loop, long frames, double seconds, long culled,
                           long drawn)
 {
-    if (loop->request->verbose && frames == 0)
-        fprintf(stderr, "emerald: 0 frames to render (every frame file exists)\n");
     if (loop->request->verbose && frames > 0)
         fprintf(stderr, "emerald: %ld frames in %.2f s (%.3f s per frame); per frame %.1f meshes "
                         "drawn, %.1f culled\n",
@@ -66,37 +68,30 @@ static void print_summary(const frame_loop *loop, long frames, double seconds, l
                 (double)culled / frames);
 }
 
-/* Whether list position i is this process's to render (--shard, --skip-existing); a
- * frame file exists only complete, since files are renamed into place. */
-static bool frame_selected(const frame_loop *loop, long i, long *frame)
+/* 0, or 128 + the signal that stopped the loop once the frames begun were written. */
+static int stop_status(long written)
 {
-    const em_request *r = loop->request;
-    if (r->shard_count && i % r->shard_count != r->shard_index - 1)
-        return false;
-    *frame = em_frame_spec_at(loop->frames, i);
-    char path[4096];
-    return !(r->skip_existing && em_frame_path(r->batch.pattern, *frame, path, sizeof path) == 0 &&
-             access(path, F_OK) == 0);
-}
-
-static long selected_count(const frame_loop *loop)
-{
-    long count = 0, frame;
-    for (long i = 0; i < loop->frames->frame_count; i++)
-        count += frame_selected(loop, i, &frame);
-    return count;
+    int signal_number = em_signals_caught();
+    if (!signal_number)
+        return 0;
+    fprintf(stderr, "emerald: %s: stopped after %ld frames, each written and logged\n",
+            em_signal_name(signal_number), written);
+    return 128 + signal_number;
 }
 
 static int render_frames(frame_loop *loop)
 {
     em_progress progress;
-    long total = selected_count(loop), done = 0;
+    em_frame_counts counts;
+    em_frame_count(loop->request, loop->frames, &counts);
+    em_frame_counts_print(loop->request, &counts);
+    long total = counts.selected, done = 0;
     em_progress_start(&progress, total, loop->request->quiet);
     double start = em_now_seconds();
     long culled = 0, drawn = 0;
     em_error err = {0};
-    for (long i = 0, frame; i < loop->frames->frame_count; i++) {
-        if (!frame_selected(loop, i, &frame))
+    for (long i = 0, frame; i < loop->frames->frame_count && !em_signals_caught(); i++) {
+        if (!em_frame_selected(loop->request, loop->frames, i, &frame))
             continue;
         em_frame_info info;
         if (em_batch_render(loop->batch, loop->world, frame, &info, &err)) {
@@ -116,7 +111,7 @@ static int render_frames(frame_loop *loop)
         return err.exit_code;
     }
     print_summary(loop, done, em_now_seconds() - start, culled, drawn);
-    return 0;
+    return stop_status(done);
 }
 
 /* Makes the device, renderer and batch, runs the frames, and frees what it made. */
@@ -129,7 +124,11 @@ static int render_on_gpu(frame_loop *loop)
     em_device_desc device_desc = {.choose_gpu = r->choose_gpu, .gpu_index = r->gpu_index};
     int status = 0;
     if (em_device_create(&device_desc, &device, &err) == 0) {
-        print_settings(loop, device);
+        em_frame_counts counts; /* -v says what this process renders, not the whole list */
+        em_frame_count(r, loop->frames, &counts);
+        print_settings(loop, device, counts.selected);
+        /* from the logs' opening on, a stop keeps them: nothing is left half-written */
+        em_signals_catch();
         if (em_renderer_create(device, loop->world, &loop->options->renderer, &renderer, &err) == 0 &&
             em_batch_create(renderer, loop->world, &r->batch, &loop->batch, &err) == 0)
             status = render_frames(loop);
@@ -145,6 +144,7 @@ static int render_on_gpu(frame_loop *loop)
     em_batch_destroy(loop->batch);
     em_renderer_destroy(renderer);
     em_device_destroy(device);
+    em_signals_release();
     return status;
 }
 
@@ -159,6 +159,12 @@ int em_command_render(int argc, char **argv)
     em_render_options options;
     if ((status = em_request_load(&request, &frames, &world, &options)))
         return status;
+    em_frame_warn_repeats(&request, &frames);
+    if ((status = em_limits_check_memory(&options, &request.batch))) {
+        em_world_destroy(world);
+        em_frame_spec_free(&frames);
+        return status;
+    }
     frame_loop loop = {&request, &frames, &options, world, NULL};
     status = render_on_gpu(&loop);
     em_world_destroy(world);

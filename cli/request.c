@@ -286,6 +286,22 @@ static int parse_frames(const em_request *r, em_frame_spec *frames)
     return em_request_check_output(r, frames->frame_count);
 }
 
+/* --up is for a model file; a scene that draws nothing is a mistake, not a black
+ * sequence (`path` still follows its camera). */
+static int check_input(const em_request *r, const em_world *world, em_error *err)
+{
+    const em_scene *scene = em_world_scene(world);
+    if (!em_world_is_model(world) && r->up_given)
+        return em_error_set(err, EM_EXIT_USAGE, NULL, 0, 0,
+                            "--up: only for a model file; %s is a scene file, whose [models] "
+                            "lines give each model's rotation", r->world.input_path);
+    if (!em_world_is_model(world) && scene->instance_count == 0 && r->command_bit != EM_CMD_PATH)
+        return em_error_set(err, EM_EXIT_INPUT, NULL, 0, 0,
+                            "%s: the scene has no [models] and no [flat] instance: nothing to "
+                            "render", scene->file_path);
+    return 0;
+}
+
 int em_request_load(const em_request *r, em_frame_spec *frames, em_world **world,
                     em_render_options *options)
 {
@@ -297,7 +313,8 @@ int em_request_load(const em_request *r, em_frame_spec *frames, em_world **world
         return status;
     }
     em_error err = {0};
-    if (em_world_load(&r->world, world, &err) == 0 && em_request_options(r, *world, options, &err) == 0 &&
+    if (em_world_load(&r->world, world, &err) == 0 && check_input(r, *world, &err) == 0 &&
+        em_request_options(r, *world, options, &err) == 0 &&
         em_world_prepare(*world, options, &err) == 0)
         return 0;
     em_error_print(&err);

@@ -36,6 +36,7 @@ typedef struct em_request {
     const char *dump_path;          /* path --dump */
     int shard_index, shard_count;   /* --shard K/N; shard_count 0: all */
     bool skip_existing;
+    bool up_given;                  /* --up: only for a model file */
     /* sweep */
     em_sweep_set sets[EM_SWEEP_MAX_SETS];
     int set_count;

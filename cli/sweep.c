@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "emerald.h"
 #include "request.h"
+#include "size_limits.h"
 
 static const char SWEEP_HELP[] =
     "Usage: emerald sweep SCENE|MODEL --set NAME=V1,V2,... [--set ...] [options]\n"
@@ -99,8 +100,10 @@ static void print_header(FILE *out, const em_request *s, const em_batch *batch)
 
 static void print_row(FILE *out, const em_request *s, long index, const em_batch *batch)
 {
-    for (int k = 0; k < s->set_count; k++)
-        fprintf(out, "%s,", value_of(s, index, k));
+    for (int k = 0; k < s->set_count; k++) { /* a value with a comma is one quoted CSV cell */
+        const char *value = value_of(s, index, k);
+        fprintf(out, strchr(value, ',') ? "\"%s\"," : "%s,", value);
+    }
     long rows = em_batch_row_count(batch);
     double *values = malloc(sizeof *values * (size_t)(rows ? rows : 1));
     if (!values)
@@ -147,6 +150,11 @@ static int run_combination(const em_request *s, long index, em_device *device, F
     em_error err = {0};
     em_renderer *renderer = NULL;
     em_batch *batch = NULL;
+    if ((status = em_limits_check_memory(&options, &r.batch))) {
+        em_world_destroy(world);
+        em_frame_spec_free(&frames);
+        return status;
+    }
     if (em_renderer_create(device, world, &options.renderer, &renderer, &err) ||
         em_batch_create(renderer, world, &r.batch, &batch, &err) ||
         measure(&r, &frames, world, batch, &err)) {

@@ -6,6 +6,7 @@
 
 #include "batch.h"
 #include "job.h"
+#include "target_limits.h"
 
 /* ---------------------------------------------------------------- device */
 
@@ -45,6 +46,9 @@ int em_renderer_create(em_device *device, const em_world *world, const em_render
 {
     (void)device; /* the context is current; the handle says it must exist */
     *out = NULL;
+    em_renderer_desc resolved = em_renderer_desc_resolve(desc);
+    if (em_target_check_size("--size", resolved.width, resolved.height, resolved.bit_depth, err))
+        return -1; /* before any target is made */
     em_renderer *renderer = calloc(1, sizeof *renderer);
     if (!renderer)
         return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "out of memory");
@@ -83,6 +87,11 @@ void em_renderer_read(em_renderer *renderer, const em_world *world, const em_fra
     if (target == EM_TARGET_AOV)
         em_pipeline_draw_aov(p, aov, false, &world->state, params);
     em_pipeline_read_float(p, target == EM_TARGET_HDR, pixels);
+}
+
+size_t em_renderer_bytes_per_pixel(const em_renderer_desc *desc)
+{
+    return em_target_bytes_per_pixel(em_renderer_desc_resolve(desc).bit_depth);
 }
 
 void em_renderer_destroy(em_renderer *renderer)
