@@ -7,6 +7,7 @@
 #   make golden-update   re-render the approved images of golden/images/ (on purpose)
 #   make fuzz            build the libFuzzer targets of tests/fuzz/ with clang and run each
 #                        for FUZZ_SECONDS (60) seconds; needs `install-deps.sh --fuzz`
+#   make ao-check        the AO error table against a ray-traced reference (issue 13)
 #   make valgrind        a short render under valgrind; fails on a definite leak or an
 #                        invalid access outside the GL driver (tests/valgrind.supp)
 
@@ -51,7 +52,8 @@ else
 TARGET := emerald
 endif
 
-.PHONY: all check unit install clean deps demo golden-check golden-update bench fuzz valgrind
+.PHONY: all check unit install clean deps demo golden-check golden-update bench fuzz valgrind \
+        ao-check
 all: $(TARGET)
 
 $(TARGET): $(BUILD)/cli/main.o $(CLI_LIB_OBJ) $(LIB)
@@ -90,6 +92,20 @@ $(BUILD)/tests/test_fuzz_regressions: tests/unit/test_fuzz_regressions.c $(FUZZ_
                                       $(CLI_LIB_OBJ) $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
+# The ray-traced AO reference (tests/ao) that test_ao asserts against and ao-check prints.
+AO_OBJ := $(BUILD)/tests/ao/ao_reference.o $(BUILD)/tests/ao/ao_cases.o
+
+$(BUILD)/tests/test_ao: tests/unit/test_ao.c $(AO_OBJ) $(CLI_LIB_OBJ) $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests -Itests/ao $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
+$(BUILD)/ao_check: tests/ao/ao_check.c $(AO_OBJ) $(LIB)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests/ao $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
+# A benchmark, not a test: the error table of every AO method and case (README).
+ao-check: $(TARGET) $(BUILD)/ao_check
+	EMERALD=$(abspath $(TARGET)) $(BUILD)/ao_check
 
 unit: $(TEST_BIN)
 

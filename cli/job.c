@@ -170,6 +170,7 @@ static void choose_options(const em_render_request *r, em_job *job, float model_
     if (job->model_only) {
         /* the original's 5 units suit its scenes; a lone model of any size needs its own */
         job->options.ssao_radius = 0.15f * model_radius;
+        job->options.ao_method = EM_AO_GTAO; /* closer to ray-traced AO (issue 13) */
         job->options.far_plane = fmaxf(job->options.far_plane, 20.0f * model_radius);
         job->options.near_plane = fminf(job->options.near_plane, 0.01f * model_radius);
     }

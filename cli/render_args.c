@@ -84,6 +84,9 @@ static const char RENDER_HELP[] =
     "\n"
     "Shading (defaults are the original engine's, then the scene's [render] section):\n"
     "      --ssao on|off       screen-space ambient occlusion (default on)\n"
+    "      --ao hemisphere|gtao|off  the AO method: the original hemisphere kernel\n"
+    "                          (default for scenes) or horizon-based GTAO (default for\n"
+    "                          models); off is --ssao off\n"
     "      --ssao-samples N    hemisphere samples, 1-256 (default 16)\n"
     "      --ssao-radius R     sample radius in world units (default 5)\n"
     "      --ssao-bias B       depth bias in world units (default 0.025)\n"
@@ -118,7 +121,7 @@ static const char RENDER_HELP[] =
     "5 no usable OpenGL context. See emerald(1) and emerald-scene(5).\n";
 
 enum {
-    OPT_SSAO = 256, OPT_SSAO_SAMPLES, OPT_SSAO_RADIUS, OPT_SSAO_BIAS, OPT_SSAO_BLUR,
+    OPT_SSAO = 256, OPT_AO, OPT_SSAO_SAMPLES, OPT_SSAO_RADIUS, OPT_SSAO_BIAS, OPT_SSAO_BLUR,
     OPT_AMBIENT, OPT_BACKGROUND, OPT_CAMERA_PATH, OPT_FOV, OPT_TIME_STEP, OPT_NO_CULL,
     OPT_ASSET_ROOT, OPT_GPU, OPT_MODE, OPT_AOV, OPT_DEPTH_RANGE, OPT_CONTACT_SHEET,
     OPT_BIT_DEPTH, OPT_TRANSFER, OPT_TONEMAP, OPT_EXPOSURE, OPT_EXR_FLOAT,
@@ -143,6 +146,7 @@ static const struct option RENDER_OPTIONS[] = {
     {"exr-float", no_argument, 0, OPT_EXR_FLOAT},
     {"exr-compression", required_argument, 0, OPT_EXR_COMPRESSION},
     {"ssao", required_argument, 0, OPT_SSAO},
+    {"ao", required_argument, 0, OPT_AO},
     {"ssao-samples", required_argument, 0, OPT_SSAO_SAMPLES},
     {"ssao-radius", required_argument, 0, OPT_SSAO_RADIUS},
     {"ssao-bias", required_argument, 0, OPT_SSAO_BIAS},
@@ -214,6 +218,19 @@ static int parse_mode(const char *value, em_render_options *o)
     return 0;
 }
 
+/* --ao off is --ssao off; a method turns it on. */
+static int parse_ao(const char *value, em_render_options *o)
+{
+    static const char *const names[] = {"hemisphere", "gtao", "off"};
+    int choice;
+    if (parse_choice("--ao", value, names, 3, &choice))
+        return -1;
+    o->ssao = choice != 2;
+    if (o->ssao)
+        o->ao_method = choice == 1 ? EM_AO_GTAO : EM_AO_HEMISPHERE;
+    return 0;
+}
+
 static int parse_depth_range(const char *value, em_render_options *o)
 {
     char *comma, *end;
@@ -265,6 +282,7 @@ static int apply_setting(int code, const char *value, em_render_options *o)
     switch (code) {
     case 's': return em_arg_size("--size", value, &o->width, &o->height);
     case OPT_SSAO: return em_arg_on_off("--ssao", value, &o->ssao);
+    case OPT_AO: return parse_ao(value, o);
     case OPT_SSAO_SAMPLES:
         return em_arg_int("--ssao-samples", value, 1, EM_MAX_SSAO_SAMPLES, &o->ssao_samples);
     case OPT_SSAO_RADIUS: return em_arg_float("--ssao-radius", value, 1e-6, 1e6, &o->ssao_radius);

@@ -11,6 +11,7 @@ void em_render_options_defaults(em_render_options *options)
         .width = 1280,
         .height = 720,
         .ssao = true,
+        .ao_method = EM_AO_HEMISPHERE,
         .ssao_blur = true,
         .ssao_samples = EM_DEFAULT_SSAO_SAMPLES,
         .ssao_radius = EM_DEFAULT_SSAO_RADIUS,
@@ -46,6 +47,11 @@ void em_render_options_apply_scene(em_render_options *options, const em_scene *s
         options->ssao_radius = r->ssao_radius;
     if (r->has_ssao_bias)
         options->ssao_bias = r->ssao_bias;
+    if (r->has_ao) {
+        options->ssao = r->ao != EM_SCENE_AO_OFF;
+        if (options->ssao)
+            options->ao_method = r->ao == EM_SCENE_AO_GTAO ? EM_AO_GTAO : EM_AO_HEMISPHERE;
+    }
     if (r->has_background)
         memcpy(options->background, r->background, sizeof options->background);
     if (r->has_time_step)

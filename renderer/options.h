@@ -24,6 +24,12 @@ typedef enum {
     EM_MODE_FLOOR,    /* one trivial full-screen pass into the G-buffer: benchmark reference */
 } em_render_mode;
 
+/* --ao: which ambient occlusion runs when ssao is on. */
+typedef enum {
+    EM_AO_HEMISPHERE, /* the original's normal-oriented hemisphere kernel (shaders/ssao) */
+    EM_AO_GTAO,       /* horizon-based, cosine-weighted (renderer/ao_pass, shaders/gtao) */
+} em_ao_method;
+
 typedef enum { EM_TONEMAP_NONE, EM_TONEMAP_REINHARD, EM_TONEMAP_ACES } em_tonemap;
 
 typedef struct {
@@ -31,6 +37,7 @@ typedef struct {
     em_render_mode mode;
     int view_aov; /* em_aov shown by EM_MODE_VIEW */
     bool ssao;
+    em_ao_method ao_method; /* when ssao is on */
     bool ssao_blur;
     int ssao_samples;
     float ssao_radius;

@@ -80,7 +80,8 @@ int em_pipeline_create(em_pipeline *p, const em_render_options *options,
     p->width = options->width;
     p->height = options->height;
     p->bit_depth = options->bit_depth;
-    if (em_programs_build(&p->programs, err) || create_targets(p, err))
+    if (em_programs_build(&p->programs, err) || em_ao_pass_create(&p->ao_pass, err) ||
+        create_targets(p, err))
         return -1;
     create_ssao_data(p, options->ssao_samples);
     glCreateVertexArrays(1, &p->empty_vertex_array);
@@ -256,6 +257,13 @@ static void ssao_pass(em_pipeline *p, const em_frame_state *state,
         glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, open);
         em_timer_mark(timer, EM_PASS_SSAO);
         em_timer_mark(timer, EM_PASS_BLUR);
+        return;
+    }
+    if (options->ao_method == EM_AO_GTAO) {
+        em_ao_targets targets = {p->width, p->height, p->position_texture, p->normal_texture,
+                                 p->ao_fbo, p->ao_texture, p->blur_fbo, p->empty_vertex_array};
+        em_ao_pass_gtao(&p->ao_pass, &targets, &state->camera, options->ssao_radius,
+                        options->ssao_blur, timer);
         return;
     }
     const em_programs *g = &p->programs;
@@ -477,5 +485,6 @@ void em_pipeline_destroy(em_pipeline *p)
     glDeleteBuffers(2, p->pack_buffers);
     glDeleteVertexArrays(1, &p->empty_vertex_array);
     em_programs_destroy(&p->programs);
+    em_ao_pass_destroy(&p->ao_pass);
     memset(p, 0, sizeof *p);
 }

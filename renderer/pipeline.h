@@ -17,6 +17,7 @@
 #include <epoxy/gl.h>
 #include <stdbool.h>
 
+#include "ao_pass.h"
 #include "aov.h"
 #include "assets.h"
 #include "error.h"
@@ -45,6 +46,7 @@ typedef struct {
     GLsizeiptr light_buffer_capacity; /* bytes */
     GLuint empty_vertex_array;        /* full-screen passes take no attributes */
     em_programs programs;
+    em_ao_pass ao_pass; /* --ao gtao */
     em_gpu_scene gpu;
     float kernel[EM_MAX_SSAO_SAMPLES][3];
     int kernel_samples; /* how many of kernel were generated */

@@ -614,6 +614,20 @@ static int set_ssao_bias(scene_parser *parser, const scene_token *values)
                               &render->ssao_bias);
 }
 
+static int set_ao(scene_parser *parser, const scene_token *values)
+{
+    static const char *const names[] = {"hemisphere", "gtao", "off"}; /* em_scene_ao order */
+    em_render_def *render = &parser->scene->render;
+    for (int i = 0; i < 3; i++)
+        if (strcmp(values[0].text, names[i]) == 0) {
+            render->ao = i;
+            render->has_ao = true;
+            return 0;
+        }
+    return fail(parser, values[0].column, "ao must be hemisphere, gtao or off, found \"%.*s\"",
+                QUOTE_LIMIT, values[0].text);
+}
+
 static int set_background(scene_parser *parser, const scene_token *values)
 {
     em_render_def *render = &parser->scene->render;
@@ -634,6 +648,7 @@ static const setting_spec render_settings[] = {
     {"ssao_samples", 1, "ssao_samples N", set_ssao_samples},
     {"ssao_radius", 1, "ssao_radius R", set_ssao_radius},
     {"ssao_bias", 1, "ssao_bias B", set_ssao_bias},
+    {"ao", 1, "ao hemisphere|gtao|off", set_ao},
     {"background", 3, "background r g b", set_background},
     {"time_step", 1, "time_step T", set_time_step},
 };
@@ -666,7 +681,7 @@ static int handle_render_line(scene_parser *parser)
     return handle_setting_line(parser, render_settings,
                                (int)(sizeof render_settings / sizeof render_settings[0]),
                                "render",
-                               "ambient, attenuation, ssao_samples, ssao_radius, ssao_bias, "
+                               "ambient, attenuation, ssao_samples, ssao_radius, ssao_bias, ao, "
                                "background or time_step");
 }
 

@@ -65,15 +65,19 @@ typedef struct {
     float look_at[3];
 } em_camera_def;
 
+/* [render] ao: the values of the key. */
+typedef enum { EM_SCENE_AO_HEMISPHERE, EM_SCENE_AO_GTAO, EM_SCENE_AO_OFF } em_scene_ao;
+
 /* [render]: defaults for render options; has_ flags say which the file set. */
 typedef struct {
     bool has_ambient, has_attenuation, has_ssao_samples, has_ssao_radius, has_ssao_bias,
-        has_background, has_time_step;
+        has_background, has_time_step, has_ao;
     float ambient;
     float attenuation[3]; /* constant, linear, quadratic */
     int ssao_samples;
     float ssao_radius;
     float ssao_bias;
+    int ao; /* em_scene_ao */
     float background[3];
     float time_step;
 } em_render_def;

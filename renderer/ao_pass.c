@@ -1,0 +1,80 @@
+/* ao_pass: GTAO and its denoise (ao_pass.h). */
+#include "ao_pass.h"
+
+#include <string.h>
+
+#include "gl_util.h"
+#include "programs.h"
+
+int em_ao_pass_create(em_ao_pass *pass, em_error *err)
+{
+    memset(pass, 0, sizeof *pass);
+    const char *screen = "fullscreen.vert.glsl";
+    if (!(pass->gtao = em_gl_program(screen, "gtao.frag.glsl", NULL, err)))
+        return -1;
+    pass->gtao_view_projection = glGetUniformLocation(pass->gtao, "u_view_projection");
+    pass->gtao_camera_position = glGetUniformLocation(pass->gtao, "u_camera_position");
+    pass->gtao_camera_right = glGetUniformLocation(pass->gtao, "u_camera_right");
+    pass->gtao_camera_up = glGetUniformLocation(pass->gtao, "u_camera_up");
+    pass->gtao_camera_forward = glGetUniformLocation(pass->gtao, "u_camera_forward");
+    pass->gtao_radius = glGetUniformLocation(pass->gtao, "u_radius");
+    pass->gtao_pixel_scale = glGetUniformLocation(pass->gtao, "u_pixel_scale");
+    pass->gtao_size = glGetUniformLocation(pass->gtao, "u_size");
+    if (!(pass->denoise = em_gl_program(screen, "ao_denoise.frag.glsl", NULL, err)))
+        return -1;
+    pass->denoise_view_projection = glGetUniformLocation(pass->denoise, "u_view_projection");
+    return 0;
+}
+
+void em_ao_pass_destroy(em_ao_pass *pass)
+{
+    glDeleteProgram(pass->gtao);
+    glDeleteProgram(pass->denoise);
+    memset(pass, 0, sizeof *pass);
+}
+
+static void draw_fullscreen(const em_ao_targets *t, GLuint fbo)
+{
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, t->width, t->height);
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glBindVertexArray(t->empty_vertex_array);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
+                     float radius, bool denoise, em_timer *timer)
+{
+    /* the view matrix's rows are the camera's axes in world space (cglm: [column][row]) */
+    const float right[3] = {camera->view[0][0], camera->view[1][0], camera->view[2][0]};
+    const float up[3] = {camera->view[0][1], camera->view[1][1], camera->view[2][1]};
+    const float forward[3] = {-camera->view[0][2], -camera->view[1][2], -camera->view[2][2]};
+    glUseProgram(pass->gtao);
+    glUniformMatrix4fv(pass->gtao_view_projection, 1, GL_FALSE,
+                       (const float *)camera->view_projection);
+    glUniform3fv(pass->gtao_camera_position, 1, camera->position);
+    glUniform3fv(pass->gtao_camera_right, 1, right);
+    glUniform3fv(pass->gtao_camera_up, 1, up);
+    glUniform3fv(pass->gtao_camera_forward, 1, forward);
+    glUniform1f(pass->gtao_radius, radius);
+    /* pixels per world unit at view depth 1 */
+    glUniform1f(pass->gtao_pixel_scale, camera->projection[1][1] * 0.5f * (float)t->height);
+    glUniform2f(pass->gtao_size, (float)t->width, (float)t->height);
+    glBindTextureUnit(EM_UNIT_POSITION, t->position_texture);
+    glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
+    draw_fullscreen(t, t->raw_fbo);
+    em_timer_mark(timer, EM_PASS_SSAO);
+    if (!denoise) {
+        static const float open[4] = {1, 1, 1, 1};
+        glClearNamedFramebufferfv(t->denoised_fbo, GL_COLOR, 0, open);
+        em_timer_mark(timer, EM_PASS_BLUR);
+        return;
+    }
+    glUseProgram(pass->denoise);
+    glUniformMatrix4fv(pass->denoise_view_projection, 1, GL_FALSE,
+                       (const float *)camera->view_projection);
+    glBindTextureUnit(EM_UNIT_AO, t->raw_texture);
+    draw_fullscreen(t, t->denoised_fbo);
+    em_timer_mark(timer, EM_PASS_BLUR);
+}

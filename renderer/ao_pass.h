@@ -1,0 +1,47 @@
+/* ao_pass: the horizon-based ambient occlusion of `--ao gtao` (issue 13), in the manner
+ * of Jimenez et al. 2016 ("Practical Real-Time Strategies for Accurate Indirect
+ * Occlusion") and XeGTAO: per pixel a few slices through the view direction, a
+ * screen-space horizon search to the radius on both sides, the cosine-weighted
+ * visibility integral of each slice in closed form, a thickness heuristic for thin
+ * occluders, then a depth-aware 4x4 denoise that never mixes surfaces.
+ *
+ * Owns its two programs (shaders/gtao.frag.glsl, shaders/ao_denoise.frag.glsl). It writes
+ * the same targets as the hemisphere SSAO (raw and blurred AO), so the lighting pass and
+ * the ssao / ssao-raw AOVs take whichever method ran. */
+#ifndef EM_AO_PASS_H
+#define EM_AO_PASS_H
+
+#include <epoxy/gl.h>
+#include <stdbool.h>
+
+#include "camera.h"
+#include "error.h"
+#include "timing.h"
+
+typedef struct {
+    GLuint gtao;
+    GLint gtao_view_projection, gtao_camera_position, gtao_camera_right, gtao_camera_up,
+        gtao_camera_forward,        gtao_radius, gtao_pixel_scale, gtao_size;
+    GLuint denoise;
+    GLint denoise_view_projection;
+} em_ao_pass;
+
+/* What the pass reads and writes; all at width x height. */
+typedef struct {
+    int width, height;
+    GLuint position_texture, normal_texture; /* the G-buffer (pipeline.h) */
+    GLuint raw_fbo, raw_texture;             /* AO before the denoise */
+    GLuint denoised_fbo;                     /* AO after it */
+    GLuint empty_vertex_array;
+} em_ao_targets;
+
+int em_ao_pass_create(em_ao_pass *pass, em_error *err);
+void em_ao_pass_destroy(em_ao_pass *pass);
+
+/* Runs GTAO to `radius` world units into raw_fbo and, when denoise, the denoised AO
+ * into denoised_fbo (else that target is cleared to open), marking the SSAO and blur
+ * passes on timer. */
+void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *targets,
+                     const em_camera *camera, float radius, bool denoise, em_timer *timer);
+
+#endif
