@@ -31,11 +31,8 @@ void main()
         for (int x = -2; x < 2; x++) {
             ivec2 q = clamp(pixel + ivec2(x, y), ivec2(0), size - 1);
             vec4 other = texelFetch(g_position, q, 0);
-            vec3 other_normal = texelFetch(g_normal_shininess, q, 0).xyz;
             float plane = abs(dot(normal, other.xyz - world.xyz));
-            float w = other.w == 0.0 ? 0.0
-                                     : clamp(1.0 - plane / tolerance, 0.0, 1.0) *
-                                           clamp(dot(normal, other_normal) * 4.0 - 3.0, 0.0, 1.0);
+            float w = other.w == 0.0 ? 0.0 : clamp(1.0 - plane / tolerance, 0.0, 1.0);
             sum += w * texelFetch(u_occlusion, q, 0).r;
             weights += w;
         }

@@ -28,10 +28,12 @@ uniform vec2 u_size;
 #define HALF_PI 1.57079633
 // Samples fade out over the last part of the radius, the reference's hard limit.
 #define GTAO_FALLOFF 0.1
-// Thickness heuristic: an occluder standing out towards the camera is taken to be this
-// many times thinner along the view direction than its extent on screen, so a
-// foreground object is not an infinite wall behind its silhouette.
-#define GTAO_THICKNESS 0.0
+// Thickness heuristic: a surface seen in front of the pixel is taken to be this
+// thick (times the radius) along its camera ray. A depth buffer is a height field, as
+// if everything were infinitely thick, which darkens open surfaces behind a silhouette
+// (a halo); a sample counts as an occluder where the slab behind it comes within the
+// radius, so an overhang whose underside is hidden from the camera still occludes.
+#define GTAO_THICKNESS 0.5
 // The nearest sample, in pixels: closer ones see the pixel's own surface.
 #define GTAO_MIN_PIXELS 1.5
 
@@ -39,11 +41,12 @@ const float BAYER[16] = float[16](0.0, 8.0, 2.0, 10.0, 12.0, 4.0, 14.0, 6.0,
                                   3.0, 11.0, 1.0, 9.0, 15.0, 7.0, 13.0, 5.0);
 
 // The surface point seen through uv: the texel holds the point seen through its
-// centre, so the camera ray through uv meets the texel's tangent plane (exact on flat
-// surfaces: a snapped sample would leave the slice and tilt the horizon).
-vec3 surface_point(vec2 uv, vec3 ray, vec3 texel_point)
+// centre, so the camera ray through uv is taken to the plane through that point with
+// the pixel's own normal. That is exact on the pixel's own flat surface, where a
+// snapped sample would leave the slice and tilt the horizon, and off by less than a
+// pixel on others.
+vec3 surface_point(vec3 ray, vec3 texel_point, vec3 texel_normal)
 {
-    vec3 texel_normal = textureLod(g_normal_shininess, uv, 0.0).xyz;
     vec3 to_texel = texel_point - u_camera_position;
     float facing = dot(ray, texel_normal);
     float texel_size = dot(to_texel, u_camera_forward) / u_pixel_scale;
@@ -56,20 +59,28 @@ vec3 surface_point(vec2 uv, vec3 ray, vec3 texel_point)
 // The cosine of the elevation of the sample at uv seen from p (against view direction
 // v), or `low` when it is background, off screen or beyond the radius. ray: the camera
 // ray through uv.
-float horizon_cos(vec2 uv, vec3 ray, vec3 p, vec3 v, vec3 axis, float low)
+float horizon_cos(vec2 uv, vec3 ray, vec3 p, vec3 normal, vec3 v, vec3 axis, float low)
 {
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))))
         return low;
     vec4 texel = textureLod(g_position, uv, 0.0);
     if (texel.w == 0.0)
         return low;
-    vec3 delta = surface_point(uv, ray, texel.xyz) - p;
+    vec3 delta = surface_point(ray, texel.xyz, normal) - p;
     delta -= axis * dot(delta, axis); // what is left off the slice's plane
-    float along_view = dot(delta, v);
     float dist = length(delta);
-    float thick_dist = length(delta + v * (max(along_view, 0.0) * GTAO_THICKNESS));
-    float weight = clamp((u_radius - thick_dist) / (GTAO_FALLOFF * u_radius), 0.0, 1.0);
-    return mix(low, along_view / max(dist, 1e-9), weight);
+    if (dist > u_radius) {
+        // the nearest point of the slab [delta, delta + thickness * r] within the radius
+        vec3 r = normalize(ray);
+        float b = dot(delta, r), c = dist * dist - u_radius * u_radius;
+        float entry = -b - sqrt(max(b * b - c, 0.0));
+        if (b >= 0.0 || b * b < c || entry > GTAO_THICKNESS * u_radius)
+            return low;
+        delta += r * entry;
+        return max(low, dot(delta, v) / u_radius);
+    }
+    float weight = clamp((u_radius - dist) / (GTAO_FALLOFF * u_radius), 0.0, 1.0);
+    return mix(low, dot(delta, v) / max(dist, 1e-9), weight);
 }
 
 // The integral of cos(theta - n) |sin theta| from 0 to h (XeGTAO's iarc).
@@ -100,7 +111,11 @@ void main()
     float rotation = (BAYER[cell] + 0.5) / 16.0;
     float jitter = fract(0.5 + float(cell) * 0.618034);
 
-    float visibility = 0.0;
+    // Each slice's visibility is divided by what it would be unoccluded, summed over the
+    // pixel's slices: a single slice over- or underestimates an open hemisphere (only
+    // the average over all slice angles is exactly 1), which would otherwise show as
+    // the rotation pattern and, clamped to 1, as a darkening of open surfaces.
+    float visibility = 0.0, open = 0.0;
     for (int s = 0; s < GTAO_SLICES; s++) {
         float phi = (float(s) + rotation) * PI / float(GTAO_SLICES);
         vec2 omega = vec2(cos(phi), sin(phi));
@@ -120,15 +135,16 @@ void main()
             float pixels = max(t * t * radius_pixels, GTAO_MIN_PIXELS + float(j));
             vec2 offset = omega * pixels / u_size;
             vec3 ray_offset = direction * (pixels / u_pixel_scale);
-            cos_plus = max(cos_plus, horizon_cos(v_uv + offset, centre_ray + ray_offset, p, v,
-                                                 axis, low_plus));
+            cos_plus = max(cos_plus, horizon_cos(v_uv + offset, centre_ray + ray_offset, p,
+                                                 normal, v, axis, low_plus));
             cos_minus = max(cos_minus, horizon_cos(v_uv - offset, centre_ray - ray_offset, p,
-                                                   v, axis, low_minus));
+                                                   normal, v, axis, low_minus));
         }
         float h_plus = min(acos(clamp(cos_plus, -1.0, 1.0)), n + HALF_PI);
         float h_minus = max(-acos(clamp(cos_minus, -1.0, 1.0)), n - HALF_PI);
         float sin_n = sin(n);
         visibility += projected_length * (arc(h_plus, n, cos_n, sin_n) + arc(h_minus, n, cos_n, sin_n));
+        open += projected_length * (cos_n + n * sin_n);
     }
-    out_occlusion = clamp(visibility / float(GTAO_SLICES), 0.0, 1.0);
+    out_occlusion = open > 0.0 ? clamp(visibility / open, 0.0, 1.0) : 1.0;
 }
