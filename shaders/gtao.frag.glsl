@@ -34,6 +34,7 @@ uniform vec2 u_size;
 // (a halo); a sample counts as an occluder where the slab behind it comes within the
 // radius, so an overhang whose underside is hidden from the camera still occludes.
 #define GTAO_THICKNESS 0.5
+#define GTAO_SLAB_FRONT 1.0
 // The nearest sample, in pixels: closer ones see the pixel's own surface.
 #define GTAO_MIN_PIXELS 1.5
 
@@ -74,7 +75,8 @@ float horizon_cos(vec2 uv, vec3 ray, vec3 p, vec3 normal, vec3 v, vec3 axis, flo
         vec3 r = normalize(ray);
         float b = dot(delta, r), c = dist * dist - u_radius * u_radius;
         float entry = -b - sqrt(max(b * b - c, 0.0));
-        if (b >= 0.0 || b * b < c || entry > GTAO_THICKNESS * u_radius)
+        if (b >= 0.0 || b * b < c || entry > GTAO_THICKNESS * u_radius ||
+            dot(delta, v) > GTAO_SLAB_FRONT * u_radius)
             return low;
         delta += r * entry;
         return max(low, dot(delta, v) / u_radius);
