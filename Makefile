@@ -98,10 +98,10 @@ AO_OBJ := $(BUILD)/tests/ao/ao_reference.o $(BUILD)/tests/ao/ao_cases.o
 
 $(BUILD)/tests/test_ao: tests/unit/test_ao.c $(AO_OBJ) $(CLI_LIB_OBJ) $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests -Itests/ao $(LDFLAGS) -o $@ $^ $(LDLIBS)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests -Itests/ao $(LDFLAGS) -o $@ $(filter-out %.h,$^) $(LDLIBS)
 
 $(BUILD)/ao_check: tests/ao/ao_check.c $(AO_OBJ) $(LIB)
-	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests/ao $(LDFLAGS) -o $@ $^ $(LDLIBS)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests/ao $(LDFLAGS) -o $@ $(filter-out %.h,$^) $(LDLIBS)
 
 # A benchmark, not a test: the error table of every AO method and case (README).
 ao-check: $(TARGET) $(BUILD)/ao_check

@@ -7,8 +7,10 @@
 #   (b) frame time writing PNG files / render-only (wall time of 20 frames each)
 #   (c) 1024 lights / 1 light (bench/lights.txt, --light-cutoff 0.004)
 #   (d) resident memory after 1000 frames / after 10
+#   (e) the AO passes (AO + blur or denoise, --timings-sync) of --ao gtao / of the
+#       16-sample --ao hemisphere, on the demo
 # at 1280x720 on the demo and on bench/spider.txt (../shared/models). Targets:
-# (a) <= 4, (b) <= 1.25, (c) <= 3, (d) <= 1.05.
+# (a) <= 4, (b) <= 1.25, (c) <= 3, (d) <= 1.05, (e) <= 1.
 # BENCH_MEMORY_SIZE (default 1280x720) and BENCH_MEMORY_FRAMES (default 1000) size (d).
 set -eu
 cd "$(dirname "$0")/.."
@@ -74,6 +76,14 @@ bench_scene() {
     echo "$name (d) memory after $MEMORY_FRAMES / after 10 frames ($MEMORY_SIZE): $d ($early kB -> $late kB; $(verdict "$d" 1.05) <= 1.05)"
 }
 
+# ms of the AO passes (median AO pass + median blur pass) of 9 demo frames, --ao $1
+ao_ms() {
+    "$EMERALD" render scenes/demo.txt -q -s $SIZE -f 0-8 --no-write --timings-sync \
+        --ao "$1" --ssao-samples 16 --timings "$work/ao-$1.csv" -o "$work/ao/f_#.png"
+    awk -v a="$(median "$work/ao-$1.csv" ssao_ms)" -v b="$(median "$work/ao-$1.csv" blur_ms)" \
+        'BEGIN { printf "%.1f", a + b }'
+}
+
 {
     describe_machine
     echo
@@ -87,6 +97,10 @@ bench_scene() {
         --set lights=1,1024 --csv "$work/lights.csv" -q
     c=$(ratio "$(sweep_median "$work/lights.csv" 1024)" "$(sweep_median "$work/lights.csv" 1)")
     echo "lights (c) 1024 lights / 1 light:       $c ($(verdict "$c" 3) <= 3)"
+    hemisphere=$(ao_ms hemisphere)
+    gtao=$(ao_ms gtao)
+    e=$(ratio "$gtao" "$hemisphere")
+    echo "demo (e) AO passes gtao / hemisphere-16: $e ($gtao ms / $hemisphere ms; $(verdict "$e" 1) <= 1)"
     echo
     echo "per-pass medians (ms) of the demo, render-only:"
     cat "$work/demo-floor.csv"
