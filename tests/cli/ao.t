@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# ao.t: the AO method (issue 13): --ao hemisphere|gtao|off and the scene's [render] ao.
+# hemisphere is the default for scene files and gives the same bytes as before; --ao off
+# is --ssao off; gtao is the default for a model file; bad values are errors with their
+# exit status. How close gtao is to ray-traced AO is test_ao's (tests/unit/test_ao.c).
+source "$(dirname "$0")/tap.sh"
+
+DEMO="$REPO_ROOT/scenes/demo.txt"
+MODEL="$REPO_ROOT/../shared/models/emerald/sphere/sphere.obj"
+render() { "$EMERALD" render "$@" -q -f 0 -s 96x54; }
+# same A B: the same pixels (files differ in their metadata: the scene path)
+same() { "$EMERALD" compare "$1" "$2" >/dev/null 2>&1; }
+
+is_exit 2 "--ao bogus" -- "$EMERALD" render "$DEMO" --ao bogus -o "$tmp/u.png"
+like "$ERR" '^emerald: error: --ao: expected one of hemisphere, gtao, off, found "bogus"' \
+    "--ao bogus: message"
+
+printf '[render]\nao fancy\n' >"$tmp/bad.txt"
+is_exit 3 "[render] ao fancy" -- "$EMERALD" render "$tmp/bad.txt" -o "$tmp/u.png"
+like "$ERR" "^emerald: error: $tmp/bad.txt:2:4: ao must be hemisphere, gtao or off, found \"fancy\"" \
+    "[render] ao fancy: FILE:LINE:COL message"
+[ ! -e "$tmp/u.png" ]
+ok $? "no output file after the errors"
+
+render "$DEMO" -o default.png && render "$DEMO" --ao hemisphere -o hemisphere.png &&
+    same default.png hemisphere.png
+ok $? "a scene's default is --ao hemisphere"
+render "$DEMO" --ao gtao -o gtao.png && ! same gtao.png hemisphere.png
+ok $? "--ao gtao renders another AO"
+render "$DEMO" --ao off -o off.png && render "$DEMO" --ssao off -o ssao-off.png &&
+    same off.png ssao-off.png && ! same off.png hemisphere.png
+ok $? "--ao off is --ssao off"
+
+# the demo with "ao gtao" in its [render] section; its models are found by --asset-root
+sed 's/^\[render\]$/[render]\nao gtao/' "$DEMO" >scene-gtao.txt
+grep -q '^ao gtao$' scene-gtao.txt
+ok $? "a scene with [render] ao gtao"
+ROOT="--asset-root $REPO_ROOT/scenes"
+render scene-gtao.txt $ROOT -o scene-gtao.png
+scene_status=$?
+render scene-gtao.txt $ROOT --ssao on -o scene-gtao-on.png &&
+    render scene-gtao.txt $ROOT --ssao off -o scene-gtao-off.png &&
+    render scene-gtao.txt $ROOT --ao hemisphere -o scene-hemisphere.png
+cli_status=$?
+[ $scene_status -eq 0 ] && same scene-gtao.png gtao.png
+ok $? "[render] ao gtao is --ao gtao"
+[ $cli_status -eq 0 ] && same scene-gtao-on.png gtao.png && same scene-gtao-off.png off.png &&
+    same scene-hemisphere.png hemisphere.png
+ok $? "the command line overrides [render] ao (--ssao on keeps its method)"
+
+render "$MODEL" -o model.png && render "$MODEL" --ao gtao -o model-gtao.png &&
+    render "$MODEL" --ao hemisphere -o model-hemisphere.png &&
+    same model.png model-gtao.png && ! same model.png model-hemisphere.png
+ok $? "a model file's default is --ao gtao"
+
+"$EMERALD" render "$DEMO" -q -s 64x36 --ao gtao --aov ssao,ssao-raw --exr-float -o aov.exr &&
+    "$EMERALD" render "$DEMO" -q -s 64x36 --ao hemisphere --aov ssao,ssao-raw --exr-float \
+        -o aov-h.exr && ! same aov.exr aov-h.exr
+ok $? "the ssao AOVs carry the method that ran"
+
+"$EMERALD" render --help >help.txt
+like help.txt '[-]-ao hemisphere[|]gtao[|]off' "--help names --ao"
+
+done_testing
