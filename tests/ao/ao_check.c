@@ -1,6 +1,6 @@
 /* ao_check: `make ao-check`, the AO error table of issue 13 (a benchmark, not a test):
  * every case of ao_cases.c and every method against the ray-traced reference, as a
- * Markdown table. Usage: ao_check [WIDTH HEIGHT RAYS] (default 160 90 512). */
+ * Markdown table. Usage: ao_check [WIDTH HEIGHT RAYS] (default 320 180 512). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <unistd.h>
@@ -36,7 +36,7 @@ static void row(const char *case_name, const char *method, const ao_metrics *m)
 
 int main(int argc, char **argv)
 {
-    int width = argc > 3 ? atoi(argv[1]) : 160, height = argc > 3 ? atoi(argv[2]) : 90;
+    int width = argc > 3 ? atoi(argv[1]) : 320, height = argc > 3 ? atoi(argv[2]) : 180;
     int rays = argc > 3 ? atoi(argv[3]) : 512;
     static const char *const methods[] = {"hemisphere", "gtao"};
     char folder[] = "/tmp/emerald-ao-check-XXXXXX";
