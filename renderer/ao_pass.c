@@ -6,9 +6,16 @@
 #include "gl_util.h"
 #include "programs.h"
 
-int em_ao_pass_create(em_ao_pass *pass, em_error *err)
+int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_error *err)
 {
     memset(pass, 0, sizeof *pass);
+    pass->width = width;
+    pass->height = height;
+    pass->half_texture = em_gl_texture(GL_R16F, width, height);
+    glCreateFramebuffers(1, &pass->half_fbo);
+    glNamedFramebufferTexture(pass->half_fbo, GL_COLOR_ATTACHMENT0, pass->half_texture, 0);
+    if (em_gl_check_framebuffer(pass->half_fbo, "GTAO denoise", err))
+        return -1;
     const char *screen = "fullscreen.vert.glsl";
     if (!(pass->gtao = em_gl_program(screen, "gtao.frag.glsl", NULL, err)))
         return -1;
@@ -22,7 +29,9 @@ int em_ao_pass_create(em_ao_pass *pass, em_error *err)
     pass->gtao_size = glGetUniformLocation(pass->gtao, "u_size");
     if (!(pass->denoise = em_gl_program(screen, "ao_denoise.frag.glsl", NULL, err)))
         return -1;
-    pass->denoise_view_projection = glGetUniformLocation(pass->denoise, "u_view_projection");
+    pass->denoise_camera_position = glGetUniformLocation(pass->denoise, "u_camera_position");
+    pass->denoise_camera_forward = glGetUniformLocation(pass->denoise, "u_camera_forward");
+    pass->denoise_step = glGetUniformLocation(pass->denoise, "u_step");
     return 0;
 }
 
@@ -30,6 +39,8 @@ void em_ao_pass_destroy(em_ao_pass *pass)
 {
     glDeleteProgram(pass->gtao);
     glDeleteProgram(pass->denoise);
+    glDeleteFramebuffers(1, &pass->half_fbo);
+    glDeleteTextures(1, &pass->half_texture);
     memset(pass, 0, sizeof *pass);
 }
 
@@ -72,9 +83,13 @@ void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *t, const em_ca
         return;
     }
     glUseProgram(pass->denoise);
-    glUniformMatrix4fv(pass->denoise_view_projection, 1, GL_FALSE,
-                       (const float *)camera->view_projection);
+    glUniform3fv(pass->denoise_camera_position, 1, camera->position);
+    glUniform3fv(pass->denoise_camera_forward, 1, forward);
+    glUniform2i(pass->denoise_step, 1, 0);
     glBindTextureUnit(EM_UNIT_AO, t->raw_texture);
+    draw_fullscreen(t, pass->half_fbo);
+    glUniform2i(pass->denoise_step, 0, 1);
+    glBindTextureUnit(EM_UNIT_AO, pass->half_texture);
     draw_fullscreen(t, t->denoised_fbo);
     em_timer_mark(timer, EM_PASS_BLUR);
 }

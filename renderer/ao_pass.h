@@ -23,7 +23,9 @@ typedef struct {
     GLint gtao_view_projection, gtao_camera_position, gtao_camera_right, gtao_camera_up,
         gtao_camera_forward,        gtao_radius, gtao_pixel_scale, gtao_size;
     GLuint denoise;
-    GLint denoise_view_projection;
+    GLint denoise_camera_position, denoise_camera_forward, denoise_step;
+    GLuint half_fbo, half_texture; /* the denoise along x, before the one along y */
+    int width, height;
 } em_ao_pass;
 
 /* What the pass reads and writes; all at width x height. */
@@ -35,7 +37,8 @@ typedef struct {
     GLuint empty_vertex_array;
 } em_ao_targets;
 
-int em_ao_pass_create(em_ao_pass *pass, em_error *err);
+/* Builds the programs and the pass's own target of width x height. */
+int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_error *err);
 void em_ao_pass_destroy(em_ao_pass *pass);
 
 /* Runs GTAO to `radius` world units into raw_fbo and, when denoise, the denoised AO

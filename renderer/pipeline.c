@@ -80,7 +80,7 @@ int em_pipeline_create(em_pipeline *p, const em_render_options *options,
     p->width = options->width;
     p->height = options->height;
     p->bit_depth = options->bit_depth;
-    if (em_programs_build(&p->programs, err) || em_ao_pass_create(&p->ao_pass, err) ||
+    if (em_programs_build(&p->programs, err) || em_ao_pass_create(&p->ao_pass, p->width, p->height, err) ||
         create_targets(p, err))
         return -1;
     create_ssao_data(p, options->ssao_samples);

@@ -57,14 +57,15 @@ vec3 surface_point(vec3 ray, vec3 texel_point, vec3 texel_normal)
     return distance(q, texel_point) < 2.0 * texel_size ? q : texel_point;
 }
 
-// The cosine of the elevation of the sample at uv seen from p (against view direction
-// v), or `low` when it is background, off screen or beyond the radius. ray: the camera
-// ray through uv.
-float horizon_cos(vec2 uv, vec3 ray, vec3 p, vec3 normal, vec3 v, vec3 axis, float low)
+// The cosine of the elevation of the sample at window position `at` seen from p
+// (against view direction v), or `low` when it is background, off screen or beyond the
+// radius. ray: the camera ray through `at`.
+float horizon_cos(vec2 at, vec3 ray, vec3 p, vec3 normal, vec3 v, vec3 axis, float low)
 {
-    if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))))
+    ivec2 texel_at = ivec2(floor(at));
+    if (any(lessThan(texel_at, ivec2(0))) || any(greaterThanEqual(texel_at, ivec2(u_size))))
         return low;
-    vec4 texel = textureLod(g_position, uv, 0.0);
+    vec4 texel = texelFetch(g_position, texel_at, 0);
     if (texel.w == 0.0)
         return low;
     vec3 delta = surface_point(ray, texel.xyz, normal) - p;
@@ -93,13 +94,13 @@ float arc(float h, float n, float cos_n, float sin_n)
 
 void main()
 {
-    vec4 world = textureLod(g_position, v_uv, 0.0);
+    vec4 world = texelFetch(g_position, ivec2(gl_FragCoord.xy), 0);
     if (world.w == 0.0) {
         out_occlusion = 1.0;
         return;
     }
     vec3 p = world.xyz;
-    vec3 normal = normalize(textureLod(g_normal_shininess, v_uv, 0.0).xyz);
+    vec3 normal = normalize(texelFetch(g_normal_shininess, ivec2(gl_FragCoord.xy), 0).xyz);
     vec3 v = normalize(u_camera_position - p);
     float view_depth = dot(p - u_camera_position, u_camera_forward);
     vec3 centre_ray = (p - u_camera_position) / view_depth; // forward component 1
@@ -135,12 +136,12 @@ void main()
         for (int j = 0; j < GTAO_STEPS; j++) {
             float t = (float(j) + jitter) / float(GTAO_STEPS);
             float pixels = max(t * t * radius_pixels, GTAO_MIN_PIXELS + float(j));
-            vec2 offset = omega * pixels / u_size;
+            vec2 offset = omega * pixels;
             vec3 ray_offset = direction * (pixels / u_pixel_scale);
-            cos_plus = max(cos_plus, horizon_cos(v_uv + offset, centre_ray + ray_offset, p,
-                                                 normal, v, axis, low_plus));
-            cos_minus = max(cos_minus, horizon_cos(v_uv - offset, centre_ray - ray_offset, p,
-                                                   normal, v, axis, low_minus));
+            cos_plus = max(cos_plus, horizon_cos(gl_FragCoord.xy + offset, centre_ray + ray_offset,
+                                                 p, normal, v, axis, low_plus));
+            cos_minus = max(cos_minus, horizon_cos(gl_FragCoord.xy - offset, centre_ray - ray_offset,
+                                                   p, normal, v, axis, low_minus));
         }
         float h_plus = min(acos(clamp(cos_plus, -1.0, 1.0)), n + HALF_PI);
         float h_minus = max(-acos(clamp(cos_minus, -1.0, 1.0)), n - HALF_PI);
