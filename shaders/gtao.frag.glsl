@@ -41,26 +41,27 @@ uniform vec2 u_size;
 const float BAYER[16] = float[16](0.0, 8.0, 2.0, 10.0, 12.0, 4.0, 14.0, 6.0,
                                   3.0, 11.0, 1.0, 9.0, 15.0, 7.0, 13.0, 5.0);
 
-// The surface point seen through uv: the texel holds the point seen through its
-// centre, so the camera ray through uv is taken to the plane through that point with
-// the pixel's own normal. That is exact on the pixel's own flat surface, where a
-// snapped sample would leave the slice and tilt the horizon, and off by less than a
-// pixel on others.
-vec3 surface_point(vec3 ray, vec3 texel_point, vec3 texel_normal)
-{
-    vec3 to_texel = texel_point - u_camera_position;
-    float facing = dot(ray, texel_normal);
-    float texel_size = dot(to_texel, u_camera_forward) / u_pixel_scale;
-    if (abs(facing) < 1e-6)
-        return texel_point;
-    vec3 q = u_camera_position + ray * (dot(to_texel, texel_normal) / facing);
-    return distance(q, texel_point) < 2.0 * texel_size ? q : texel_point;
-}
+// What every sample of a pixel needs.
+struct Pixel {
+    vec3 centre_ray;  // camera ray through the pixel, forward component 1
+    float view_depth; // p = camera + centre_ray * view_depth
+    vec3 normal;
+    float camera_n;   // dot(camera, normal)
+    vec3 v;           // unit, towards the camera
+    float camera_forward; // dot(camera, forward)
+};
 
-// The cosine of the elevation of the sample at window position `at` seen from p
-// (against view direction v), or `low` when it is background, off screen or beyond the
-// radius. ray: the camera ray through `at`.
-float horizon_cos(vec2 at, vec3 ray, vec3 p, vec3 normal, vec3 v, vec3 axis, float low)
+// The cosine of the elevation of the sample at window position `at` seen from the
+// pixel, or `low` when it is background, off screen or beyond the radius. ray: the
+// camera ray through `at` (forward component 1), in the slice's plane; facing: its dot
+// with the pixel's normal.
+//
+// The texel holds the point seen through its centre, not through `at`: the sample is
+// taken where the ray through `at` meets the plane through that point with the pixel's
+// normal, which keeps it in the slice's plane and is exact on the pixel's own flat
+// surface (a snapped sample would tilt its horizon); where that is far off (grazing),
+// at the texel's depth on the ray.
+float horizon_cos(vec2 at, vec3 ray, float facing, Pixel px, float low)
 {
     ivec2 texel_at = ivec2(floor(at));
     if (any(lessThan(texel_at, ivec2(0))) || any(greaterThanEqual(texel_at, ivec2(u_size))))
@@ -68,22 +69,25 @@ float horizon_cos(vec2 at, vec3 ray, vec3 p, vec3 normal, vec3 v, vec3 axis, flo
     vec4 texel = texelFetch(g_position, texel_at, 0);
     if (texel.w == 0.0)
         return low;
-    vec3 delta = surface_point(ray, texel.xyz, normal) - p;
-    delta -= axis * dot(delta, axis); // what is left off the slice's plane
-    float dist = length(delta);
-    if (dist > u_radius) {
+    float texel_depth = dot(texel.xyz, u_camera_forward) - px.camera_forward;
+    float t = (dot(texel.xyz, px.normal) - px.camera_n) / facing;
+    if (!(abs(t - texel_depth) * u_pixel_scale < 4.0 * texel_depth))
+        t = texel_depth;
+    vec3 delta = ray * t - px.centre_ray * px.view_depth;
+    float dist_squared = dot(delta, delta), radius_squared = u_radius * u_radius;
+    if (dist_squared > radius_squared) {
         // the nearest point of the slab [delta, delta + thickness * r] within the radius
-        vec3 r = normalize(ray);
-        float b = dot(delta, r), c = dist * dist - u_radius * u_radius;
+        vec3 r = ray * inversesqrt(dot(ray, ray));
+        float b = dot(delta, r), c = dist_squared - radius_squared;
         float entry = -b - sqrt(max(b * b - c, 0.0));
         if (b >= 0.0 || b * b < c || entry > GTAO_THICKNESS * u_radius ||
-            dot(delta, v) > GTAO_SLAB_FRONT * u_radius)
+            dot(delta, px.v) > GTAO_SLAB_FRONT * u_radius)
             return low;
-        delta += r * entry;
-        return max(low, dot(delta, v) / u_radius);
+        return max(low, dot(delta + r * entry, px.v) / u_radius);
     }
+    float dist = sqrt(dist_squared);
     float weight = clamp((u_radius - dist) / (GTAO_FALLOFF * u_radius), 0.0, 1.0);
-    return mix(low, dot(delta, v) / max(dist, 1e-9), weight);
+    return mix(low, dot(delta, px.v) / max(dist, 1e-9), weight);
 }
 
 // The integral of cos(theta - n) |sin theta| from 0 to h (XeGTAO's iarc).
@@ -103,7 +107,9 @@ void main()
     vec3 normal = normalize(texelFetch(g_normal_shininess, ivec2(gl_FragCoord.xy), 0).xyz);
     vec3 v = normalize(u_camera_position - p);
     float view_depth = dot(p - u_camera_position, u_camera_forward);
-    vec3 centre_ray = (p - u_camera_position) / view_depth; // forward component 1
+    Pixel px = Pixel((p - u_camera_position) / view_depth, view_depth, normal,
+                     dot(u_camera_position, normal), v, dot(u_camera_position, u_camera_forward));
+    float centre_facing = dot(px.centre_ray, normal);
     float radius_pixels = u_radius * u_pixel_scale / view_depth;
     if (radius_pixels < GTAO_MIN_PIXELS) {
         out_occlusion = 1.0;
@@ -133,15 +139,18 @@ void main()
         float n = (dot(projected, ortho) < 0.0 ? -1.0 : 1.0) * acos(cos_n);
         float low_plus = cos(n + HALF_PI), low_minus = cos(n - HALF_PI);
         float cos_plus = low_plus, cos_minus = low_minus;
+        float direction_facing = dot(direction, normal);
         for (int j = 0; j < GTAO_STEPS; j++) {
             float t = (float(j) + jitter) / float(GTAO_STEPS);
             float pixels = max(t * t * radius_pixels, GTAO_MIN_PIXELS + float(j));
             vec2 offset = omega * pixels;
-            vec3 ray_offset = direction * (pixels / u_pixel_scale);
-            cos_plus = max(cos_plus, horizon_cos(gl_FragCoord.xy + offset, centre_ray + ray_offset,
-                                                 p, normal, v, axis, low_plus));
-            cos_minus = max(cos_minus, horizon_cos(gl_FragCoord.xy - offset, centre_ray - ray_offset,
-                                                   p, normal, v, axis, low_minus));
+            float world_step = pixels / u_pixel_scale; // the ray's shift per unit of depth
+            vec3 ray_offset = direction * world_step;
+            float facing_offset = direction_facing * world_step;
+            cos_plus = max(cos_plus, horizon_cos(gl_FragCoord.xy + offset, px.centre_ray + ray_offset,
+                                                 centre_facing + facing_offset, px, low_plus));
+            cos_minus = max(cos_minus, horizon_cos(gl_FragCoord.xy - offset, px.centre_ray - ray_offset,
+                                                   centre_facing - facing_offset, px, low_minus));
         }
         float h_plus = min(acos(clamp(cos_plus, -1.0, 1.0)), n + HALF_PI);
         float h_minus = max(-acos(clamp(cos_minus, -1.0, 1.0)), n - HALF_PI);
