@@ -27,8 +27,9 @@ void main()
     vec3 normal = texelFetch(g_normal_shininess, pixel, 0).xyz;
     float tolerance = DENOISE_PLANE * dot(world.xyz - u_camera_position, u_camera_forward);
     ivec2 last = textureSize(u_occlusion, 0) - 1;
-    float sum = 0.0, weights = 0.0;
-    for (int i = -2; i < 2; i++) {
+    float sum = texelFetch(u_occlusion, pixel, 0).r, weights = 1.0; // the pixel itself
+    for (int k = 0; k < 3; k++) {
+        int i = k - 2 + (k >> 1); // -2, -1, 1
         ivec2 q = clamp(pixel + u_step * i, ivec2(0), last);
         vec4 other = texelFetch(g_position, q, 0);
         float plane = abs(dot(normal, other.xyz - world.xyz));
@@ -36,5 +37,5 @@ void main()
         sum += w * texelFetch(u_occlusion, q, 0).r;
         weights += w;
     }
-    out_occlusion = sum / weights; // the pixel itself always counts
+    out_occlusion = sum / weights;
 }

@@ -90,6 +90,14 @@ float horizon_cos(vec2 at, vec3 ray, float facing, Pixel px, float low)
     return mix(low, dot(delta, px.v) / max(dist, 1e-9), weight);
 }
 
+// acos to within 0.01 radians, far cheaper on a CPU rasteriser (XeGTAO's FastACos).
+float fast_acos(float x)
+{
+    float a = abs(x);
+    float r = (-0.156583 * a + HALF_PI) * sqrt(1.0 - a);
+    return x >= 0.0 ? r : PI - r;
+}
+
 // The integral of cos(theta - n) |sin theta| from 0 to h (XeGTAO's iarc).
 float arc(float h, float n, float cos_n, float sin_n)
 {
@@ -130,14 +138,16 @@ void main()
         vec2 omega = vec2(cos(phi), sin(phi));
         vec3 direction = u_camera_right * omega.x + u_camera_up * omega.y;
         vec3 ortho = normalize(direction - dot(direction, v) * v);
-        vec3 axis = normalize(cross(ortho, v));
+        vec3 axis = cross(ortho, v); // unit: ortho and v are orthonormal
         vec3 projected = normal - axis * dot(normal, axis);
         float projected_length = length(projected);
         if (projected_length < 1e-6)
             continue;
         float cos_n = clamp(dot(projected, v) / projected_length, 0.0, 1.0);
-        float n = (dot(projected, ortho) < 0.0 ? -1.0 : 1.0) * acos(cos_n);
-        float low_plus = cos(n + HALF_PI), low_minus = cos(n - HALF_PI);
+        float side = dot(projected, ortho) < 0.0 ? -1.0 : 1.0;
+        float n = side * fast_acos(cos_n);
+        float sin_n = side * sqrt(1.0 - cos_n * cos_n);
+        float low_plus = -sin_n, low_minus = sin_n; // cos(n + pi/2), cos(n - pi/2)
         float cos_plus = low_plus, cos_minus = low_minus;
         float direction_facing = dot(direction, normal);
         for (int j = 0; j < GTAO_STEPS; j++) {
@@ -152,9 +162,8 @@ void main()
             cos_minus = max(cos_minus, horizon_cos(gl_FragCoord.xy - offset, px.centre_ray - ray_offset,
                                                    centre_facing - facing_offset, px, low_minus));
         }
-        float h_plus = min(acos(clamp(cos_plus, -1.0, 1.0)), n + HALF_PI);
-        float h_minus = max(-acos(clamp(cos_minus, -1.0, 1.0)), n - HALF_PI);
-        float sin_n = sin(n);
+        float h_plus = min(fast_acos(clamp(cos_plus, -1.0, 1.0)), n + HALF_PI);
+        float h_minus = max(-fast_acos(clamp(cos_minus, -1.0, 1.0)), n - HALF_PI);
         visibility += projected_length * (arc(h_plus, n, cos_n, sin_n) + arc(h_minus, n, cos_n, sin_n));
         open += projected_length * (cos_n + n * sin_n);
     }
