@@ -80,8 +80,13 @@ float horizon_cos(vec2 at, vec3 ray, float facing, Pixel px, float low)
         vec3 r = ray * inversesqrt(dot(ray, ray));
         float b = dot(delta, r), c = dist_squared - radius_squared;
         float entry = -b - sqrt(max(b * b - c, 0.0));
-        if (b >= 0.0 || b * b < c || entry > GTAO_THICKNESS * u_radius ||
-            dot(delta, px.v) > GTAO_SLAB_FRONT * u_radius)
+        if (b >= 0.0 || b * b < c || entry > GTAO_THICKNESS * u_radius)
+            return low;
+        // Far in front, only a surface that faces the pixel hides an underside near it (an
+        // overhang); one facing away is the front of something standing between the
+        // pixel and the camera, and its slab would be a halo.
+        if (dot(delta, px.v) > GTAO_SLAB_FRONT * u_radius &&
+            dot(texelFetch(g_normal_shininess, texel_at, 0).xyz, delta) > 0.0)
             return low;
         return max(low, dot(delta + r * entry, px.v) / u_radius);
     }
