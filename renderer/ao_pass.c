@@ -19,7 +19,6 @@ int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_error *err)
     const char *screen = "fullscreen.vert.glsl";
     if (!(pass->gtao = em_gl_program(screen, "gtao.frag.glsl", NULL, err)))
         return -1;
-    pass->gtao_view_projection = glGetUniformLocation(pass->gtao, "u_view_projection");
     pass->gtao_camera_position = glGetUniformLocation(pass->gtao, "u_camera_position");
     pass->gtao_camera_right = glGetUniformLocation(pass->gtao, "u_camera_right");
     pass->gtao_camera_up = glGetUniformLocation(pass->gtao, "u_camera_up");
@@ -54,16 +53,22 @@ static void draw_fullscreen(const em_ao_targets *t, GLuint fbo)
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
-                     float radius, bool denoise, em_timer *timer)
+/* The camera's axes in world space: the rows of the view matrix (cglm: [column][row]). */
+static void camera_axes(const em_camera *camera, float right[3], float up[3], float forward[3])
 {
-    /* the view matrix's rows are the camera's axes in world space (cglm: [column][row]) */
-    const float right[3] = {camera->view[0][0], camera->view[1][0], camera->view[2][0]};
-    const float up[3] = {camera->view[0][1], camera->view[1][1], camera->view[2][1]};
-    const float forward[3] = {-camera->view[0][2], -camera->view[1][2], -camera->view[2][2]};
+    for (int i = 0; i < 3; i++) {
+        right[i] = camera->view[i][0];
+        up[i] = camera->view[i][1];
+        forward[i] = -camera->view[i][2];
+    }
+}
+
+void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
+                     float radius)
+{
+    float right[3], up[3], forward[3];
+    camera_axes(camera, right, up, forward);
     glUseProgram(pass->gtao);
-    glUniformMatrix4fv(pass->gtao_view_projection, 1, GL_FALSE,
-                       (const float *)camera->view_projection);
     glUniform3fv(pass->gtao_camera_position, 1, camera->position);
     glUniform3fv(pass->gtao_camera_right, 1, right);
     glUniform3fv(pass->gtao_camera_up, 1, up);
@@ -75,21 +80,21 @@ void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *t, const em_ca
     glBindTextureUnit(EM_UNIT_POSITION, t->position_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
     draw_fullscreen(t, t->raw_fbo);
-    em_timer_mark(timer, EM_PASS_SSAO);
-    if (!denoise) {
-        static const float open[4] = {1, 1, 1, 1};
-        glClearNamedFramebufferfv(t->denoised_fbo, GL_COLOR, 0, open);
-        em_timer_mark(timer, EM_PASS_BLUR);
-        return;
-    }
+}
+
+void em_ao_pass_denoise(const em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera)
+{
+    float right[3], up[3], forward[3];
+    camera_axes(camera, right, up, forward);
     glUseProgram(pass->denoise);
     glUniform3fv(pass->denoise_camera_position, 1, camera->position);
     glUniform3fv(pass->denoise_camera_forward, 1, forward);
     glUniform2i(pass->denoise_step, 1, 0);
+    glBindTextureUnit(EM_UNIT_POSITION, t->position_texture);
+    glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
     glBindTextureUnit(EM_UNIT_AO, t->raw_texture);
     draw_fullscreen(t, pass->half_fbo);
     glUniform2i(pass->denoise_step, 0, 1);
     glBindTextureUnit(EM_UNIT_AO, pass->half_texture);
     draw_fullscreen(t, t->denoised_fbo);
-    em_timer_mark(timer, EM_PASS_BLUR);
 }

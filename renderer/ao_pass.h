@@ -2,10 +2,12 @@
  * of Jimenez et al. 2016 ("Practical Real-Time Strategies for Accurate Indirect
  * Occlusion") and XeGTAO: per pixel a few slices through the view direction, a
  * screen-space horizon search to the radius on both sides, the cosine-weighted
- * visibility integral of each slice in closed form, a thickness heuristic for thin
- * occluders, then a depth-aware 4x4 denoise that never mixes surfaces.
+ * visibility integral of each slice in closed form, a thickness heuristic (a slab
+ * behind each surface in front), then a depth-aware 4x4 denoise (4 taps along x, then 4
+ * along y) that never mixes surfaces.
  *
- * Owns its two programs (shaders/gtao.frag.glsl, shaders/ao_denoise.frag.glsl). It writes
+ * Owns its two programs (shaders/gtao.frag.glsl, shaders/ao_denoise.frag.glsl) and the
+ * denoise's intermediate target. It writes
  * the same targets as the hemisphere SSAO (raw and blurred AO), so the lighting pass and
  * the ssao / ssao-raw AOVs take whichever method ran. */
 #ifndef EM_AO_PASS_H
@@ -16,12 +18,11 @@
 
 #include "camera.h"
 #include "error.h"
-#include "timing.h"
 
 typedef struct {
     GLuint gtao;
-    GLint gtao_view_projection, gtao_camera_position, gtao_camera_right, gtao_camera_up,
-        gtao_camera_forward,        gtao_radius, gtao_pixel_scale, gtao_size;
+    GLint gtao_camera_position, gtao_camera_right, gtao_camera_up, gtao_camera_forward,
+        gtao_radius, gtao_pixel_scale, gtao_size;
     GLuint denoise;
     GLint denoise_camera_position, denoise_camera_forward, denoise_step;
     GLuint half_fbo, half_texture; /* the denoise along x, before the one along y */
@@ -41,10 +42,12 @@ typedef struct {
 int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_error *err);
 void em_ao_pass_destroy(em_ao_pass *pass);
 
-/* Runs GTAO to `radius` world units into raw_fbo and, when denoise, the denoised AO
- * into denoised_fbo (else that target is cleared to open), marking the SSAO and blur
- * passes on timer. */
+/* GTAO to `radius` world units into raw_fbo (the SSAO pass's slot). */
 void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *targets,
-                     const em_camera *camera, float radius, bool denoise, em_timer *timer);
+                     const em_camera *camera, float radius);
+
+/* The denoise of raw_texture into denoised_fbo (the blur pass's slot). */
+void em_ao_pass_denoise(const em_ao_pass *pass, const em_ao_targets *targets,
+                        const em_camera *camera);
 
 #endif

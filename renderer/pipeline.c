@@ -262,8 +262,15 @@ static void ssao_pass(em_pipeline *p, const em_frame_state *state,
     if (options->ao_method == EM_AO_GTAO) {
         em_ao_targets targets = {p->width, p->height, p->position_texture, p->normal_texture,
                                  p->ao_fbo, p->ao_texture, p->blur_fbo, p->empty_vertex_array};
-        em_ao_pass_gtao(&p->ao_pass, &targets, &state->camera, options->ssao_radius,
-                        options->ssao_blur, timer);
+        em_ao_pass_gtao(&p->ao_pass, &targets, &state->camera, options->ssao_radius);
+        em_timer_mark(timer, EM_PASS_SSAO);
+        if (options->ssao_blur) {
+            em_ao_pass_denoise(&p->ao_pass, &targets, &state->camera);
+        } else {
+            static const float open[4] = {1, 1, 1, 1};
+            glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, open);
+        }
+        em_timer_mark(timer, EM_PASS_BLUR);
         return;
     }
     const em_programs *g = &p->programs;

@@ -13,7 +13,6 @@ layout(location = 0) out float out_occlusion;
 layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
 layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
 
-uniform mat4 u_view_projection;
 uniform vec3 u_camera_position;
 uniform vec3 u_camera_right;
 uniform vec3 u_camera_up;
