@@ -9,6 +9,8 @@
 #   (d) resident memory after 1000 frames / after 10
 #   (e) the AO passes (AO + blur or denoise, --timings-sync) of --ao gtao / of the
 #       16-sample --ao hemisphere, on the demo
+#   (f) PNG encode time and size of the default filter (sub) / libpng's adaptive one and
+#       / no filter (issue "Faster than every peer", item 4)
 # at 1280x720 on the demo and on bench/spider.txt (../shared/models). Targets:
 # (a) <= 4, (b) <= 1.25, (c) <= 3, (d) <= 1.05, (e) <= 1.
 # BENCH_MEMORY_SIZE (default 1280x720) and BENCH_MEMORY_FRAMES (default 1000) size (d).
@@ -84,6 +86,17 @@ ao_ms() {
         'BEGIN { printf "%.1f", a + b }'
 }
 
+# (f): encode ms (median of 10 frames) and bytes of frame 9 for each filter
+png_filters() {
+    for filter in sub adaptive none; do
+        "$EMERALD" render scenes/demo.txt -q -s $SIZE -f 0-9 --png-filter $filter \
+            -o "$work/png-$filter/f_#.png" --timings "$work/png-$filter.csv"
+        eval "encode_$filter=\$(median \"\$work/png-\$filter.csv\" encode_ms)"
+        eval "bytes_$filter=\$(wc -c < \"\$work/png-\$filter/f_9.png\" | tr -d ' ')"
+    done
+    echo "demo (f) PNG sub / adaptive: encode $(ratio "$encode_sub" "$encode_adaptive"), size $(ratio "$bytes_sub" "$bytes_adaptive"); sub / none: encode $(ratio "$encode_sub" "$encode_none"), size $(ratio "$bytes_sub" "$bytes_none")"
+}
+
 {
     describe_machine
     echo
@@ -101,6 +114,7 @@ ao_ms() {
     gtao=$(ao_ms gtao)
     e=$(ratio "$gtao" "$hemisphere")
     echo "demo (e) AO passes gtao / hemisphere-16: $e ($gtao ms / $hemisphere ms; $(verdict "$e" 1) <= 1)"
+    png_filters
     echo
     echo "per-pass medians (ms) of the demo, render-only:"
     cat "$work/demo-floor.csv"

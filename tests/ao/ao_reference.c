@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "assets.h"
-#include "exr.h"
+#include "emerald.h"
 #include "frame.h"
 #include "options.h"
 #include "scene.h"
@@ -76,7 +76,7 @@ int ao_mesh_from_scene(const char *scene_path, long frame, ao_mesh *mesh)
     }
     em_render_options options;
     em_render_options_defaults(&options);
-    em_render_options_apply_scene(&options, &scene);
+    em_render_options_apply_camera(&options, &scene);
     em_camera_source source;
     em_camera_source_from_scene(&scene, &source);
     em_frame_evaluate(&state, &scene, &assets, &source, &options, frame);
@@ -309,23 +309,23 @@ void ao_reference_image(const ao_mesh *mesh, const ao_gbuffer *g, float radius, 
 
 /* ---------------------------------------------------------------- G-buffer */
 
-static float *copy_channel(const em_exr_image *image, const char *name, int stride, int offset,
+static float *copy_channel(const em_image *image, const char *name, int stride, int offset,
                            float *into)
 {
-    const em_exr_channel *c = em_exr_find_channel(image, name);
-    if (!c)
+    int c = em_image_find_channel(image, name);
+    if (c < 0)
         return NULL;
     for (int i = 0; i < image->width * image->height; i++)
-        into[i * stride + offset] = c->values[i];
+        into[i * stride + offset] = image->channels[c].values[i];
     return into;
 }
 
 int ao_gbuffer_read(const char *exr_path, ao_gbuffer *g)
 {
     memset(g, 0, sizeof *g);
-    em_exr_image image;
+    em_image image;
     em_error err = {0};
-    if (em_exr_read(exr_path, &image, &err)) {
+    if (em_image_load(exr_path, &image, &err)) {
         em_error_print(&err);
         return -1;
     }
@@ -349,7 +349,7 @@ int ao_gbuffer_read(const char *exr_path, ao_gbuffer *g)
     }
     ok = ok && copy_channel(&image, "Z", 1, 0, g->depth) && copy_channel(&image, "AO.Y", 1, 0, g->ao) &&
          copy_channel(&image, "AO_raw.Y", 1, 0, g->ao_raw);
-    em_exr_image_free(&image);
+    em_image_free(&image);
     if (!ok) {
         fprintf(stderr, "ao_reference: %s lacks P, N, Z, AO or AO_raw\n", exr_path);
         ao_gbuffer_free(g);

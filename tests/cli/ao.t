@@ -17,7 +17,7 @@ like "$ERR" '^emerald: error: --ao: expected one of hemisphere, gtao, off, found
 
 printf '[render]\nao fancy\n' >"$tmp/bad.txt"
 is_exit 3 "[render] ao fancy" -- "$EMERALD" render "$tmp/bad.txt" -o "$tmp/u.png"
-like "$ERR" "^emerald: error: $tmp/bad.txt:2:4: ao must be hemisphere, gtao or off, found \"fancy\"" \
+like "$ERR" "^emerald: error: $tmp/bad.txt:2:4: ao: expected one of hemisphere, gtao, off, found \"fancy\"" \
     "[render] ao fancy: FILE:LINE:COL message"
 [ ! -e "$tmp/u.png" ]
 ok $? "no output file after the errors"
