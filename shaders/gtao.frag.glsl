@@ -161,14 +161,17 @@ void main()
             float world_step = pixels / u_pixel_scale; // the ray's shift per unit of depth
             vec3 ray_offset = direction * world_step;
             float facing_offset = direction_facing * world_step;
-            cos_plus = max(cos_plus, horizon_cos(gl_FragCoord.xy + offset, px.centre_ray + ray_offset,
+            cos_plus = max(cos_plus, horizon_cos(gl_FragCoord.xy + offset,
+                                                 px.centre_ray + ray_offset,
                                                  centre_facing + facing_offset, px, low_plus));
-            cos_minus = max(cos_minus, horizon_cos(gl_FragCoord.xy - offset, px.centre_ray - ray_offset,
+            cos_minus = max(cos_minus, horizon_cos(gl_FragCoord.xy - offset,
+                                                   px.centre_ray - ray_offset,
                                                    centre_facing - facing_offset, px, low_minus));
         }
         float h_plus = min(fast_acos(clamp(cos_plus, -1.0, 1.0)), n + HALF_PI);
         float h_minus = max(-fast_acos(clamp(cos_minus, -1.0, 1.0)), n - HALF_PI);
-        visibility += projected_length * (arc(h_plus, n, cos_n, sin_n) + arc(h_minus, n, cos_n, sin_n));
+        visibility += projected_length *
+                      (arc(h_plus, n, cos_n, sin_n) + arc(h_minus, n, cos_n, sin_n));
         open += projected_length * (cos_n + n * sin_n);
     }
     out_occlusion = open > 0.0 ? clamp(visibility / open, 0.0, 1.0) : 1.0;

@@ -70,7 +70,8 @@ int ao_mesh_from_scene(const char *scene_path, long frame, ao_mesh *mesh)
         em_error_print(&err);
         return -1;
     }
-    if (em_assets_load(&scene, &assets, &err) || em_frame_state_init(&state, &scene, &assets, &err)) {
+    if (em_assets_load(&scene, &assets, &err) ||
+        em_frame_state_init(&state, &scene, &assets, &err)) {
         em_error_print(&err);
         goto done;
     }
@@ -347,7 +348,8 @@ int ao_gbuffer_read(const char *exr_path, ao_gbuffer *g)
         snprintf(name, sizeof name, "N.%s", axes[a]);
         ok = ok && copy_channel(&image, name, 3, a, g->normal) != NULL;
     }
-    ok = ok && copy_channel(&image, "Z", 1, 0, g->depth) && copy_channel(&image, "AO.Y", 1, 0, g->ao) &&
+    ok = ok && copy_channel(&image, "Z", 1, 0, g->depth) &&
+         copy_channel(&image, "AO.Y", 1, 0, g->ao) &&
          copy_channel(&image, "AO_raw.Y", 1, 0, g->ao_raw);
     em_image_free(&image);
     if (!ok) {

@@ -13,7 +13,8 @@
 
 typedef struct {
     float lo[3], hi[3];
-    int first, count; /* leaf: triangles [first, first + count); inner: count 0, first = right child */
+    /* leaf: triangles [first, first + count); inner: count 0 and first the right child */
+    int first, count;
 } ao_bvh_node;
 
 typedef struct {
