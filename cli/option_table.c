@@ -38,6 +38,7 @@ static const char *const UP_AXES[] = {"y", "z", NULL};
 /* em_png_filter */
 static const char *const PNG_FILTERS[] = {"sub", "none", "up", "average", "paeth", "adaptive", NULL};
 static const char *const PATH_PARAMS[] = {"uniform", "centripetal", "chordal", NULL};
+static const char *const AO_METHODS[] = {"hemisphere", "gtao", "off", NULL}; /* em_ao_method, off */
 
 static int choice_count(const char *const *choices)
 {
@@ -103,6 +104,21 @@ static int parse_transfer(const em_option *o, const char *name, const char *valu
     if (em_arg_choice(name, value, o->choices, 2, &choice, err))
         return -1;
     *(bool *)field = choice == 0;
+    return 0;
+}
+
+/* --ao off is --ssao off; a method turns it on. */
+static int parse_ao(const em_option *o, const char *name, const char *value, void *field,
+                    em_request *r, em_error *err)
+{
+    (void)r;
+    em_frame_params *params = field;
+    int choice;
+    if (em_arg_choice(name, value, o->choices, choice_count(o->choices), &choice, err))
+        return -1;
+    params->ssao = choice != 2;
+    if (params->ssao)
+        params->ao_method = choice == 1 ? EM_AO_GTAO : EM_AO_HEMISPHERE;
     return 0;
 }
 
@@ -348,6 +364,12 @@ const em_option em_options[] = {
     /* Shading: settings, most of them [render] keys too */
     {"ssao", 0, EM_OPT_ON_OFF, RENDERS, O(frame.ssao), .value_name = "on|off",
      .section = SHADING, .show_default = true, .help = "screen-space ambient occlusion"},
+    {"ao", 0, EM_OPT_CUSTOM, RENDERS, O(frame), .choices = AO_METHODS,
+     .value_name = "hemisphere|gtao|off", .section = SHADING, .scene_key = true,
+     .parse = parse_ao,
+     .help = "the AO method: the original hemisphere kernel (default\n"
+             "for scenes) or horizon-based GTAO (default for models);\n"
+             "off is --ssao off"},
     {"ssao-samples", 0, EM_OPT_INT, RENDERS, O(renderer.ssao_samples), 1, EM_MAX_SSAO_SAMPLES,
      .value_name = "N", .section = SHADING, .show_default = true, .scene_key = true,
      .help = "hemisphere samples, 1-256"},

@@ -58,6 +58,12 @@ typedef enum {
     EM_MODE_FLOOR,    /* one trivial full-screen pass into the G-buffer: benchmark reference */
 } em_render_mode;
 
+/* --ao: which ambient occlusion runs when ssao is on. */
+typedef enum {
+    EM_AO_HEMISPHERE, /* the original's normal-oriented hemisphere kernel (shaders/ssao) */
+    EM_AO_GTAO,       /* horizon-based, cosine-weighted (gpu/ao_pass, shaders/gtao) */
+} em_ao_method;
+
 /* Creation-time settings: they size the targets and the SSAO kernel. Zero: default. */
 typedef struct {
     int width, height; /* pixels; 0: EM_DEFAULT_WIDTH x EM_DEFAULT_HEIGHT */
@@ -75,6 +81,7 @@ typedef struct {
     em_render_mode mode;
     em_aov view_aov;      /* shown by EM_MODE_VIEW */
     bool ssao;
+    em_ao_method ao_method; /* when ssao is on */
     bool ssao_blur;
     float ssao_radius;
     float ssao_bias;

@@ -207,12 +207,24 @@ static void floor_output_pass(em_pipeline *p, const em_pass_inputs *in)
     glClearNamedFramebufferfv(p->output_fbo, GL_COLOR, 0, ZERO);
 }
 
+/* What the GTAO passes read and write (gpu/ao_pass.h). */
+static em_ao_targets ao_targets(const em_pipeline *p)
+{
+    return (em_ao_targets){p->width, p->height, p->position_texture, p->normal_texture,
+                           p->ao_fbo, p->ao_texture, p->blur_fbo, p->empty_vertex_array};
+}
+
 static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     const em_frame_params *params = in->params;
     if (!params->ssao) {
         glClearNamedFramebufferfv(p->ao_fbo, GL_COLOR, 0, OPEN);
         glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, OPEN);
+        return;
+    }
+    if (params->ao_method == EM_AO_GTAO) {
+        em_ao_targets targets = ao_targets(p);
+        em_ao_pass_gtao(&p->ao_pass, &targets, &in->state->camera, params->ssao_radius);
         return;
     }
     const em_programs *g = &p->programs;
@@ -236,6 +248,11 @@ static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     if (!in->params->ssao_blur) {
         glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, OPEN);
+        return;
+    }
+    if (in->params->ao_method == EM_AO_GTAO) {
+        em_ao_targets targets = ao_targets(p);
+        em_ao_pass_denoise(&p->ao_pass, &targets, &in->state->camera);
         return;
     }
     glBindTextureUnit(EM_UNIT_AO, p->ao_texture);

@@ -113,7 +113,8 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given,
     p->width = desc.width * p->ssaa;
     p->height = desc.height * p->ssaa;
     p->bit_depth = desc.bit_depth;
-    if (em_programs_build(&p->programs, err) || create_targets(p, err))
+    if (em_programs_build(&p->programs, err) ||
+        em_ao_pass_create(&p->ao_pass, p->width, p->height, err) || create_targets(p, err))
         return -1;
     create_ssao_data(p, desc.ssao_samples);
     glCreateVertexArrays(1, &p->empty_vertex_array);
@@ -226,5 +227,6 @@ void em_pipeline_destroy(em_pipeline *p)
     glDeleteBuffers(2, p->pack_buffers);
     glDeleteVertexArrays(1, &p->empty_vertex_array);
     em_programs_destroy(&p->programs);
+    em_ao_pass_destroy(&p->ao_pass);
     memset(p, 0, sizeof *p);
 }

@@ -13,6 +13,7 @@ void em_render_options_defaults(em_render_options *options)
         .frame = {
             .mode = EM_MODE_DEFERRED,
             .ssao = true,
+            .ao_method = EM_AO_HEMISPHERE,
             .ssao_blur = true,
             .ssao_radius = EM_DEFAULT_SSAO_RADIUS,
             .ssao_bias = EM_DEFAULT_SSAO_BIAS,

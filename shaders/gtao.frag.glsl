@@ -1,0 +1,178 @@
+// gtao.frag: horizon-based, cosine-weighted ambient occlusion (Jimenez et al. 2016,
+// XeGTAO) from the world-space G-buffer; renderer/ao_pass.h. Output 1 = open.
+//
+// Each pixel takes GTAO_SLICES planes through the view direction, rotated by a 4x4
+// interleaved pattern (the denoise averages the 16), finds the highest horizon on both
+// sides of each slice within u_radius (world units) by GTAO_STEPS screen-space samples
+// per side, and integrates the cosine-weighted visibility between the two horizons in
+// closed form. Everything is done in world space: the slice direction on screen is a
+// world direction along the camera's right and up axes.
+in vec2 v_uv;
+layout(location = 0) out float out_occlusion;
+
+layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
+layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
+
+uniform vec3 u_camera_position;
+uniform vec3 u_camera_right;
+uniform vec3 u_camera_up;
+uniform vec3 u_camera_forward;
+uniform float u_radius;
+uniform float u_pixel_scale; // pixels per world unit at view depth 1
+uniform vec2 u_size;
+
+#define GTAO_SLICES 2
+#define GTAO_STEPS 4
+#define PI 3.14159265
+#define HALF_PI 1.57079633
+// Samples fade out over the last part of the radius, the reference's hard limit.
+#define GTAO_FALLOFF 0.1
+// Thickness heuristic: a surface seen in front of the pixel is taken to be this
+// thick (times the radius) along its camera ray. A depth buffer is a height field, as
+// if everything were infinitely thick, which darkens open surfaces behind a silhouette
+// (a halo); a sample counts as an occluder where the slab behind it comes within the
+// radius, so an overhang whose underside is hidden from the camera still occludes.
+#define GTAO_THICKNESS 0.5
+#define GTAO_SLAB_FRONT 1.0
+// The nearest sample, in pixels: closer ones see the pixel's own surface.
+#define GTAO_MIN_PIXELS 1.5
+
+const float BAYER[16] = float[16](0.0, 8.0, 2.0, 10.0, 12.0, 4.0, 14.0, 6.0,
+                                  3.0, 11.0, 1.0, 9.0, 15.0, 7.0, 13.0, 5.0);
+
+// What every sample of a pixel needs.
+struct Pixel {
+    vec3 centre_ray;  // camera ray through the pixel, forward component 1
+    float view_depth; // p = camera + centre_ray * view_depth
+    vec3 normal;
+    float camera_n;   // dot(camera, normal)
+    vec3 v;           // unit, towards the camera
+    float camera_forward; // dot(camera, forward)
+};
+
+// The cosine of the elevation of the sample at window position `at` seen from the
+// pixel, or `low` when it is background, off screen or beyond the radius. ray: the
+// camera ray through `at` (forward component 1), in the slice's plane; facing: its dot
+// with the pixel's normal.
+//
+// The texel holds the point seen through its centre, not through `at`: the sample is
+// taken where the ray through `at` meets the plane through that point with the pixel's
+// normal, which keeps it in the slice's plane and is exact on the pixel's own flat
+// surface (a snapped sample would tilt its horizon); where that is far off (grazing),
+// at the texel's depth on the ray.
+float horizon_cos(vec2 at, vec3 ray, float facing, Pixel px, float low)
+{
+    ivec2 texel_at = ivec2(floor(at));
+    if (any(lessThan(texel_at, ivec2(0))) || any(greaterThanEqual(texel_at, ivec2(u_size))))
+        return low;
+    vec4 texel = texelFetch(g_position, texel_at, 0);
+    if (texel.w == 0.0)
+        return low;
+    float texel_depth = dot(texel.xyz, u_camera_forward) - px.camera_forward;
+    float t = (dot(texel.xyz, px.normal) - px.camera_n) / facing;
+    if (!(abs(t - texel_depth) * u_pixel_scale < 4.0 * texel_depth))
+        t = texel_depth;
+    vec3 delta = ray * t - px.centre_ray * px.view_depth;
+    float dist_squared = dot(delta, delta), radius_squared = u_radius * u_radius;
+    if (dist_squared > radius_squared) {
+        // the nearest point of the slab [delta, delta + thickness * r] within the radius
+        vec3 r = ray * inversesqrt(dot(ray, ray));
+        float b = dot(delta, r), c = dist_squared - radius_squared;
+        float entry = -b - sqrt(max(b * b - c, 0.0));
+        if (b >= 0.0 || b * b < c || entry > GTAO_THICKNESS * u_radius)
+            return low;
+        // Far in front, only a surface that faces the pixel hides an underside near it (an
+        // overhang); one facing away is the front of something standing between the
+        // pixel and the camera, and its slab would be a halo.
+        if (dot(delta, px.v) > GTAO_SLAB_FRONT * u_radius &&
+            dot(texelFetch(g_normal_shininess, texel_at, 0).xyz, delta) > 0.0)
+            return low;
+        return max(low, dot(delta + r * entry, px.v) / u_radius);
+    }
+    float dist = sqrt(dist_squared);
+    float weight = clamp((u_radius - dist) / (GTAO_FALLOFF * u_radius), 0.0, 1.0);
+    return mix(low, dot(delta, px.v) / max(dist, 1e-9), weight);
+}
+
+// acos to within 0.01 radians, far cheaper on a CPU rasteriser (XeGTAO's FastACos).
+float fast_acos(float x)
+{
+    float a = abs(x);
+    float r = (-0.156583 * a + HALF_PI) * sqrt(1.0 - a);
+    return x >= 0.0 ? r : PI - r;
+}
+
+// The integral of cos(theta - n) |sin theta| from 0 to h (XeGTAO's iarc).
+float arc(float h, float n, float cos_n, float sin_n)
+{
+    return 0.25 * (cos_n + 2.0 * h * sin_n - cos(2.0 * h - n));
+}
+
+void main()
+{
+    vec4 world = texelFetch(g_position, ivec2(gl_FragCoord.xy), 0);
+    if (world.w == 0.0) {
+        out_occlusion = 1.0;
+        return;
+    }
+    vec3 p = world.xyz;
+    vec3 normal = normalize(texelFetch(g_normal_shininess, ivec2(gl_FragCoord.xy), 0).xyz);
+    vec3 v = normalize(u_camera_position - p);
+    float view_depth = dot(p - u_camera_position, u_camera_forward);
+    Pixel px = Pixel((p - u_camera_position) / view_depth, view_depth, normal,
+                     dot(u_camera_position, normal), v, dot(u_camera_position, u_camera_forward));
+    float centre_facing = dot(px.centre_ray, normal);
+    float radius_pixels = u_radius * u_pixel_scale / view_depth;
+    if (radius_pixels < GTAO_MIN_PIXELS) {
+        out_occlusion = 1.0;
+        return;
+    }
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    int cell = (pixel.x & 3) + 4 * (pixel.y & 3);
+    float rotation = (BAYER[cell] + 0.5) / 16.0;
+    float jitter = fract(0.5 + float(cell) * 0.618034);
+
+    // Each slice's visibility is divided by what it would be unoccluded, summed over the
+    // pixel's slices: a single slice over- or underestimates an open hemisphere (only
+    // the average over all slice angles is exactly 1), which would otherwise show as
+    // the rotation pattern and, clamped to 1, as a darkening of open surfaces.
+    float visibility = 0.0, open = 0.0;
+    for (int s = 0; s < GTAO_SLICES; s++) {
+        float phi = (float(s) + rotation) * PI / float(GTAO_SLICES);
+        vec2 omega = vec2(cos(phi), sin(phi));
+        vec3 direction = u_camera_right * omega.x + u_camera_up * omega.y;
+        vec3 ortho = normalize(direction - dot(direction, v) * v);
+        vec3 axis = cross(ortho, v); // unit: ortho and v are orthonormal
+        vec3 projected = normal - axis * dot(normal, axis);
+        float projected_length = length(projected);
+        if (projected_length < 1e-6)
+            continue;
+        float cos_n = clamp(dot(projected, v) / projected_length, 0.0, 1.0);
+        float side = dot(projected, ortho) < 0.0 ? -1.0 : 1.0;
+        float n = side * fast_acos(cos_n);
+        float sin_n = side * sqrt(1.0 - cos_n * cos_n);
+        float low_plus = -sin_n, low_minus = sin_n; // cos(n + pi/2), cos(n - pi/2)
+        float cos_plus = low_plus, cos_minus = low_minus;
+        float direction_facing = dot(direction, normal);
+        for (int j = 0; j < GTAO_STEPS; j++) {
+            float t = (float(j) + jitter) / float(GTAO_STEPS);
+            float pixels = max(t * t * radius_pixels, GTAO_MIN_PIXELS + float(j));
+            vec2 offset = omega * pixels;
+            float world_step = pixels / u_pixel_scale; // the ray's shift per unit of depth
+            vec3 ray_offset = direction * world_step;
+            float facing_offset = direction_facing * world_step;
+            cos_plus = max(cos_plus, horizon_cos(gl_FragCoord.xy + offset,
+                                                 px.centre_ray + ray_offset,
+                                                 centre_facing + facing_offset, px, low_plus));
+            cos_minus = max(cos_minus, horizon_cos(gl_FragCoord.xy - offset,
+                                                   px.centre_ray - ray_offset,
+                                                   centre_facing - facing_offset, px, low_minus));
+        }
+        float h_plus = min(fast_acos(clamp(cos_plus, -1.0, 1.0)), n + HALF_PI);
+        float h_minus = max(-fast_acos(clamp(cos_minus, -1.0, 1.0)), n - HALF_PI);
+        visibility += projected_length *
+                      (arc(h_plus, n, cos_n, sin_n) + arc(h_minus, n, cos_n, sin_n));
+        open += projected_length * (cos_n + n * sin_n);
+    }
+    out_occlusion = open > 0.0 ? clamp(visibility / open, 0.0, 1.0) : 1.0;
+}
