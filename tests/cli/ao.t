@@ -15,7 +15,8 @@ is_exit 2 "--ao bogus" -- "$EMERALD" render "$DEMO" --ao bogus -o "$tmp/u.png"
 like "$ERR" '^emerald: error: --ao: expected one of hemisphere, gtao, off, found "bogus"' \
     "--ao bogus: message"
 
-printf '[render]\nao fancy\n' >"$tmp/bad.txt"
+printf '[render]\nao fancy\n[models]\n%s 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n' \
+    "$REPO_ROOT/scenes/demo/crate.obj" >"$tmp/bad.txt"
 is_exit 3 "[render] ao fancy" -- "$EMERALD" render "$tmp/bad.txt" -o "$tmp/u.png"
 like "$ERR" "^emerald: error: $tmp/bad.txt:2:4: ao: expected one of hemisphere, gtao, off, found \"fancy\"" \
     "[render] ao fancy: FILE:LINE:COL message"
