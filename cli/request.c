@@ -274,6 +274,16 @@ void em_request_free(em_request *r)
 
 /* ---------------------------------------------------------------- the world */
 
+/* Whether the list names two different frames (`-f 1,1` is one frame, rendered once). */
+static bool several_frames(const em_frame_spec *frames)
+{
+    long first = frames->frame_count ? em_frame_spec_at(frames, 0) : 0;
+    for (long i = 1; i < frames->frame_count; i++)
+        if (em_frame_spec_at(frames, i) != first)
+            return true;
+    return false;
+}
+
 static int parse_frames(const em_request *r, em_frame_spec *frames)
 {
     char default_frames[32] = "0";
@@ -283,7 +293,7 @@ static int parse_frames(const em_request *r, em_frame_spec *frames)
     char message[256];
     if (em_frame_spec_parse(spec, frames, message, sizeof message))
         return em_usage_error(r->command, "--frames %s: %s", spec, message);
-    return em_request_check_output(r, frames->frame_count);
+    return em_request_check_output(r, several_frames(frames) ? frames->frame_count : 1);
 }
 
 /* --up is for a model file; a scene that draws nothing is a mistake, not a black

@@ -94,4 +94,9 @@ ok $([ ! -e "$tmp/empty" ] && echo 0 || echo 1) "nothing is written"
 is_exit 3 "an empty file" -- "$EMERALD" render "$tmp/blank.txt" -o "$tmp/empty/f.png"
 is_exit 0 "path still follows the camera of an empty scene" -- "$EMERALD" path "$tmp/empty.txt" --dump -
 
+# a frame listed twice is one frame: a name without '#' is enough for it
+is_exit 0 "-f 1,1 with a name without #" -- "$EMERALD" render "$DEMO" -f 1,1 -s 32x18 -q -o "$tmp/still.png"
+ok $([ -f "$tmp/still.png" ]; echo $?) "-f 1,1: the one frame is written"
+is_exit 2 "-f 1,2 with a name without # is still refused" -- "$EMERALD" render "$DEMO" -f 1,2 -s 32x18 -q -o "$tmp/still2.png"
+
 done_testing
