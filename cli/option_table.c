@@ -31,10 +31,13 @@ static const char GENERAL[] = "";
 static const char *const MODES[] = {"deferred", "forward", "position", "normal", "albedo",
                                     "specular", "ssao", "floor", NULL};
 static const char *const BIT_DEPTHS[] = {"8", "16", NULL};
+static const int BIT_DEPTH_VALUES[] = {8, 16};
 static const char *const TRANSFERS[] = {"srgb", "linear", NULL};
+static const int TRANSFER_IS_SRGB[] = {1, 0};
 static const char *const TONEMAPS[] = {"none", "reinhard", "aces", NULL}; /* EM_TONEMAP_* */
 static const char *const COMPRESSIONS[] = {"zip", "piz", "none", "dwaa", "dwab", NULL}; /* em_exr_compression */
 static const char *const UP_AXES[] = {"y", "z", NULL};
+static const int UP_IS_Z[] = {0, 1};
 /* em_png_filter */
 static const char *const PNG_FILTERS[] = {"sub", "none", "up", "average", "paeth", "adaptive", NULL};
 static const char *const PATH_PARAMS[] = {"uniform", "centripetal", "chordal", NULL};
@@ -82,28 +85,6 @@ static int parse_depth_range(const em_option *o, const char *name, const char *v
     params->has_depth_range = true;
     params->depth_range[0] = (float)low;
     params->depth_range[1] = (float)high;
-    return 0;
-}
-
-static int parse_bit_depth(const em_option *o, const char *name, const char *value,
-                           void *field, em_request *r, em_error *err)
-{
-    (void)r;
-    int choice;
-    if (em_arg_choice(name, value, o->choices, 2, &choice, err))
-        return -1;
-    *(int *)field = choice ? 16 : 8;
-    return 0;
-}
-
-static int parse_transfer(const em_option *o, const char *name, const char *value,
-                          void *field, em_request *r, em_error *err)
-{
-    (void)r;
-    int choice;
-    if (em_arg_choice(name, value, o->choices, 2, &choice, err))
-        return -1;
-    *(bool *)field = choice == 0;
     return 0;
 }
 
@@ -233,17 +214,6 @@ static int parse_gpu(const em_option *o, const char *name, const char *value, vo
     return em_arg_int(name, value, 0, 15, &r->gpu_index, err);
 }
 
-static int parse_up(const em_option *o, const char *name, const char *value, void *field,
-                    em_request *r, em_error *err)
-{
-    int choice;
-    if (em_arg_choice(name, value, o->choices, 2, &choice, err))
-        return -1;
-    *(bool *)field = choice == 1;
-    r->up_given = true; /* only for a model file: checked once the input is known */
-    return 0;
-}
-
 /* --set NAME=V1,V2,...: NAME an option of render that takes a value; each value is
  * checked as that option would check it. */
 static int parse_set(const em_option *o, const char *name, const char *text, void *field,
@@ -278,6 +248,28 @@ static int parse_set(const em_option *o, const char *name, const char *text, voi
     if (set->value_count == 0)
         return em_error_set(err, EM_EXIT_USAGE, NULL, 0, 0, "%s %s: no values", name, text);
     return 0;
+}
+
+/* A CHOICE or SWITCH row's word: values[i] (or i) as an int, or values[i] != 0 as a bool. */
+static int set_choice(const em_option *o, const char *name, const char *value, void *field,
+                      bool as_bool, em_error *err)
+{
+    int choice;
+    if (em_arg_choice(name, value, o->choices, choice_count(o->choices), &choice, err))
+        return -1;
+    int stored = o->values ? o->values[choice] : choice;
+    if (as_bool)
+        *(bool *)field = stored != 0;
+    else
+        *(int *)field = stored;
+    return 0;
+}
+
+static int parse_up(const em_option *o, const char *name, const char *value, void *field,
+                    em_request *r, em_error *err)
+{
+    r->up_given = true; /* only for a model file: checked once the input is known */
+    return set_choice(o, name, value, field, true, err);
 }
 
 /* ---------------------------------------------------------------- the table */
@@ -320,12 +312,12 @@ const em_option em_options[] = {
      .section = OUTPUT,
      .help = "a PNG with the beauty image and every AOV of a frame,\n"
              "labelled; '#' in FILE makes one per frame, else the first"},
-    {"bit-depth", 0, EM_OPT_CUSTOM, RENDERS, O(renderer.bit_depth), .choices = BIT_DEPTHS,
-     .value_name = "8|16", .section = OUTPUT, .parse = parse_bit_depth,
-     .help = "PNG samples (default 8)"},
-    {"transfer", 0, EM_OPT_CUSTOM, RENDERS, O(frame.srgb), .choices = TRANSFERS,
-     .value_name = "srgb|linear", .section = OUTPUT, .parse = parse_transfer,
-     .help = "PNG values sRGB-encoded (default) or linear"},
+    {"bit-depth", 0, EM_OPT_CHOICE, RENDERS, O(renderer.bit_depth), .choices = BIT_DEPTHS,
+     .values = BIT_DEPTH_VALUES, .value_name = "8|16", .section = OUTPUT, .show_default = true,
+     .help = "PNG samples"},
+    {"transfer", 0, EM_OPT_SWITCH, RENDERS, O(frame.srgb), .choices = TRANSFERS,
+     .values = TRANSFER_IS_SRGB, .value_name = "srgb|linear", .section = OUTPUT,
+     .show_default = true, .help = "PNG values sRGB-encoded or linear"},
     {"tonemap", 0, EM_OPT_CHOICE, RENDERS, O(frame.tonemap), .choices = TONEMAPS,
      .value_name = "none|reinhard|aces", .section = OUTPUT,
      .help = "HDR to the PNG range (default none: clamp; aces for a\n"
@@ -423,9 +415,9 @@ const em_option em_options[] = {
      .section = CAMERA_SECTION, .parse = parse_look_at, .help = "a fixed point to look at"},
     {"fov", 0, EM_OPT_FLOAT, CAMERA, O(frame.fov_degrees), 1, 179, .value_name = "DEGREES",
      .section = CAMERA_SECTION, .show_default = true, .help = "vertical field of view"},
-    {"up", 0, EM_OPT_CUSTOM, CAMERA, R(world.z_up), .choices = UP_AXES, .value_name = "y|z",
-     .section = CAMERA_SECTION, .parse = parse_up,
-     .help = "a model file's up axis (default y; z turns +Z to +Y);\n"
+    {"up", 0, EM_OPT_CUSTOM, CAMERA, R(world.z_up), .choices = UP_AXES, .values = UP_IS_Z,
+     .value_name = "y|z", .section = CAMERA_SECTION, .show_default = true, .parse = parse_up,
+     .help = "a model file's up axis (z turns +Z to +Y);\n"
              "not for scene files, which place their models themselves"},
     {"light", 0, EM_OPT_CUSTOM, CAMERA, R(world.lights), .value_name = "X,Y,Z,R,G,B",
      .section = CAMERA_SECTION, .parse = parse_light,
@@ -512,7 +504,6 @@ int em_option_apply(const em_option *o, const char *name, const char *value, em_
                     em_render_options *options, em_error *err)
 {
     void *field = (char *)(o->target == EM_IN_OPTIONS ? (void *)options : (void *)r) + o->offset;
-    int choice;
     switch (o->kind) {
     case EM_OPT_FLAG: *(bool *)field = true; return 0;
     case EM_OPT_UNFLAG: *(bool *)field = false; return 0;
@@ -522,17 +513,25 @@ int em_option_apply(const em_option *o, const char *name, const char *value, em_
     case EM_OPT_ON_OFF: return em_arg_on_off(name, value, field, err);
     case EM_OPT_SIZE: return em_arg_size(name, value, (int *)field, (int *)field + 1, err);
     case EM_OPT_COLOR: return em_arg_color(name, value, field, err);
-    case EM_OPT_CHOICE:
-        if (em_arg_choice(name, value, o->choices, choice_count(o->choices), &choice, err))
-            return -1;
-        *(int *)field = choice;
-        return 0;
+    case EM_OPT_CHOICE: return set_choice(o, name, value, field, false, err);
+    case EM_OPT_SWITCH: return set_choice(o, name, value, field, true, err);
     case EM_OPT_CUSTOM: return o->parse(o, name, value, field, r, err);
     }
     return 0;
 }
 
 /* ---------------------------------------------------------------- help */
+
+/* The word of a CHOICE or SWITCH row whose value the field holds. */
+static int stored_choice(const em_option *o, const void *field)
+{
+    bool as_bool = o->kind != EM_OPT_CHOICE; /* a SWITCH, or a custom row over one */
+    int stored = as_bool ? *(const bool *)field : *(const int *)field;
+    for (int i = 0; o->values && o->choices[i]; i++)
+        if ((as_bool ? o->values[i] != 0 : o->values[i]) == stored)
+            return i;
+    return o->values ? 0 : stored;
+}
 
 /* The value of a row's field in the default request, as the help shows it. */
 static void default_text(const em_option *o, const em_request *defaults, char *out, size_t size)
@@ -545,11 +544,14 @@ static void default_text(const em_option *o, const em_request *defaults, char *o
     case EM_OPT_INT: snprintf(out, size, "%d", *(const int *)field); break;
     case EM_OPT_FLOAT: snprintf(out, size, "%g", *(const float *)field); break;
     case EM_OPT_ON_OFF: snprintf(out, size, "%s", *(const bool *)field ? "on" : "off"); break;
-    case EM_OPT_CHOICE: snprintf(out, size, "%s", o->choices[*(const int *)field]); break;
+    case EM_OPT_CHOICE:
+    case EM_OPT_SWITCH: snprintf(out, size, "%s", o->choices[stored_choice(o, field)]); break;
     case EM_OPT_SIZE:
         snprintf(out, size, "%dx%d", ((const int *)field)[0], ((const int *)field)[1]);
         break;
-    default: snprintf(out, size, "?"); break;
+    default:
+        snprintf(out, size, "%s", o->choices && o->values ? o->choices[stored_choice(o, field)] : "?");
+        break;
     }
 }
 

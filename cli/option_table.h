@@ -29,7 +29,8 @@ typedef enum {
     EM_OPT_INT,     /* int within min..max */
     EM_OPT_FLOAT,   /* float within min..max */
     EM_OPT_ON_OFF,  /* bool */
-    EM_OPT_CHOICE,  /* int: the index of the value in choices */
+    EM_OPT_CHOICE,  /* int: values[i] for the i-th word of choices (the index without values) */
+    EM_OPT_SWITCH,  /* bool: values[i] != 0 for the i-th word of choices */
     EM_OPT_SIZE,    /* WxH: two ints, width then height */
     EM_OPT_COLOR,   /* R,G,B: three floats >= 0 */
     EM_OPT_CUSTOM,  /* parse() does it */
@@ -56,7 +57,8 @@ typedef struct em_option {
     em_option_target target;
     size_t offset;           /* of the field within its target */
     double min, max;         /* INT and FLOAT */
-    const char *const *choices; /* CHOICE: NULL-terminated */
+    const char *const *choices; /* CHOICE, SWITCH: NULL-terminated */
+    const int *values;       /* CHOICE, SWITCH: what each word stores; NULL: its index */
     const char *value_name;  /* shown in the help: "N", "WxH"; NULL for flags */
     const char *section;     /* the help section it is listed under */
     const char *help;        /* lines separated by '\n' */

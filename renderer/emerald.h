@@ -353,6 +353,10 @@ int em_image_load(const char *path, em_image *image, em_error *err);
 /* The index of the channel called name, or -1. */
 int em_image_find_channel(const em_image *image, const char *name);
 
+/* The value of channel `name` at pixel (x, y), or NAN when the image has no such
+ * channel. */
+float em_image_value(const em_image *image, const char *name, int x, int y);
+
 void em_image_free(em_image *image);
 
 /* Writes RGBA8 sRGB pixels (top row first) as an 8-bit RGB PNG, atomically, creating

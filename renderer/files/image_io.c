@@ -1,6 +1,7 @@
 /* image_io: the one float-image type (emerald.h em_image) and reading PNG and OpenEXR
  * files into it, for `emerald compare`, the golden suite and the tests. */
 #include <errno.h>
+#include <math.h>
 #include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -51,6 +52,12 @@ int em_image_find_channel(const em_image *image, const char *name)
         if (strcmp(image->channels[c].name, name) == 0)
             return c;
     return -1;
+}
+
+float em_image_value(const em_image *image, const char *name, int x, int y)
+{
+    int c = em_image_find_channel(image, name);
+    return c >= 0 ? image->channels[c].values[(size_t)y * image->width + x] : NAN;
 }
 
 /* Puts "PATH: " before an error that em_image_init set without a file. */

@@ -45,7 +45,6 @@ void em_timer_begin_frame(em_timer *timer, long frame, double time)
         return;
     timer->current_slot = (int)(timer->frames_begun % EM_TIMER_SLOTS);
     timer->written[timer->current_slot] = false;
-    timer->last_slot = -1;
     em_frame_timing *row = &timer->pending[timer->current_slot];
     memset(row, 0, sizeof *row);
     row->frame = frame;
@@ -62,7 +61,6 @@ void em_timer_mark(em_timer *timer, int gpu_slot)
 {
     if (!timer || !timer->enabled)
         return;
-    timer->last_slot = gpu_slot;
     if (!timer->sync) {
         glQueryCounter(timer->queries[timer->current_slot][gpu_slot + 1], GL_TIMESTAMP);
         return;

@@ -28,7 +28,6 @@ typedef struct {
     double origin;  /* wall clock when the render began */
     em_timing_columns columns;
     GLuint queries[EM_TIMER_SLOTS][EM_MAX_GPU_SLOTS + 1];
-    int last_slot;  /* the GPU slot marked last in the current frame */
     em_frame_timing pending[EM_TIMER_SLOTS];
     bool written[EM_TIMER_SLOTS]; /* its files are written (or there are none) */
     long frames_begun; /* frames whose GPU passes were recorded */

@@ -79,10 +79,11 @@ static int load_exr(const char *name, em_image *image)
     return rc;
 }
 
+/* -1 where the channel is missing: no id, motion or coverage is negative */
 static float at(const em_image *image, const char *channel, int x, int y)
 {
-    int c = em_image_find_channel(image, channel);
-    return c < 0 ? -1.0f : image->channels[c].values[(size_t)y * image->width + x];
+    float value = em_image_value(image, channel, x, y);
+    return isnan(value) ? -1.0f : value;
 }
 
 /* exrheader lists channels as "    NAME, 32-bit unsigned integer, sampling 1 1". */

@@ -177,9 +177,7 @@ static void check_pixel(const em_image *image, int px, int py)
     TAP_OK(groups_distinct(answers), "pixel (%d, %d): the answers of R G B, N, P and albedo "
            "differ from channel to channel", px, py);
     for (int i = 0; i < count; i++) {
-        int found = em_image_find_channel(image, answers[i].name);
-        const em_image_channel *channel = found >= 0 ? &image->channels[found] : NULL;
-        double got = channel ? channel->values[(size_t)py * image->width + px] : NAN;
+        double got = em_image_value(image, answers[i].name, px, py);
         TAP_NEAR(got, answers[i].expected, tolerance(answers[i].name, answers[i].expected),
                  "pixel (%d, %d): channel %s is %.4f", px, py, answers[i].name,
                  answers[i].expected);

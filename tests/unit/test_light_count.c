@@ -98,13 +98,6 @@ static void write_scene(void)
     free(scene);
 }
 
-static float value_at(const em_image *image, const char *name, int px, int py)
-{
-    int found = em_image_find_channel(image, name);
-    const em_image_channel *channel = found >= 0 ? &image->channels[found] : NULL;
-    return channel ? channel->values[(size_t)py * image->width + px] : NAN;
-}
-
 /* The beauty target is half float: 1/1000 of the value covers its rounding and that of
  * the position the shader reads. */
 static double tolerance(double expected)
@@ -122,18 +115,18 @@ static void check_lit_pixels(const em_image *image)
     for (int i = 0; i < LIGHTS; i++) {
         int px, py;
         pixel_of(i, &px, &py);
-        double p[3] = {value_at(image, "P.X", px, py), value_at(image, "P.Y", px, py),
-                       value_at(image, "P.Z", px, py)};
+        double p[3] = {em_image_value(image, "P.X", px, py), em_image_value(image, "P.Y", px, py),
+                       em_image_value(image, "P.Z", px, py)};
         double all = light_sum(p, -1), without = light_sum(p, i);
         static const char *const channels[2][2] = {{"G", "albedo.G"}, {"B", "albedo.B"}};
         for (int c = 0; c < 2; c++) {
-            double albedo = value_at(image, channels[c][1], px, py);
+            double albedo = em_image_value(image, channels[c][1], px, py);
             double expected = (AMBIENT + all) * albedo;
-            double error = fabs(value_at(image, channels[c][0], px, py) - expected);
+            double error = fabs(em_image_value(image, channels[c][0], px, py) - expected);
             if (!(error <= tolerance(expected))) {
                 if (wrong++ < 5)
                     printf("# light %d at pixel (%d, %d): %s %.5f, expected %.5f\n", i, px, py,
-                           channels[c][0], value_at(image, channels[c][0], px, py), expected);
+                           channels[c][0], em_image_value(image, channels[c][0], px, py), expected);
             }
             if (!(error <= worst)) {
                 worst = error;

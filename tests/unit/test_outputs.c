@@ -124,8 +124,7 @@ static void test_forward_matches_deferred(void)
 
 static float exr_centre(const em_image *image, const char *channel)
 {
-    int c = em_image_find_channel(image, channel);
-    return c >= 0 ? image->channels[c].values[(SIZE / 2) * image->width + SIZE / 2] : NAN;
+    return em_image_value(image, channel, SIZE / 2, SIZE / 2);
 }
 
 static int exrheader_says(const char *file, const char *words)

@@ -59,13 +59,6 @@ static void write_scene(const char *scene_name, const char *model)
     write_text_file(folder, scene_name, text);
 }
 
-/* The value of an EXR channel at pixel (x, y), or NAN. */
-static double exr_value(const em_image *image, const char *channel, int x, int y)
-{
-    int c = em_image_find_channel(image, channel);
-    return c >= 0 ? image->channels[c].values[(size_t)y * image->width + x] : NAN;
-}
-
 /* ---------------------------------------------------------------- tangent handedness */
 
 /* Two 2 x 2 quads facing +Z: the left one with u along +X, the right one its mirror
@@ -101,8 +94,8 @@ static void test_mirrored_normal_map(void)
     double left[3], right[3];
     static const char *const axes[3] = {"N.X", "N.Y", "N.Z"};
     for (int a = 0; a < 3; a++) {
-        left[a] = exr_value(&image, axes[a], lx, ly);
-        right[a] = exr_value(&image, axes[a], rx, ry);
+        left[a] = em_image_value(&image, axes[a], lx, ly);
+        right[a] = em_image_value(&image, axes[a], rx, ry);
     }
     double texel[3] = {173 / 255.0 * 2 - 1, 189 / 255.0 * 2 - 1, 230 / 255.0 * 2 - 1};
     double length = sqrt(texel[0] * texel[0] + texel[1] * texel[1] + texel[2] * texel[2]);
@@ -173,9 +166,9 @@ static void expect_left_half_cut(const char *scene_name, const char *what)
         snprintf(exr, sizeof exr, "%s-%zu.exr", scene_name, r);
         TAP_OK(render_exr(scene_name, runs[r].options, exr, &image) == 0, "%s (%s) renders",
                what, runs[r].mode);
-        TAP_NEAR(exr_value(&image, runs[r].channel, lx, ly), 0.0, 1e-3,
+        TAP_NEAR(em_image_value(&image, runs[r].channel, lx, ly), 0.0, 1e-3,
                  "%s (%s): the left half is cut away (%s)", what, runs[r].mode, runs[r].channel);
-        TAP_NEAR(exr_value(&image, runs[r].channel, rx, ry), runs[r].covered, 1e-3,
+        TAP_NEAR(em_image_value(&image, runs[r].channel, rx, ry), runs[r].covered, 1e-3,
                  "%s (%s): the right half is drawn (%s)", what, runs[r].mode, runs[r].channel);
         em_image_free(&image);
     }
@@ -266,13 +259,13 @@ static void test_gltf_material(void)
            "the glTF quad renders with its material AOVs");
     int x, y;
     project((const float[]){1, 0, 0}, &x, &y);
-    TAP_NEAR(exr_value(&image, "albedo.G", x, y), 0.5, 0.01,
+    TAP_NEAR(em_image_value(&image, "albedo.G", x, y), 0.5, 0.01,
              "base colour factor 0.5 times the white texture");
-    TAP_NEAR(exr_value(&image, "shininess.Y", x, y), 30.0, 0.1,
+    TAP_NEAR(em_image_value(&image, "shininess.Y", x, y), 30.0, 0.1,
              "roughness 0.5: shininess 2 / a^2 - 2 = 30");
-    TAP_NEAR(exr_value(&image, "specular.Y", x, y), 0.04, 0.005, "metallic 0: specular F0 0.04");
-    TAP_NEAR(exr_value(&image, "emission.R", x, y), 0.25, 0.002, "emission AOV: R factor");
-    TAP_NEAR(exr_value(&image, "emission.G", x, y), 0.5, 0.002, "emission AOV: G factor");
+    TAP_NEAR(em_image_value(&image, "specular.Y", x, y), 0.04, 0.005, "metallic 0: specular F0 0.04");
+    TAP_NEAR(em_image_value(&image, "emission.R", x, y), 0.25, 0.002, "emission AOV: R factor");
+    TAP_NEAR(em_image_value(&image, "emission.G", x, y), 0.5, 0.002, "emission AOV: G factor");
     em_image_free(&image);
 }
 
@@ -295,10 +288,10 @@ static void test_obj_factors(void)
         snprintf(exr, sizeof exr, "ke%d.exr", m);
         TAP_OK(render_exr("ke.txt", modes[m], exr, &image) == 0, "the Ke quad renders (%s)",
                modes[m]);
-        TAP_NEAR(exr_value(&image, "R", x, y), 0.5, 0.002, "Ke is added unlit: R (%s)", modes[m]);
-        TAP_NEAR(exr_value(&image, "G", x, y), 0.25, 0.002, "Ke is added unlit: G (%s)", modes[m]);
+        TAP_NEAR(em_image_value(&image, "R", x, y), 0.5, 0.002, "Ke is added unlit: R (%s)", modes[m]);
+        TAP_NEAR(em_image_value(&image, "G", x, y), 0.25, 0.002, "Ke is added unlit: G (%s)", modes[m]);
         if (m == 0)
-            TAP_NEAR(exr_value(&image, "specular.Y", x, y), 0.0, 1e-4, "Ks 0: no specular");
+            TAP_NEAR(em_image_value(&image, "specular.Y", x, y), 0.0, 1e-4, "Ks 0: no specular");
         em_image_free(&image);
     }
     write_half_obj("ks.obj", "ks.mtl", "newmtl surface\nKd 0.5 0.5 0.5\nKs 0.5 0.5 0.5\nNs 0\n");
@@ -306,9 +299,9 @@ static void test_obj_factors(void)
     em_image image;
     TAP_OK(render_exr("ks.txt", "--aov specular,shininess", "ks.exr", &image) == 0,
            "the Ks 0.5 quad renders");
-    TAP_NEAR(exr_value(&image, "specular.Y", x, y), 0.5 * srgb_encode(0.5), 0.005,
+    TAP_NEAR(em_image_value(&image, "specular.Y", x, y), 0.5 * srgb_encode(0.5), 0.005,
              "Ks 0.5 scales the original's specular (the stored diffuse red)");
-    TAP_NEAR(exr_value(&image, "shininess.Y", x, y), 86.0 / 3.0, 0.05,
+    TAP_NEAR(em_image_value(&image, "shininess.Y", x, y), 86.0 / 3.0, 0.05,
              "Ns 0: the original's 86 / 3");
     em_image_free(&image);
 }
