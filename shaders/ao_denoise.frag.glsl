@@ -5,12 +5,8 @@
 in vec2 v_uv;
 layout(location = 0) out float out_occlusion;
 
-layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
-layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
 layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 
-uniform vec3 u_camera_position;
-uniform vec3 u_camera_forward;
 uniform ivec2 u_step;
 
 // Tangent-plane distance allowed, as a fraction of the view depth.
@@ -19,21 +15,21 @@ uniform ivec2 u_step;
 void main()
 {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec4 world = texelFetch(g_position, pixel, 0);
-    if (world.w == 0.0) {
+    float view_depth = em_gbuffer_view_depth(pixel);
+    if (view_depth == 0.0) {
         out_occlusion = texelFetch(u_occlusion, pixel, 0).r;
         return;
     }
-    vec3 normal = texelFetch(g_normal_shininess, pixel, 0).xyz;
-    float tolerance = DENOISE_PLANE * dot(world.xyz - u_camera_position, u_camera_forward);
+    vec3 world = em_gbuffer_position(pixel);
+    vec3 normal = em_gbuffer_normal(pixel);
+    float tolerance = DENOISE_PLANE * view_depth;
     ivec2 last = textureSize(u_occlusion, 0) - 1;
     float sum = texelFetch(u_occlusion, pixel, 0).r, weights = 1.0; // the pixel itself
     for (int k = 0; k < 3; k++) {
         int i = k - 2 + (k >> 1); // -2, -1, 1
         ivec2 q = clamp(pixel + u_step * i, ivec2(0), last);
-        vec4 other = texelFetch(g_position, q, 0);
-        float plane = abs(dot(normal, other.xyz - world.xyz));
-        float w = other.w == 0.0 ? 0.0 : clamp(1.0 - plane / tolerance, 0.0, 1.0);
+        float plane = abs(dot(normal, em_gbuffer_position(q) - world));
+        float w = em_gbuffer_covered(q) ? clamp(1.0 - plane / tolerance, 0.0, 1.0) : 0.0;
         sum += w * texelFetch(u_occlusion, q, 0).r;
         weights += w;
     }

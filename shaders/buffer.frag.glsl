@@ -4,8 +4,6 @@
 in vec2 v_uv;
 layout(location = 0) out vec4 out_value;
 
-layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
-layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
 layout(binding = EM_UNIT_ALBEDO) uniform sampler2D g_albedo_specular;
 layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 layout(binding = EM_UNIT_AO_RAW) uniform sampler2D u_occlusion_raw;
@@ -16,7 +14,6 @@ layout(binding = EM_UNIT_MOTION) uniform sampler2D g_motion;
 uniform int u_buffer;
 uniform bool u_visualise;
 uniform bool u_srgb;
-uniform mat4 u_view;
 uniform vec4 u_bounds;      // scene bounding sphere: centre, radius
 uniform vec2 u_depth_range; // shown as 0..1
 uniform float u_far;        // raw depth of background pixels
@@ -36,6 +33,12 @@ vec4 at(sampler2D target)
     return u_ssaa <= 1 ? texture(target, v_uv) : texelFetch(target, g_sample, 0);
 }
 
+// The G-buffer texel read (gbuffer.glsl), by the same rule.
+ivec2 gbuffer_pixel()
+{
+    return u_ssaa <= 1 ? em_gbuffer_texel(v_uv) : g_sample;
+}
+
 bool averaged()
 {
     return u_buffer == EM_AOV_ALBEDO || u_buffer == EM_AOV_SPECULAR ||
@@ -43,21 +46,20 @@ bool averaged()
            u_buffer == EM_AOV_SSAO_RAW || u_buffer == EM_AOV_EMISSION;
 }
 
-vec4 raw_value(vec4 world)
+vec4 raw_value(bool covered)
 {
-    bool covered = world.w != 0.0;
-    if (u_buffer == EM_AOV_POSITION)
-        return vec4(world.xyz, 1.0);
+    if (u_buffer == EM_AOV_POSITION) // the cleared target held 0 on background
+        return vec4(covered ? em_gbuffer_position(gbuffer_pixel()) : vec3(0.0), 1.0);
     if (u_buffer == EM_AOV_NORMAL)
-        return vec4(at(g_normal_shininess).xyz, 1.0);
+        return vec4(em_gbuffer_normal(gbuffer_pixel()), 1.0);
     if (u_buffer == EM_AOV_ALBEDO)
         return vec4(at(g_albedo_specular).rgb, 1.0);
     if (u_buffer == EM_AOV_SPECULAR)
         return vec4(vec3(at(g_albedo_specular).a), 1.0);
     if (u_buffer == EM_AOV_SHININESS)
-        return vec4(vec3(at(g_normal_shininess).w), 1.0);
+        return vec4(vec3(em_gbuffer_shininess(gbuffer_pixel())), 1.0);
     if (u_buffer == EM_AOV_DEPTH)
-        return vec4(vec3(covered ? -(u_view * vec4(world.xyz, 1.0)).z : u_far), 1.0);
+        return vec4(vec3(covered ? em_gbuffer_view_depth(gbuffer_pixel()) : u_far), 1.0);
     if (u_buffer == EM_AOV_SSAO)
         return vec4(vec3(at(u_occlusion).r), 1.0);
     if (u_buffer == EM_AOV_SSAO_RAW)
@@ -65,7 +67,7 @@ vec4 raw_value(vec4 world)
     if (u_buffer == EM_AOV_EMISSION)
         return vec4(at(g_emission_occlusion).rgb, 1.0);
     // ids and motion are never averaged: with --ssaa, the pixel's sample (N/2, N/2)
-    ivec2 pixel = u_ssaa <= 1 ? ivec2(gl_FragCoord.xy) : g_sample;
+    ivec2 pixel = gbuffer_pixel();
     if (u_buffer == EM_AOV_MOTION)
         return vec4(covered ? texelFetch(g_motion, pixel, 0).xy : vec2(0.0), 0.0, 1.0);
     uvec3 ids = covered ? texelFetch(g_ids, pixel, 0).xyz : uvec3(0u);
@@ -118,25 +120,26 @@ vec3 visualised(vec3 raw, bool covered)
 
 void main()
 {
-    vec4 world, raw;
+    bool covered;
+    vec4 raw;
     if (u_ssaa <= 1) {
-        world = texture(g_position, v_uv);
-        raw = raw_value(world);
+        covered = em_gbuffer_covered(gbuffer_pixel());
+        raw = raw_value(covered);
     } else {
         ivec2 origin = ivec2(gl_FragCoord.xy) * u_ssaa;
         // (N/2, N/2) counted from the top left, as images are; GL's rows go up
         g_sample = origin + ivec2(u_ssaa / 2, u_ssaa - 1 - u_ssaa / 2);
-        world = texelFetch(g_position, g_sample, 0);
-        raw = raw_value(world);
+        covered = em_gbuffer_covered(g_sample);
+        raw = raw_value(covered);
         if (averaged()) {
             raw = vec4(0.0);
             for (int y = 0; y < u_ssaa; y++)
                 for (int x = 0; x < u_ssaa; x++) {
                     g_sample = origin + ivec2(x, y);
-                    raw += raw_value(texelFetch(g_position, g_sample, 0));
+                    raw += raw_value(em_gbuffer_covered(g_sample));
                 }
             raw /= float(u_ssaa * u_ssaa);
         }
     }
-    out_value = u_visualise ? vec4(visualised(raw.rgb, world.w != 0.0), 1.0) : raw;
+    out_value = u_visualise ? vec4(visualised(raw.rgb, covered), 1.0) : raw;
 }

@@ -1,11 +1,12 @@
-// geometry.frag: fills the G-buffer. Position w = 1 marks covered pixels (the clear
-// value 0 marks background), which the later passes test. The id and motion targets are
-// attached only when a frame writes them (pipeline.c); otherwise those outputs go nowhere.
+// geometry.frag: fills the G-buffer (its layout: gbuffer.glsl). A view depth of 0 (the
+// clear value) marks background, which the later passes test. The id and motion targets
+// are attached only when a frame writes them (pipeline.c); otherwise those outputs go
+// nowhere.
 in vec4 v_clip_now;
 in vec4 v_clip_next;
 
-layout(location = 0) out vec4 g_position;           // world xyz, coverage
-layout(location = 1) out vec4 g_normal_shininess;   // world normal, shininess
+layout(location = 0) out vec2 g_depth_shininess;    // gbuffer.glsl
+layout(location = 1) out vec2 g_normal;             // gbuffer.glsl: octahedral
 layout(location = 2) out vec4 g_albedo_specular;    // sRGB-stored albedo, specular
 layout(location = 3) out uvec4 g_ids;               // instance, mesh, material (from 1)
 layout(location = 4) out vec2 g_motion;             // to the next frame, pixels, +Y down
@@ -17,8 +18,8 @@ layout(location = 5) out vec4 g_emission_occlusion; // emission (unlit), materia
 void main()
 {
     Surface surface = em_surface();
-    g_position = vec4(surface.position, 1.0);
-    g_normal_shininess = vec4(surface.normal, surface.shininess);
+    g_depth_shininess = em_gbuffer_depth_shininess(surface.position, surface.shininess);
+    g_normal = em_gbuffer_encode_normal(surface.normal);
     g_albedo_specular = vec4(surface.albedo, surface.specular);
     g_ids = uvec4(u_ids, 0u);
     // NDC y grows up, image rows down: the flow convention has +Y down

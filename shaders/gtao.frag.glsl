@@ -6,20 +6,13 @@
 // sides of each slice within u_radius (world units) by GTAO_STEPS screen-space samples
 // per side, and integrates the cosine-weighted visibility between the two horizons in
 // closed form. Everything is done in world space: the slice direction on screen is a
-// world direction along the camera's right and up axes.
+// world direction along the camera's right and up axes (the camera block of
+// gbuffer.glsl).
 in vec2 v_uv;
 layout(location = 0) out float out_occlusion;
 
-layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
-layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
-
-uniform vec3 u_camera_position;
-uniform vec3 u_camera_right;
-uniform vec3 u_camera_up;
-uniform vec3 u_camera_forward;
 uniform float u_radius;
 uniform float u_pixel_scale; // pixels per world unit at view depth 1
-uniform vec2 u_size;
 
 #define GTAO_SLICES 2
 #define GTAO_STEPS 4
@@ -47,7 +40,6 @@ struct Pixel {
     vec3 normal;
     float camera_n;   // dot(camera, normal)
     vec3 v;           // unit, towards the camera
-    float camera_forward; // dot(camera, forward)
 };
 
 // The cosine of the elevation of the sample at window position `at` seen from the
@@ -63,13 +55,13 @@ struct Pixel {
 float horizon_cos(vec2 at, vec3 ray, float facing, Pixel px, float low)
 {
     ivec2 texel_at = ivec2(floor(at));
-    if (any(lessThan(texel_at, ivec2(0))) || any(greaterThanEqual(texel_at, ivec2(u_size))))
+    if (any(lessThan(texel_at, ivec2(0))) || any(greaterThanEqual(texel_at, ivec2(em_gbuffer_size()))))
         return low;
-    vec4 texel = texelFetch(g_position, texel_at, 0);
-    if (texel.w == 0.0)
+    float texel_depth = em_gbuffer_view_depth(texel_at);
+    if (texel_depth == 0.0)
         return low;
-    float texel_depth = dot(texel.xyz, u_camera_forward) - px.camera_forward;
-    float t = (dot(texel.xyz, px.normal) - px.camera_n) / facing;
+    vec3 texel = em_camera.position.xyz + em_gbuffer_ray(texel_at) * texel_depth;
+    float t = (dot(texel, px.normal) - px.camera_n) / facing;
     if (!(abs(t - texel_depth) * u_pixel_scale < 4.0 * texel_depth))
         t = texel_depth;
     vec3 delta = ray * t - px.centre_ray * px.view_depth;
@@ -85,7 +77,7 @@ float horizon_cos(vec2 at, vec3 ray, float facing, Pixel px, float low)
         // overhang); one facing away is the front of something standing between the
         // pixel and the camera, and its slab would be a halo.
         if (dot(delta, px.v) > GTAO_SLAB_FRONT * u_radius &&
-            dot(texelFetch(g_normal_shininess, texel_at, 0).xyz, delta) > 0.0)
+            dot(em_gbuffer_normal(texel_at), delta) > 0.0)
             return low;
         return max(low, dot(delta + r * entry, px.v) / u_radius);
     }
@@ -110,24 +102,24 @@ float arc(float h, float n, float cos_n, float sin_n)
 
 void main()
 {
-    vec4 world = texelFetch(g_position, ivec2(gl_FragCoord.xy), 0);
-    if (world.w == 0.0) {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    float view_depth = em_gbuffer_view_depth(pixel);
+    if (view_depth == 0.0) {
         out_occlusion = 1.0;
         return;
     }
-    vec3 p = world.xyz;
-    vec3 normal = normalize(texelFetch(g_normal_shininess, ivec2(gl_FragCoord.xy), 0).xyz);
-    vec3 v = normalize(u_camera_position - p);
-    float view_depth = dot(p - u_camera_position, u_camera_forward);
-    Pixel px = Pixel((p - u_camera_position) / view_depth, view_depth, normal,
-                     dot(u_camera_position, normal), v, dot(u_camera_position, u_camera_forward));
+    vec3 camera = em_camera.position.xyz;
+    vec3 centre_ray = em_gbuffer_ray(pixel);
+    vec3 p = camera + centre_ray * view_depth;
+    vec3 normal = em_gbuffer_normal(pixel);
+    vec3 v = normalize(camera - p);
+    Pixel px = Pixel(centre_ray, view_depth, normal, dot(camera, normal), v);
     float centre_facing = dot(px.centre_ray, normal);
     float radius_pixels = u_radius * u_pixel_scale / view_depth;
     if (radius_pixels < GTAO_MIN_PIXELS) {
         out_occlusion = 1.0;
         return;
     }
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
     int cell = (pixel.x & 3) + 4 * (pixel.y & 3);
     float rotation = (BAYER[cell] + 0.5) / 16.0;
     float jitter = fract(0.5 + float(cell) * 0.618034);
@@ -140,7 +132,7 @@ void main()
     for (int s = 0; s < GTAO_SLICES; s++) {
         float phi = (float(s) + rotation) * PI / float(GTAO_SLICES);
         vec2 omega = vec2(cos(phi), sin(phi));
-        vec3 direction = u_camera_right * omega.x + u_camera_up * omega.y;
+        vec3 direction = em_camera.right.xyz * omega.x + em_camera.up.xyz * omega.y;
         vec3 ortho = normalize(direction - dot(direction, v) * v);
         vec3 axis = cross(ortho, v); // unit: ortho and v are orthonormal
         vec3 projected = normal - axis * dot(normal, axis);

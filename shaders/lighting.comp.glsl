@@ -6,17 +6,12 @@
 // or on the order threads run in. Alpha is coverage (0 where only background is seen).
 layout(local_size_x = EM_LIGHT_TILE_SIZE, local_size_y = EM_LIGHT_TILE_SIZE) in;
 
-layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
-layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
 layout(binding = EM_UNIT_ALBEDO) uniform sampler2D g_albedo_specular;
 layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 layout(binding = EM_UNIT_EMISSION) uniform sampler2D g_emission_occlusion;
 layout(rgba16f, binding = 0) uniform writeonly image2D u_output;
 
 uniform vec3 u_background;
-uniform mat4 u_view;
-uniform vec2 u_focal;  // projection[0][0], projection[1][1]
-uniform ivec2 u_size;
 uniform bool u_cull;   // false: every light is tested at every pixel (--no-cull)
 
 #define CHUNK 4096
@@ -28,19 +23,20 @@ vec4 g_side_planes[4]; // view space, through the eye, inside where dot >= 0
 
 void make_side_planes()
 {
-    vec2 low = vec2(gl_WorkGroupID.xy * gl_WorkGroupSize.xy) / vec2(u_size) * 2.0 - 1.0;
-    vec2 high = vec2((gl_WorkGroupID.xy + 1u) * gl_WorkGroupSize.xy) / vec2(u_size) * 2.0 - 1.0;
-    g_side_planes[0] = vec4(normalize(vec3(u_focal.x, 0.0, low.x)), 0.0);
-    g_side_planes[1] = vec4(normalize(vec3(-u_focal.x, 0.0, -high.x)), 0.0);
-    g_side_planes[2] = vec4(normalize(vec3(0.0, u_focal.y, low.y)), 0.0);
-    g_side_planes[3] = vec4(normalize(vec3(0.0, -u_focal.y, -high.y)), 0.0);
+    vec2 focal = em_camera.focal_size.xy; // projection[0][0], projection[1][1]
+    vec2 low = vec2(gl_WorkGroupID.xy * gl_WorkGroupSize.xy) / em_gbuffer_size() * 2.0 - 1.0;
+    vec2 high = vec2((gl_WorkGroupID.xy + 1u) * gl_WorkGroupSize.xy) / em_gbuffer_size() * 2.0 - 1.0;
+    g_side_planes[0] = vec4(normalize(vec3(focal.x, 0.0, low.x)), 0.0);
+    g_side_planes[1] = vec4(normalize(vec3(-focal.x, 0.0, -high.x)), 0.0);
+    g_side_planes[2] = vec4(normalize(vec3(0.0, focal.y, low.y)), 0.0);
+    g_side_planes[3] = vec4(normalize(vec3(0.0, -focal.y, -high.y)), 0.0);
 }
 
 bool light_reaches_tile(int i, float near_depth, float far_depth)
 {
     if (!u_cull)
         return true;
-    vec3 center = (u_view * vec4(lights[i].position.xyz, 1.0)).xyz;
+    vec3 center = (em_camera.view * vec4(lights[i].position.xyz, 1.0)).xyz;
     float radius = lights[i].position.w;
     float depth = -center.z;
     if (depth + radius < near_depth || depth - radius > far_depth)
@@ -54,7 +50,7 @@ bool light_reaches_tile(int i, float near_depth, float far_depth)
 void main()
 {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-    bool inside = all(lessThan(pixel, u_size));
+    bool inside = all(lessThan(pixel, ivec2(em_gbuffer_size())));
     uint local = gl_LocalInvocationIndex;
     if (local == 0u) {
         s_min_depth = 0x7f7fffffu;
@@ -62,10 +58,10 @@ void main()
     }
     barrier();
 
-    vec4 world = inside ? texelFetch(g_position, pixel, 0) : vec4(0.0);
-    bool covered = world.w != 0.0;
+    float depth = inside ? em_gbuffer_view_depth(pixel) : 0.0;
+    bool covered = depth != 0.0;
+    vec3 world = covered ? em_gbuffer_position(pixel) : vec3(0.0);
     if (covered) {
-        float depth = max(-(u_view * vec4(world.xyz, 1.0)).z, 0.0);
         atomicMin(s_min_depth, floatBitsToUint(depth)); // positive floats sort as uints
         atomicMax(s_max_depth, floatBitsToUint(depth));
     }
@@ -74,11 +70,12 @@ void main()
     float near_depth = uintBitsToFloat(s_min_depth), far_depth = uintBitsToFloat(s_max_depth);
     make_side_planes();
 
-    vec4 normal_shininess = covered ? texelFetch(g_normal_shininess, pixel, 0) : vec4(0.0);
+    vec3 normal = covered ? em_gbuffer_normal(pixel) : vec3(0.0);
+    float shininess = covered ? em_gbuffer_shininess(pixel) : 0.0;
     vec4 albedo_specular = covered ? texelFetch(g_albedo_specular, pixel, 0) : vec4(0.0);
     vec4 emission_occlusion = covered ? texelFetch(g_emission_occlusion, pixel, 0) : vec4(0.0, 0.0, 0.0, 1.0);
     float occlusion = covered ? texelFetch(u_occlusion, pixel, 0).r * emission_occlusion.a : 1.0;
-    vec3 view_direction = normalize(u_camera_position - world.xyz);
+    vec3 view_direction = normalize(u_camera_position - world);
     vec3 color = covered ? em_ambient(albedo_specular.rgb, occlusion) : u_background;
 
     for (int base = 0; base < u_light_count; base += CHUNK) {
@@ -95,9 +92,9 @@ void main()
             while (bits != 0u) {
                 int b = findLSB(bits);
                 bits &= bits - 1u;
-                color += em_shade_light(base + w * 32 + b, world.xyz, normal_shininess.xyz,
-                                        view_direction, albedo_specular.rgb, albedo_specular.a,
-                                        normal_shininess.w, occlusion);
+                color += em_shade_light(base + w * 32 + b, world, normal, view_direction,
+                                        albedo_specular.rgb, albedo_specular.a, shininess,
+                                        occlusion);
             }
         }
         barrier();

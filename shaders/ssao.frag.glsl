@@ -1,14 +1,10 @@
 // ssao.frag: normal-oriented hemisphere SSAO (the original's algorithm) in view space,
-// from the world-space G-buffer. Output 1 = open, 0 = fully occluded.
+// from the G-buffer (gbuffer.glsl). Output 1 = open, 0 = fully occluded.
 in vec2 v_uv;
 layout(location = 0) out float out_occlusion;
 
-layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
-layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
 layout(binding = EM_UNIT_NOISE) uniform sampler2D u_noise;
 
-uniform mat4 u_view;
-uniform mat4 u_projection;
 uniform vec3 u_kernel[EM_MAX_SSAO_SAMPLES];
 uniform int u_sample_count;
 uniform float u_radius;
@@ -17,13 +13,13 @@ uniform vec2 u_noise_scale; // screen size / 4: the 4x4 noise tiles across the s
 
 void main()
 {
-    vec4 world = texture(g_position, v_uv);
-    if (world.w == 0.0) {
+    ivec2 pixel = em_gbuffer_texel(v_uv);
+    if (!em_gbuffer_covered(pixel)) {
         out_occlusion = 1.0;
         return;
     }
-    vec3 position = (u_view * vec4(world.xyz, 1.0)).xyz;
-    vec3 normal = normalize(mat3(u_view) * texture(g_normal_shininess, v_uv).xyz);
+    vec3 position = em_gbuffer_view_position(pixel);
+    vec3 normal = normalize(mat3(em_camera.view) * em_gbuffer_normal(pixel));
     vec3 random = texture(u_noise, v_uv * u_noise_scale).xyz;
     vec3 tangent = random - normal * dot(random, normal);
     tangent = dot(tangent, tangent) > 1e-8 ? normalize(tangent)
@@ -34,12 +30,12 @@ void main()
     float occlusion = 0.0;
     for (int i = 0; i < u_sample_count; i++) {
         vec3 sample_position = position + (tbn * u_kernel[i]) * u_radius;
-        vec4 clip = u_projection * vec4(sample_position, 1.0);
+        vec4 clip = em_camera.projection * vec4(sample_position, 1.0);
         vec2 screen = clip.xy / clip.w * 0.5 + 0.5;
-        vec4 hit = texture(g_position, screen);
-        if (hit.w == 0.0)
+        float hit_view_depth = em_gbuffer_view_depth(screen);
+        if (hit_view_depth == 0.0)
             continue; // background never occludes
-        float hit_depth = (u_view * vec4(hit.xyz, 1.0)).z;
+        float hit_depth = -hit_view_depth; // view-space z
         float range = smoothstep(0.0, 1.0, u_radius / abs(position.z - hit_depth));
         occlusion += (hit_depth >= sample_position.z + u_bias ? 1.0 : 0.0) * range;
     }

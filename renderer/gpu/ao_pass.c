@@ -6,6 +6,8 @@
 #include "gl_util.h"
 #include "programs.h"
 
+static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
+
 int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_error *err)
 {
     memset(pass, 0, sizeof *pass);
@@ -17,19 +19,12 @@ int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_error *err)
     if (em_gl_check_framebuffer(pass->half_fbo, "GTAO denoise", err))
         return -1;
     const char *screen = "fullscreen.vert.glsl";
-    if (!(pass->gtao = em_gl_program(screen, "gtao.frag.glsl", NULL, err)))
+    if (!(pass->gtao = em_gl_program(screen, "gtao.frag.glsl", GBUFFER_LIBRARY, err)))
         return -1;
-    pass->gtao_camera_position = glGetUniformLocation(pass->gtao, "u_camera_position");
-    pass->gtao_camera_right = glGetUniformLocation(pass->gtao, "u_camera_right");
-    pass->gtao_camera_up = glGetUniformLocation(pass->gtao, "u_camera_up");
-    pass->gtao_camera_forward = glGetUniformLocation(pass->gtao, "u_camera_forward");
     pass->gtao_radius = glGetUniformLocation(pass->gtao, "u_radius");
     pass->gtao_pixel_scale = glGetUniformLocation(pass->gtao, "u_pixel_scale");
-    pass->gtao_size = glGetUniformLocation(pass->gtao, "u_size");
-    if (!(pass->denoise = em_gl_program(screen, "ao_denoise.frag.glsl", NULL, err)))
+    if (!(pass->denoise = em_gl_program(screen, "ao_denoise.frag.glsl", GBUFFER_LIBRARY, err)))
         return -1;
-    pass->denoise_camera_position = glGetUniformLocation(pass->denoise, "u_camera_position");
-    pass->denoise_camera_forward = glGetUniformLocation(pass->denoise, "u_camera_forward");
     pass->denoise_step = glGetUniformLocation(pass->denoise, "u_step");
     return 0;
 }
@@ -53,44 +48,23 @@ static void draw_fullscreen(const em_ao_targets *t, GLuint fbo)
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-/* The camera's axes in world space: the rows of the view matrix (cglm: [column][row]). */
-static void camera_axes(const em_camera *camera, float right[3], float up[3], float forward[3])
-{
-    for (int i = 0; i < 3; i++) {
-        right[i] = camera->view[i][0];
-        up[i] = camera->view[i][1];
-        forward[i] = -camera->view[i][2];
-    }
-}
-
 void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
                      float radius)
 {
-    float right[3], up[3], forward[3];
-    camera_axes(camera, right, up, forward);
     glUseProgram(pass->gtao);
-    glUniform3fv(pass->gtao_camera_position, 1, camera->position);
-    glUniform3fv(pass->gtao_camera_right, 1, right);
-    glUniform3fv(pass->gtao_camera_up, 1, up);
-    glUniform3fv(pass->gtao_camera_forward, 1, forward);
     glUniform1f(pass->gtao_radius, radius);
     /* pixels per world unit at view depth 1 */
     glUniform1f(pass->gtao_pixel_scale, camera->projection[1][1] * 0.5f * (float)t->height);
-    glUniform2f(pass->gtao_size, (float)t->width, (float)t->height);
-    glBindTextureUnit(EM_UNIT_POSITION, t->position_texture);
+    glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
     draw_fullscreen(t, t->raw_fbo);
 }
 
-void em_ao_pass_denoise(const em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera)
+void em_ao_pass_denoise(const em_ao_pass *pass, const em_ao_targets *t)
 {
-    float right[3], up[3], forward[3];
-    camera_axes(camera, right, up, forward);
     glUseProgram(pass->denoise);
-    glUniform3fv(pass->denoise_camera_position, 1, camera->position);
-    glUniform3fv(pass->denoise_camera_forward, 1, forward);
     glUniform2i(pass->denoise_step, 1, 0);
-    glBindTextureUnit(EM_UNIT_POSITION, t->position_texture);
+    glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
     glBindTextureUnit(EM_UNIT_AO, t->raw_texture);
     draw_fullscreen(t, pass->half_fbo);

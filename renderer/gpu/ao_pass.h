@@ -21,10 +21,9 @@
 
 typedef struct {
     GLuint gtao;
-    GLint gtao_camera_position, gtao_camera_right, gtao_camera_up, gtao_camera_forward,
-        gtao_radius, gtao_pixel_scale, gtao_size;
+    GLint gtao_radius, gtao_pixel_scale;
     GLuint denoise;
-    GLint denoise_camera_position, denoise_camera_forward, denoise_step;
+    GLint denoise_step;
     GLuint half_fbo, half_texture; /* the denoise along x, before the one along y */
     int width, height;
 } em_ao_pass;
@@ -32,7 +31,7 @@ typedef struct {
 /* What the pass reads and writes; all at width x height. */
 typedef struct {
     int width, height;
-    GLuint position_texture, normal_texture; /* the G-buffer (pipeline.h) */
+    GLuint view_depth_texture, normal_texture; /* the G-buffer (pipeline.h, gbuffer.glsl) */
     GLuint raw_fbo, raw_texture;             /* AO before the denoise */
     GLuint denoised_fbo;                     /* AO after it */
     GLuint empty_vertex_array;
@@ -42,12 +41,12 @@ typedef struct {
 int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_error *err);
 void em_ao_pass_destroy(em_ao_pass *pass);
 
-/* GTAO to `radius` world units into raw_fbo (the SSAO pass's slot). */
+/* GTAO to `radius` world units into raw_fbo (the SSAO pass's slot). Both passes take the
+ * camera's position and axes from the frame's camera block (gpu/gbuffer.h). */
 void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *targets,
                      const em_camera *camera, float radius);
 
 /* The denoise of raw_texture into denoised_fbo (the blur pass's slot). */
-void em_ao_pass_denoise(const em_ao_pass *pass, const em_ao_targets *targets,
-                        const em_camera *camera);
+void em_ao_pass_denoise(const em_ao_pass *pass, const em_ao_targets *targets);
 
 #endif

@@ -159,7 +159,7 @@ static GLuint ao_result(const em_pipeline *p, const em_frame_params *params)
 
 static void bind_gbuffer(const em_pipeline *p, const em_frame_params *params)
 {
-    glBindTextureUnit(EM_UNIT_POSITION, p->position_texture);
+    glBindTextureUnit(EM_UNIT_VIEW_DEPTH, p->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, p->normal_texture);
     glBindTextureUnit(EM_UNIT_ALBEDO, p->albedo_texture);
     glBindTextureUnit(EM_UNIT_AO, ao_result(p, params));
@@ -210,7 +210,7 @@ static void floor_output_pass(em_pipeline *p, const em_pass_inputs *in)
 /* What the GTAO passes read and write (gpu/ao_pass.h). */
 static em_ao_targets ao_targets(const em_pipeline *p)
 {
-    return (em_ao_targets){p->width, p->height, p->position_texture, p->normal_texture,
+    return (em_ao_targets){p->width, p->height, p->view_depth_texture, p->normal_texture,
                            p->ao_fbo, p->ao_texture, p->blur_fbo, p->empty_vertex_array};
 }
 
@@ -228,17 +228,14 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
         return;
     }
     const em_programs *g = &p->programs;
-    const em_camera *camera = &in->state->camera;
     glUseProgram(g->ssao);
-    glUniformMatrix4fv(g->ssao_view, 1, GL_FALSE, (const float *)camera->view);
-    glUniformMatrix4fv(g->ssao_projection, 1, GL_FALSE, (const float *)camera->projection);
     glUniform3fv(g->ssao_kernel, p->kernel_samples, (const float *)p->kernel);
     glUniform1i(g->ssao_sample_count, p->kernel_samples);
     glUniform1f(g->ssao_radius, params->ssao_radius);
     glUniform1f(g->ssao_bias, params->ssao_bias);
     glUniform2f(g->ssao_noise_scale, p->width / (float)EM_SSAO_NOISE_SIZE,
                 p->height / (float)EM_SSAO_NOISE_SIZE);
-    glBindTextureUnit(EM_UNIT_POSITION, p->position_texture);
+    glBindTextureUnit(EM_UNIT_VIEW_DEPTH, p->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, p->normal_texture);
     glBindTextureUnit(EM_UNIT_NOISE, p->noise_texture);
     fullscreen_pass(p->ao_fbo, g->ssao, p);
@@ -252,7 +249,7 @@ static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
     }
     if (in->params->ao_method == EM_AO_GTAO) {
         em_ao_targets targets = ao_targets(p);
-        em_ao_pass_denoise(&p->ao_pass, &targets, &in->state->camera);
+        em_ao_pass_denoise(&p->ao_pass, &targets);
         return;
     }
     glBindTextureUnit(EM_UNIT_AO, p->ao_texture);
@@ -272,14 +269,10 @@ static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     const em_programs *g = &p->programs;
     const em_frame_params *params = in->params;
-    const em_camera *camera = &in->state->camera;
     upload_lights(p, in->state);
     glUseProgram(g->lighting);
     set_shading(&g->lighting_shading, in->state, params);
     glUniform3fv(g->lighting_background, 1, background_of(params));
-    glUniformMatrix4fv(g->lighting_view, 1, GL_FALSE, (const float *)camera->view);
-    glUniform2f(g->lighting_focal, camera->projection[0][0], camera->projection[1][1]);
-    glUniform2i(g->lighting_size, p->width, p->height);
     glUniform1i(g->lighting_cull, params->cull);
     bind_gbuffer(p, params);
     glBindImageTexture(0, p->hdr_texture, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
@@ -364,7 +357,6 @@ void em_pass_draw_aov(em_pipeline *p, em_aov aov, bool visualise, const em_frame
     glUniform1i(g->buffer_which, (int)aov);
     glUniform1i(g->buffer_visualise, visualise);
     glUniform1i(g->buffer_srgb, params->srgb);
-    glUniformMatrix4fv(g->buffer_view, 1, GL_FALSE, (const float *)state->camera.view);
     glUniform4f(g->buffer_bounds, state->scene_center[0], state->scene_center[1],
                 state->scene_center[2], state->scene_radius);
     float low = params->has_depth_range ? params->depth_range[0] : params->near_plane;

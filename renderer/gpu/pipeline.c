@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "gbuffer.h"
 #include "gl_util.h"
 #include "ssao_kernel.h"
 #include "util.h"
@@ -25,12 +26,12 @@ static GLuint framebuffer_with(const GLuint *colors, int color_count, GLuint dep
     return fbo;
 }
 
-/* The G-buffer: position, normal, albedo, then ids and motion (only in the one used
+/* The G-buffer: view depth, normal, albedo, then ids and motion (only in the one used
  * when a frame writes them; GL_NONE in the other), then emission, at the locations of
  * geometry.frag. */
 static GLuint gbuffer_framebuffer(const em_pipeline *p, bool ids)
 {
-    GLuint colors[EM_GBUFFER_TARGETS] = {p->position_texture, p->normal_texture,
+    GLuint colors[EM_GBUFFER_TARGETS] = {p->view_depth_texture, p->normal_texture,
                                          p->albedo_texture, ids ? p->ids_texture : 0,
                                          ids ? p->motion_texture : 0, p->emission_texture};
     GLenum draw_buffers[EM_GBUFFER_TARGETS];
@@ -49,8 +50,8 @@ static GLuint gbuffer_framebuffer(const em_pipeline *p, bool ids)
 static int create_targets(em_pipeline *p, em_error *err)
 {
     int w = p->width, h = p->height;
-    p->position_texture = em_gl_texture(GL_RGBA32F, w, h);
-    p->normal_texture = em_gl_texture(GL_RGBA16F, w, h);
+    p->view_depth_texture = em_gl_texture(EM_GBUFFER_VIEW_DEPTH_FORMAT, w, h);
+    p->normal_texture = em_gl_texture(EM_GBUFFER_NORMAL_FORMAT, w, h);
     p->albedo_texture = em_gl_texture(GL_SRGB8_ALPHA8, w, h);
     p->depth_texture = em_gl_texture(GL_DEPTH_COMPONENT32F, w, h);
     p->ao_texture = em_gl_texture(GL_R16F, w, h);
@@ -120,6 +121,8 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given,
     glCreateVertexArrays(1, &p->empty_vertex_array);
     p->light_buffer_capacity = (GLsizeiptr)sizeof(em_light) * (max_lights > 0 ? max_lights : 1);
     glCreateBuffers(1, &p->light_buffer);
+    glCreateBuffers(1, &p->camera_buffer);
+    glNamedBufferStorage(p->camera_buffer, sizeof(em_camera_block), NULL, GL_DYNAMIC_STORAGE_BIT);
     glNamedBufferStorage(p->light_buffer, p->light_buffer_capacity, NULL, GL_DYNAMIC_STORAGE_BIT);
     if (em_gpu_scene_upload(&p->gpu, assets, err))
         return -1;
@@ -135,6 +138,7 @@ void em_pipeline_render(em_pipeline *p, const em_pass_inputs *in, em_timer *time
 {
     int count;
     const em_pass *passes = em_passes(&count);
+    em_gbuffer_upload_camera(p->camera_buffer, &in->state->camera, p->width, p->height);
     for (int i = 0; i < count; i++) {
         if (passes[i].runs(in))
             passes[i].run(p, in);
@@ -147,6 +151,7 @@ void em_pipeline_render(em_pipeline *p, const em_pass_inputs *in, em_timer *time
 void em_pipeline_draw_aov(em_pipeline *p, em_aov aov, bool visualise,
                           const em_frame_state *state, const em_frame_params *params)
 {
+    em_gbuffer_upload_camera(p->camera_buffer, &state->camera, p->width, p->height);
     em_pass_draw_aov(p, aov, visualise, state, params);
 }
 
@@ -214,7 +219,7 @@ void em_pipeline_unmap_capture(em_pipeline *p, int set)
 void em_pipeline_destroy(em_pipeline *p)
 {
     em_gpu_scene_free(&p->gpu);
-    GLuint textures[] = {p->position_texture, p->normal_texture, p->albedo_texture,
+    GLuint textures[] = {p->view_depth_texture, p->normal_texture, p->albedo_texture,
                          p->emission_texture, p->depth_texture, p->ao_texture,
                          p->ao_blurred_texture, p->hdr_texture, p->output_texture,
                          p->aov_texture, p->noise_texture, p->filtered_texture,
@@ -224,6 +229,7 @@ void em_pipeline_destroy(em_pipeline *p)
                              p->hdr_fbo, p->output_fbo, p->aov_fbo, p->filtered_fbo};
     glDeleteFramebuffers(sizeof framebuffers / sizeof framebuffers[0], framebuffers);
     glDeleteBuffers(1, &p->light_buffer);
+    glDeleteBuffers(1, &p->camera_buffer);
     glDeleteBuffers(2, p->pack_buffers);
     glDeleteVertexArrays(1, &p->empty_vertex_array);
     em_programs_destroy(&p->programs);

@@ -3,8 +3,9 @@
  * and the read-back of the beauty image and of any G-buffer quantity.
  *
  * Targets (all at the frame size):
- *   position  RGBA32F  world xyz, w = 1 where geometry was drawn (0 = background)
- *   normal    RGBA16F  world normal, shininess
+ *   view_depth RG32F   linear view depth along the camera's forward axis (0 = background:
+ *                      coverage), shininess; world position = camera + ray * depth
+ *   normal    RG16_SNORM octahedral world normal (within 0.004 degrees, gpu/gbuffer.h)
  *   albedo    SRGB8_A8 albedo (sRGB storage keeps dark tones), specular intensity in A
  *   emission  RGBA16F  emission (added unlit), the material's occlusion in A
  *   depth     DEPTH32F shared by the geometry/forward, lighting and flat passes
@@ -16,7 +17,12 @@
  *   motion    RG32F    screen-space motion to the next frame in pixels, when asked for
  *   filtered  RGBA32F  the HDR image box-filtered to the file size (--ssaa > 1)
  * With --ssaa N the targets up to hdr are N times the file size per axis, and output,
- * aov and filtered are the file size: every read-back is the file size. */
+ * aov and filtered are the file size: every read-back is the file size.
+ * Shaders read view depth, position, normal and shininess through shaders/gbuffer.glsl
+ * only; it takes the camera from a uniform block uploaded once per frame. Against the
+ * RGBA32F position + RGBA16F normal layout before it (24 bytes a pixel, now 12), the
+ * geometry pass takes GEOMETRY_RATIO and the SSAO pass SSAO_RATIO of their times
+ * (bench/README.md). */
 #ifndef EM_PIPELINE_H
 #define EM_PIPELINE_H
 
@@ -34,7 +40,7 @@
 #include "passes.h"
 #include "timer.h"
 
-/* The G-buffer's draw buffers: position, normal, albedo, ids, motion, emission. */
+/* The G-buffer's draw buffers: view depth, normal, albedo, ids, motion, emission. */
 #define EM_GBUFFER_TARGETS 6
 #define EM_GBUFFER_EMISSION 5
 
@@ -48,7 +54,7 @@ typedef struct em_pipeline {
     int out_width, out_height; /* the files' */
     int ssaa;
     int bit_depth;
-    GLuint gbuffer_fbo, position_texture, normal_texture, albedo_texture, depth_texture;
+    GLuint gbuffer_fbo, view_depth_texture, normal_texture, albedo_texture, depth_texture;
     GLuint emission_texture;
     GLuint gbuffer_ids_fbo, ids_texture, motion_texture; /* the G-buffer with ids and motion */
     GLuint ao_fbo, ao_texture, blur_fbo, ao_blurred_texture;
@@ -59,6 +65,7 @@ typedef struct em_pipeline {
     GLuint noise_texture;
     GLuint pack_buffers[2];           /* asynchronous read-back, two frames alternating */
     GLsizeiptr pack_sizes[2];
+    GLuint camera_buffer; /* gbuffer.h: the camera block, once per frame */
     GLuint light_buffer;
     GLsizeiptr light_buffer_capacity; /* bytes */
     GLuint empty_vertex_array;        /* full-screen passes take no attributes */

@@ -5,8 +5,9 @@
 
 #include "gl_util.h"
 
-static const char *const MATERIAL_LIBRARY[] = {"material.glsl", NULL};
-static const char *const SHADING_LIBRARY[] = {"shading.glsl", NULL};
+static const char *const GEOMETRY_LIBRARIES[] = {"material.glsl", "gbuffer.glsl", NULL};
+static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
+static const char *const LIGHTING_LIBRARIES[] = {"shading.glsl", "gbuffer.glsl", NULL};
 static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl", NULL};
 
 static GLint uniform(GLuint program, const char *name)
@@ -61,7 +62,7 @@ static void shading_uniforms(GLuint program, em_shading_uniforms *u)
 
 static int build_surface_programs(em_programs *p, em_error *err)
 {
-    p->geometry = em_gl_program("geometry.vert.glsl", "geometry.frag.glsl", MATERIAL_LIBRARY, err);
+    p->geometry = em_gl_program("geometry.vert.glsl", "geometry.frag.glsl", GEOMETRY_LIBRARIES, err);
     if (!p->geometry)
         return -1;
     material_uniforms(p->geometry, &p->geometry_material);
@@ -82,10 +83,8 @@ static int build_surface_programs(em_programs *p, em_error *err)
 static int build_screen_programs(em_programs *p, em_error *err)
 {
     const char *screen = "fullscreen.vert.glsl";
-    if (!(p->ssao = em_gl_program(screen, "ssao.frag.glsl", NULL, err)))
+    if (!(p->ssao = em_gl_program(screen, "ssao.frag.glsl", GBUFFER_LIBRARY, err)))
         return -1;
-    p->ssao_view = uniform(p->ssao, "u_view");
-    p->ssao_projection = uniform(p->ssao, "u_projection");
     p->ssao_kernel = uniform(p->ssao, "u_kernel");
     p->ssao_sample_count = uniform(p->ssao, "u_sample_count");
     p->ssao_radius = uniform(p->ssao, "u_radius");
@@ -93,13 +92,10 @@ static int build_screen_programs(em_programs *p, em_error *err)
     p->ssao_noise_scale = uniform(p->ssao, "u_noise_scale");
     if (!(p->blur = em_gl_program(screen, "blur.frag.glsl", NULL, err)))
         return -1;
-    if (!(p->lighting = em_gl_compute_program("lighting.comp.glsl", SHADING_LIBRARY, err)))
+    if (!(p->lighting = em_gl_compute_program("lighting.comp.glsl", LIGHTING_LIBRARIES, err)))
         return -1;
     shading_uniforms(p->lighting, &p->lighting_shading);
     p->lighting_background = uniform(p->lighting, "u_background");
-    p->lighting_view = uniform(p->lighting, "u_view");
-    p->lighting_focal = uniform(p->lighting, "u_focal");
-    p->lighting_size = uniform(p->lighting, "u_size");
     p->lighting_cull = uniform(p->lighting, "u_cull");
     if (!(p->resolve = em_gl_program(screen, "resolve.frag.glsl", NULL, err)))
         return -1;
@@ -109,14 +105,13 @@ static int build_screen_programs(em_programs *p, em_error *err)
     p->resolve_ssaa = uniform(p->resolve, "u_ssaa");
     p->resolve_raw = uniform(p->resolve, "u_raw");
     p->resolve_keep_alpha = uniform(p->resolve, "u_keep_alpha");
-    if (!(p->floor = em_gl_program(screen, "floor.frag.glsl", NULL, err)))
+    if (!(p->floor = em_gl_program(screen, "floor.frag.glsl", GBUFFER_LIBRARY, err)))
         return -1;
-    if (!(p->buffer = em_gl_program(screen, "buffer.frag.glsl", NULL, err)))
+    if (!(p->buffer = em_gl_program(screen, "buffer.frag.glsl", GBUFFER_LIBRARY, err)))
         return -1;
     p->buffer_which = uniform(p->buffer, "u_buffer");
     p->buffer_visualise = uniform(p->buffer, "u_visualise");
     p->buffer_srgb = uniform(p->buffer, "u_srgb");
-    p->buffer_view = uniform(p->buffer, "u_view");
     p->buffer_bounds = uniform(p->buffer, "u_bounds");
     p->buffer_depth_range = uniform(p->buffer, "u_depth_range");
     p->buffer_far = uniform(p->buffer, "u_far");

@@ -32,14 +32,14 @@ typedef struct {
     em_shading_uniforms forward_shading;
 
     GLuint ssao;
-    GLint ssao_view, ssao_projection, ssao_kernel, ssao_sample_count, ssao_radius, ssao_bias,
+    GLint ssao_kernel, ssao_sample_count, ssao_radius, ssao_bias,
         ssao_noise_scale;
 
     GLuint blur;
 
     GLuint lighting; /* compute: tiled */
     em_shading_uniforms lighting_shading;
-    GLint lighting_background, lighting_view, lighting_focal, lighting_size, lighting_cull;
+    GLint lighting_background, lighting_cull;
 
     GLuint flat;
     GLint flat_model, flat_view_projection, flat_color;
@@ -51,7 +51,7 @@ typedef struct {
     GLuint floor; /* --mode floor, the benchmark's reference */
 
     GLuint buffer;
-    GLint buffer_which, buffer_visualise, buffer_srgb, buffer_view, buffer_bounds,
+    GLint buffer_which, buffer_visualise, buffer_srgb, buffer_bounds,
         buffer_depth_range, buffer_far, buffer_shininess_range, buffer_motion_range, buffer_ssaa;
 } em_programs;
 

@@ -11,10 +11,12 @@
 
 /* Buffer binding of the light list (shading.glsl, gpu/pipeline.c). */
 #define EM_LIGHT_BUFFER_BINDING 0
+/* Uniform buffer binding of the per-frame camera block (gbuffer.glsl, gpu/gbuffer.c). */
+#define EM_CAMERA_BLOCK_BINDING 0
 
 /* Texture units. */
-#define EM_UNIT_POSITION 0
-#define EM_UNIT_NORMAL 1
+#define EM_UNIT_VIEW_DEPTH 0 /* G-buffer: view depth, shininess (gbuffer.glsl) */
+#define EM_UNIT_NORMAL 1     /* G-buffer: octahedral normal */
 #define EM_UNIT_ALBEDO 2
 #define EM_UNIT_AO 3
 #define EM_UNIT_NOISE 4

@@ -1,0 +1,143 @@
+// gbuffer.glsl: the one place that knows how the G-buffer's geometry is stored
+// (renderer/gpu/pipeline.h has the table): every pass that reads or writes position,
+// view depth, normal or shininess goes through these functions, so that the layout can
+// change here and in pipeline.c/gbuffer.c only.
+//
+//   view depth + shininess  RG32F        linear view depth (distance along the camera's
+//                                        forward axis, 0 = background), shininess
+//   normal                  RG16_SNORM   octahedral world normal
+//
+// World position is not stored: it is camera + ray(pixel) * view depth, where ray has
+// forward component 1 and passes through the pixel's centre, where the geometry pass
+// sampled the surface. float32 depth keeps it within ~1e-7 relative of the stored
+// position it replaces. The octahedral normal at 16 bits per axis is within 0.004
+// degrees of the unit normal written (renderer/gpu/gbuffer.h), finer than the half
+// floats it replaces (up to 0.023 degrees).
+//
+// The camera block (renderer/gpu/gbuffer.c, uploaded once per frame) carries what the
+// reconstruction and the screen-space passes need.
+layout(std140, binding = EM_CAMERA_BLOCK_BINDING) uniform EmCamera {
+    mat4 view;
+    mat4 projection;
+    vec4 position;   // world, w unused
+    vec4 right;      // world axes of the view, unit
+    vec4 up;
+    vec4 forward;
+    vec4 focal_size; // projection[0][0], projection[1][1], render target width, height
+} em_camera;
+
+layout(binding = EM_UNIT_VIEW_DEPTH) uniform sampler2D g_view_depth_shininess;
+layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_octahedral_normal;
+
+// ---------------------------------------------------------------- writing (geometry pass)
+
+vec2 em_sign_not_zero(vec2 v)
+{
+    return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0);
+}
+
+// A unit normal folded onto the octahedron and unfolded into [-1, 1]^2.
+vec2 em_gbuffer_encode_normal(vec3 n)
+{
+    n /= abs(n.x) + abs(n.y) + abs(n.z);
+    return n.z >= 0.0 ? n.xy : (1.0 - abs(n.yx)) * em_sign_not_zero(n.xy);
+}
+
+// What the geometry pass writes into the view depth target for a surface point: its
+// distance along the camera's forward axis, computed as the depth AOV always was (from
+// the interpolated world position, not 1 / gl_FragCoord.w, which rounds differently).
+vec2 em_gbuffer_depth_shininess(vec3 world, float shininess)
+{
+    return vec2(dot(world - em_camera.position.xyz, em_camera.forward.xyz), shininess);
+}
+
+// ---------------------------------------------------------------- reading
+
+vec2 em_gbuffer_size()
+{
+    return em_camera.focal_size.zw;
+}
+
+// The texel a texture(uv) lookup with nearest filtering and clamp-to-edge would read.
+ivec2 em_gbuffer_texel(vec2 uv)
+{
+    return clamp(ivec2(floor(uv * em_gbuffer_size())), ivec2(0), ivec2(em_gbuffer_size()) - 1);
+}
+
+float em_gbuffer_view_depth(ivec2 pixel)
+{
+    return texelFetch(g_view_depth_shininess, pixel, 0).r;
+}
+
+bool em_gbuffer_covered(ivec2 pixel)
+{
+    return em_gbuffer_view_depth(pixel) != 0.0;
+}
+
+float em_gbuffer_shininess(ivec2 pixel)
+{
+    return texelFetch(g_view_depth_shininess, pixel, 0).g;
+}
+
+// The camera ray through the pixel's centre, in view space, with z = -1.
+vec3 em_gbuffer_view_ray(ivec2 pixel)
+{
+    vec2 ndc = (vec2(pixel) + 0.5) / em_gbuffer_size() * 2.0 - 1.0;
+    return vec3(ndc / em_camera.focal_size.xy, -1.0);
+}
+
+// The same ray in world space: forward component 1.
+vec3 em_gbuffer_ray(ivec2 pixel)
+{
+    vec3 r = em_gbuffer_view_ray(pixel);
+    return em_camera.forward.xyz + em_camera.right.xyz * r.x + em_camera.up.xyz * r.y;
+}
+
+// View-space position (the camera looks down -z).
+vec3 em_gbuffer_view_position(ivec2 pixel)
+{
+    return em_gbuffer_view_ray(pixel) * em_gbuffer_view_depth(pixel);
+}
+
+// World position; the camera's position on background.
+vec3 em_gbuffer_position(ivec2 pixel)
+{
+    return em_camera.position.xyz + em_gbuffer_ray(pixel) * em_gbuffer_view_depth(pixel);
+}
+
+vec3 em_gbuffer_decode_normal(vec2 e)
+{
+    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+    float fold = max(-n.z, 0.0);
+    n.xy -= fold * em_sign_not_zero(n.xy);
+    return normalize(n);
+}
+
+// Unit world normal; 0 on background, as the cleared target it replaces held.
+vec3 em_gbuffer_normal(ivec2 pixel)
+{
+    if (!em_gbuffer_covered(pixel))
+        return vec3(0.0);
+    return em_gbuffer_decode_normal(texelFetch(g_octahedral_normal, pixel, 0).rg);
+}
+
+// texture(uv) variants: the texel the lookup hits, as the old targets were read.
+bool em_gbuffer_covered(vec2 uv)
+{
+    return em_gbuffer_covered(em_gbuffer_texel(uv));
+}
+
+float em_gbuffer_view_depth(vec2 uv)
+{
+    return em_gbuffer_view_depth(em_gbuffer_texel(uv));
+}
+
+vec3 em_gbuffer_position(vec2 uv)
+{
+    return em_gbuffer_position(em_gbuffer_texel(uv));
+}
+
+vec3 em_gbuffer_normal(vec2 uv)
+{
+    return em_gbuffer_normal(em_gbuffer_texel(uv));
+}
