@@ -12,18 +12,20 @@ typedef struct {
 } target_format;
 
 static const target_format TARGETS[] = {
-    {GL_RGBA32F, GL_RGBA, GL_FLOAT, "GL_RGBA32F (position, AOV)", 16},
-    {GL_RGBA16F, GL_RGBA, GL_FLOAT, "GL_RGBA16F (normal, HDR)", 8},
+    {GL_RG32F, GL_RG, GL_FLOAT, "GL_RG32F (view depth)", 8},
+    {GL_RG16_SNORM, GL_RG, GL_SHORT, "GL_RG16_SNORM (normal)", 4},
+    {GL_RGBA16F, GL_RGBA, GL_FLOAT, "GL_RGBA16F (HDR)", 8},
     {GL_SRGB8_ALPHA8, GL_RGBA, GL_UNSIGNED_BYTE, "GL_SRGB8_ALPHA8 (albedo)", 4},
     {GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT, "GL_DEPTH_COMPONENT32F (depth)", 4},
     {GL_R16F, GL_RED, GL_FLOAT, "GL_R16F (SSAO)", 2},
+    {GL_RGBA32F, GL_RGBA, GL_FLOAT, "GL_RGBA32F (AOV)", 16},
 };
 #define TARGET_COUNT (int)(sizeof TARGETS / sizeof TARGETS[0])
 
 size_t em_target_bytes_per_pixel(int bit_depth)
 {
-    /* position, normal, albedo, depth, two SSAO, HDR, output, AOV */
-    return 16 + 8 + 4 + 4 + 2 + 2 + 8 + (bit_depth == 16 ? 8 : 4) + 16;
+    /* view depth, normal, albedo, depth, two SSAO, HDR, output, AOV */
+    return 8 + 4 + 4 + 4 + 2 + 2 + 8 + (bit_depth == 16 ? 8 : 4) + 16;
 }
 
 /* Whether the driver would make a width x height texture of the format (a proxy

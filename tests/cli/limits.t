@@ -19,12 +19,12 @@ is_exit 2 "sweep --set size=12000x12000 is refused the same way" \
 like "$ERR" '^emerald: error: --size 12000x12000: the driver refuses' "sweep: the message names the size"
 
 # ------------------------------------------------------------------ memory
-# 8000x8000 is within every GL limit of llvmpipe but needs about 5.5 GiB
+# 8000x8000 is within every GL limit of llvmpipe but needs about 4.8 GiB
 if { bash -c 'ulimit -v 4000000 && exec "$0" --version' "$EMERALD"; } >/dev/null 2>&1; then
     is_exit 2 "-s 8000x8000 under ulimit -v 4000000: not enough memory" \
         -- bash -c 'ulimit -v 4000000 && exec "$0" render "$1" -s 8000x8000 -o "$2"' \
         "$EMERALD" "$SCENE" "$tmp/mem/f.png"
-    like "$ERR" '^emerald: error: --size 8000x8000: the render targets and frame buffers need about 5\.[0-9]+ GiB, but [0-3]\.[0-9]+ GiB of memory is available \(left under ulimit -v\)$' \
+    like "$ERR" '^emerald: error: --size 8000x8000: the render targets and frame buffers need about 4\.[0-9]+ GiB, but [0-3]\.[0-9]+ GiB of memory is available \(left under ulimit -v\)$' \
         "the message names both numbers and where the limit comes from"
     ok $([ ! -e "$tmp/mem" ] && echo 0 || echo 1) "nothing is written"
     is_exit 0 "a small frame under the same ulimit -v renders" \
