@@ -122,14 +122,17 @@ vec3 em_gbuffer_normal(ivec2 pixel)
 }
 
 // texture(uv) variants: the texel the lookup hits, as the old targets were read.
-bool em_gbuffer_covered(vec2 uv)
-{
-    return em_gbuffer_covered(em_gbuffer_texel(uv));
-}
 
+// The targets sample nearest with clamp-to-edge (gl_util.c): texture() reads the texel
+// em_gbuffer_texel names, with less arithmetic per sample (SSAO takes 16 or more).
 float em_gbuffer_view_depth(vec2 uv)
 {
-    return em_gbuffer_view_depth(em_gbuffer_texel(uv));
+    return texture(g_view_depth_shininess, uv).r;
+}
+
+bool em_gbuffer_covered(vec2 uv)
+{
+    return em_gbuffer_view_depth(uv) != 0.0;
 }
 
 vec3 em_gbuffer_position(vec2 uv)

@@ -12,7 +12,7 @@
 /* Buffer binding of the light list (shading.glsl, gpu/pipeline.c). */
 #define EM_LIGHT_BUFFER_BINDING 0
 /* Uniform buffer binding of the per-frame camera block (gbuffer.glsl, gpu/gbuffer.c). */
-#define EM_CAMERA_BLOCK_BINDING 0
+#define EM_CAMERA_BLOCK_BINDING 1 /* 0: the lighting pass's block of lights */
 
 /* Texture units. */
 #define EM_UNIT_VIEW_DEPTH 0 /* G-buffer: view depth, shininess (gbuffer.glsl) */
