@@ -20,7 +20,7 @@ void main()
         out_occlusion = texelFetch(u_occlusion, pixel, 0).r;
         return;
     }
-    vec3 world = em_gbuffer_position(pixel);
+    vec3 world = em_gbuffer_position(pixel, view_depth);
     vec3 normal = em_gbuffer_normal(pixel);
     float tolerance = DENOISE_PLANE * view_depth;
     ivec2 last = textureSize(u_occlusion, 0) - 1;
@@ -28,8 +28,9 @@ void main()
     for (int k = 0; k < 3; k++) {
         int i = k - 2 + (k >> 1); // -2, -1, 1
         ivec2 q = clamp(pixel + u_step * i, ivec2(0), last);
-        float plane = abs(dot(normal, em_gbuffer_position(q) - world));
-        float w = em_gbuffer_covered(q) ? clamp(1.0 - plane / tolerance, 0.0, 1.0) : 0.0;
+        float other = em_gbuffer_view_depth(q);
+        float plane = abs(dot(normal, em_gbuffer_position(q, other) - world));
+        float w = other == 0.0 ? 0.0 : clamp(1.0 - plane / tolerance, 0.0, 1.0);
         sum += w * texelFetch(u_occlusion, q, 0).r;
         weights += w;
     }

@@ -46,20 +46,21 @@ bool averaged()
            u_buffer == EM_AOV_SSAO_RAW || u_buffer == EM_AOV_EMISSION;
 }
 
-vec4 raw_value(bool covered)
+vec4 raw_value(EmGeometry g)
 {
-    if (u_buffer == EM_AOV_POSITION) // the cleared target held 0 on background
-        return vec4(covered ? em_gbuffer_position(gbuffer_pixel()) : vec3(0.0), 1.0);
+    bool covered = g.covered;
+    if (u_buffer == EM_AOV_POSITION)
+        return vec4(g.position, 1.0);
     if (u_buffer == EM_AOV_NORMAL)
-        return vec4(em_gbuffer_normal(gbuffer_pixel()), 1.0);
+        return vec4(g.normal, 1.0);
     if (u_buffer == EM_AOV_ALBEDO)
         return vec4(at(g_albedo_specular).rgb, 1.0);
     if (u_buffer == EM_AOV_SPECULAR)
         return vec4(vec3(at(g_albedo_specular).a), 1.0);
     if (u_buffer == EM_AOV_SHININESS)
-        return vec4(vec3(em_gbuffer_shininess(gbuffer_pixel())), 1.0);
+        return vec4(vec3(g.shininess), 1.0);
     if (u_buffer == EM_AOV_DEPTH)
-        return vec4(vec3(covered ? em_gbuffer_view_depth(gbuffer_pixel()) : u_far), 1.0);
+        return vec4(vec3(covered ? g.view_depth : u_far), 1.0);
     if (u_buffer == EM_AOV_SSAO)
         return vec4(vec3(at(u_occlusion).r), 1.0);
     if (u_buffer == EM_AOV_SSAO_RAW)
@@ -123,20 +124,22 @@ void main()
     bool covered;
     vec4 raw;
     if (u_ssaa <= 1) {
-        covered = em_gbuffer_covered(gbuffer_pixel());
-        raw = raw_value(covered);
+        EmGeometry g = em_gbuffer_geometry(gbuffer_pixel());
+        covered = g.covered;
+        raw = raw_value(g);
     } else {
         ivec2 origin = ivec2(gl_FragCoord.xy) * u_ssaa;
         // (N/2, N/2) counted from the top left, as images are; GL's rows go up
         g_sample = origin + ivec2(u_ssaa / 2, u_ssaa - 1 - u_ssaa / 2);
-        covered = em_gbuffer_covered(g_sample);
-        raw = raw_value(covered);
+        EmGeometry g = em_gbuffer_geometry(g_sample);
+        covered = g.covered;
+        raw = raw_value(g);
         if (averaged()) {
             raw = vec4(0.0);
             for (int y = 0; y < u_ssaa; y++)
                 for (int x = 0; x < u_ssaa; x++) {
                     g_sample = origin + ivec2(x, y);
-                    raw += raw_value(em_gbuffer_covered(g_sample));
+                    raw += raw_value(em_gbuffer_geometry(g_sample));
                 }
             raw /= float(u_ssaa * u_ssaa);
         }

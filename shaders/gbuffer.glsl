@@ -93,16 +93,22 @@ vec3 em_gbuffer_ray(ivec2 pixel)
     return em_camera.forward.xyz + em_camera.right.xyz * r.x + em_camera.up.xyz * r.y;
 }
 
-// View-space position (the camera looks down -z).
-vec3 em_gbuffer_view_position(ivec2 pixel)
+// Positions from a view depth already read (each read is a texel fetch: the passes read
+// a pixel's depth once and pass it on).
+vec3 em_gbuffer_view_position(ivec2 pixel, float view_depth)
 {
-    return em_gbuffer_view_ray(pixel) * em_gbuffer_view_depth(pixel);
+    return em_gbuffer_view_ray(pixel) * view_depth;
+}
+
+vec3 em_gbuffer_position(ivec2 pixel, float view_depth)
+{
+    return em_camera.position.xyz + em_gbuffer_ray(pixel) * view_depth;
 }
 
 // World position; the camera's position on background.
 vec3 em_gbuffer_position(ivec2 pixel)
 {
-    return em_camera.position.xyz + em_gbuffer_ray(pixel) * em_gbuffer_view_depth(pixel);
+    return em_gbuffer_position(pixel, em_gbuffer_view_depth(pixel));
 }
 
 vec3 em_gbuffer_decode_normal(vec2 e)
@@ -113,34 +119,37 @@ vec3 em_gbuffer_decode_normal(vec2 e)
     return normalize(n);
 }
 
-// Unit world normal; 0 on background, as the cleared target it replaces held.
+// Unit world normal of a covered pixel (on background: (0, 0, 1), meaningless).
 vec3 em_gbuffer_normal(ivec2 pixel)
 {
-    if (!em_gbuffer_covered(pixel))
-        return vec3(0.0);
     return em_gbuffer_decode_normal(texelFetch(g_octahedral_normal, pixel, 0).rg);
 }
 
-// texture(uv) variants: the texel the lookup hits, as the old targets were read.
+// All of a pixel's geometry, one fetch per target (the lighting and buffer passes).
+struct EmGeometry {
+    bool covered;
+    float view_depth; // 0 on background
+    float shininess;
+    vec3 position;    // world; 0 on background, as the old position target held
+    vec3 normal;      // world, unit; 0 on background
+};
 
-// The targets sample nearest with clamp-to-edge (gl_util.c): texture() reads the texel
-// em_gbuffer_texel names, with less arithmetic per sample (SSAO takes 16 or more).
+EmGeometry em_gbuffer_geometry(ivec2 pixel)
+{
+    vec2 depth_shininess = texelFetch(g_view_depth_shininess, pixel, 0).rg;
+    EmGeometry g;
+    g.covered = depth_shininess.x != 0.0;
+    g.view_depth = depth_shininess.x;
+    g.shininess = depth_shininess.y;
+    g.position = g.covered ? em_gbuffer_position(pixel, g.view_depth) : vec3(0.0);
+    g.normal = g.covered ? em_gbuffer_normal(pixel) : vec3(0.0);
+    return g;
+}
+
+// By uv, for samples at any screen position: the targets sample nearest with
+// clamp-to-edge (gl_util.c), so texture() reads the texel em_gbuffer_texel names, with
+// less arithmetic per sample (SSAO takes 16 or more).
 float em_gbuffer_view_depth(vec2 uv)
 {
     return texture(g_view_depth_shininess, uv).r;
-}
-
-bool em_gbuffer_covered(vec2 uv)
-{
-    return em_gbuffer_view_depth(uv) != 0.0;
-}
-
-vec3 em_gbuffer_position(vec2 uv)
-{
-    return em_gbuffer_position(em_gbuffer_texel(uv));
-}
-
-vec3 em_gbuffer_normal(vec2 uv)
-{
-    return em_gbuffer_normal(em_gbuffer_texel(uv));
 }

@@ -60,7 +60,7 @@ float horizon_cos(vec2 at, vec3 ray, float facing, Pixel px, float low)
     float texel_depth = em_gbuffer_view_depth(texel_at);
     if (texel_depth == 0.0)
         return low;
-    vec3 texel = em_camera.position.xyz + em_gbuffer_ray(texel_at) * texel_depth;
+    vec3 texel = em_gbuffer_position(texel_at, texel_depth);
     float t = (dot(texel, px.normal) - px.camera_n) / facing;
     if (!(abs(t - texel_depth) * u_pixel_scale < 4.0 * texel_depth))
         t = texel_depth;

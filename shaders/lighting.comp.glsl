@@ -58,9 +58,10 @@ void main()
     }
     barrier();
 
-    float depth = inside ? em_gbuffer_view_depth(pixel) : 0.0;
-    bool covered = depth != 0.0;
-    vec3 world = covered ? em_gbuffer_position(pixel) : vec3(0.0);
+    // threads past the frame's edge read its last texel and shade nothing
+    EmGeometry g = em_gbuffer_geometry(min(pixel, ivec2(em_gbuffer_size()) - 1));
+    bool covered = inside && g.covered;
+    float depth = g.view_depth;
     if (covered) {
         atomicMin(s_min_depth, floatBitsToUint(depth)); // positive floats sort as uints
         atomicMax(s_max_depth, floatBitsToUint(depth));
@@ -70,12 +71,10 @@ void main()
     float near_depth = uintBitsToFloat(s_min_depth), far_depth = uintBitsToFloat(s_max_depth);
     make_side_planes();
 
-    vec3 normal = covered ? em_gbuffer_normal(pixel) : vec3(0.0);
-    float shininess = covered ? em_gbuffer_shininess(pixel) : 0.0;
     vec4 albedo_specular = covered ? texelFetch(g_albedo_specular, pixel, 0) : vec4(0.0);
     vec4 emission_occlusion = covered ? texelFetch(g_emission_occlusion, pixel, 0) : vec4(0.0, 0.0, 0.0, 1.0);
     float occlusion = covered ? texelFetch(u_occlusion, pixel, 0).r * emission_occlusion.a : 1.0;
-    vec3 view_direction = normalize(u_camera_position - world);
+    vec3 view_direction = normalize(u_camera_position - g.position);
     vec3 color = covered ? em_ambient(albedo_specular.rgb, occlusion) : u_background;
 
     for (int base = 0; base < u_light_count; base += CHUNK) {
@@ -92,9 +91,9 @@ void main()
             while (bits != 0u) {
                 int b = findLSB(bits);
                 bits &= bits - 1u;
-                color += em_shade_light(base + w * 32 + b, world, normal, view_direction,
-                                        albedo_specular.rgb, albedo_specular.a, shininess,
-                                        occlusion);
+                color += em_shade_light(base + w * 32 + b, g.position, g.normal,
+                                        view_direction, albedo_specular.rgb, albedo_specular.a,
+                                        g.shininess, occlusion);
             }
         }
         barrier();

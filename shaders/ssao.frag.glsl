@@ -13,12 +13,13 @@ uniform vec2 u_noise_scale; // screen size / 4: the 4x4 noise tiles across the s
 
 void main()
 {
-    ivec2 pixel = em_gbuffer_texel(v_uv);
-    if (!em_gbuffer_covered(pixel)) {
+    ivec2 pixel = ivec2(gl_FragCoord.xy); // v_uv's texel: the pass covers the G-buffer
+    float view_depth = em_gbuffer_view_depth(pixel);
+    if (view_depth == 0.0) {
         out_occlusion = 1.0;
         return;
     }
-    vec3 position = em_gbuffer_view_position(pixel);
+    vec3 position = em_gbuffer_view_position(pixel, view_depth);
     vec3 normal = normalize(mat3(em_camera.view) * em_gbuffer_normal(pixel));
     vec3 random = texture(u_noise, v_uv * u_noise_scale).xyz;
     vec3 tangent = random - normal * dot(random, normal);
@@ -27,11 +28,12 @@ void main()
     vec3 bitangent = cross(normal, tangent);
     mat3 tbn = mat3(tangent, bitangent, normal);
 
+    vec2 focal = em_camera.focal_size.xy; // projection[0][0], [1][1]
     float occlusion = 0.0;
     for (int i = 0; i < u_sample_count; i++) {
         vec3 sample_position = position + (tbn * u_kernel[i]) * u_radius;
-        vec4 clip = em_camera.projection * vec4(sample_position, 1.0);
-        vec2 screen = clip.xy / clip.w * 0.5 + 0.5;
+        // clip.xy = focal * xy and clip.w = -z: the rest of the matrix multiplies zeros
+        vec2 screen = focal * sample_position.xy / -sample_position.z * 0.5 + 0.5;
         float hit_view_depth = em_gbuffer_view_depth(screen);
         if (hit_view_depth == 0.0)
             continue; // background never occludes

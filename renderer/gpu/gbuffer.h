@@ -3,6 +3,13 @@
  * from which the shaders reconstruct world positions. The layout itself is written in
  * pipeline.h's table and in gbuffer.glsl, nowhere else.
  *
+ * A colour target of linear view depth, not the hardware depth buffer: float32 window
+ * depth steps by 2^-24 near 1, which at view depth z is z^2 / near * 2^-24 in z: with
+ * near 0.1 a surface 900 units away (far 1000) would be placed to ~0.5 units, 5e-4 of
+ * its distance, over the 1e-4 that EXR P must keep. Linear float32 depth keeps 6e-8.
+ * Shininess shares the target (RG32F) rather than a seventh R16F attachment: measured,
+ * the extra attachment cost the geometry pass more than the wider texel (bench/README.md).
+ *
  * Octahedral normals in RG16_SNORM: 16 bits per axis, the finest two-channel format
  * every reader can fetch unfiltered (RG16F would step by 2^-11 near 1). Over 4 million
  * random unit normals, encoded, rounded to 16-bit SNORM and decoded as gbuffer.glsl
