@@ -58,10 +58,8 @@ void main()
     }
     barrier();
 
-    // threads past the frame's edge read its last texel and shade nothing
-    EmGeometry g = em_gbuffer_geometry(min(pixel, ivec2(em_gbuffer_size()) - 1));
-    bool covered = inside && g.covered;
-    float depth = g.view_depth;
+    float depth = inside ? em_gbuffer_view_depth(pixel) : 0.0;
+    bool covered = depth != 0.0;
     if (covered) {
         atomicMin(s_min_depth, floatBitsToUint(depth)); // positive floats sort as uints
         atomicMax(s_max_depth, floatBitsToUint(depth));
@@ -70,6 +68,9 @@ void main()
     bool tile_has_geometry = s_max_depth != 0u || s_min_depth != 0x7f7fffffu;
     float near_depth = uintBitsToFloat(s_min_depth), far_depth = uintBitsToFloat(s_max_depth);
     make_side_planes();
+
+    // read after the barriers, so that less of the pixel is kept across them
+    EmGeometry g = em_gbuffer_geometry(covered ? pixel : ivec2(0));
 
     vec4 albedo_specular = covered ? texelFetch(g_albedo_specular, pixel, 0) : vec4(0.0);
     vec4 emission_occlusion = covered ? texelFetch(g_emission_occlusion, pixel, 0) : vec4(0.0, 0.0, 0.0, 1.0);
