@@ -21,8 +21,8 @@
  * Shaders read view depth, position, normal and shininess through shaders/gbuffer.glsl
  * only; it takes the camera from a uniform block uploaded once per frame. Against the
  * RGBA32F position + RGBA16F normal layout before it (24 bytes a pixel, now 12), the
- * geometry pass takes GEOMETRY_RATIO and the SSAO pass SSAO_RATIO of their times
- * (bench/README.md). */
+ * geometry pass takes 0.93-0.98 (demo) and 0.62-0.67 (spider) of its CPU time, the
+ * hemisphere SSAO 0.61-0.65 and 0.88-0.97, lighting about the same (bench/README.md (h)). */
 #ifndef EM_PIPELINE_H
 #define EM_PIPELINE_H
 
