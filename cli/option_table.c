@@ -41,6 +41,7 @@ static const int UP_IS_Z[] = {0, 1};
 /* em_png_filter */
 static const char *const PNG_FILTERS[] = {"sub", "none", "up", "average", "paeth", "adaptive", NULL};
 static const char *const PATH_PARAMS[] = {"uniform", "centripetal", "chordal", NULL};
+static const char *const LIGHTING_PATHS[] = {"auto", "fragment", "tiled", NULL}; /* em_lighting */
 static const char *const AO_METHODS[] = {"hemisphere", "gtao", "off", NULL}; /* em_ao_method, off */
 
 static int choice_count(const char *const *choices)
@@ -389,6 +390,12 @@ const em_option em_options[] = {
      .help = "a light stops where it adds less than C (linear) to a pixel\n"
              "(default 7.6e-5, which changes no 8-bit pixel); larger is\n"
              "faster with many lights"},
+    {"lighting", 0, EM_OPT_CHOICE, RENDERS, O(frame.lighting), .choices = LIGHTING_PATHS,
+     .value_name = "auto|fragment|tiled", .section = SHADING, .show_default = true,
+     .scene_key = true,
+     .help = "the deferred lighting pass: fragment (full screen, lights in\n"
+             "a uniform block) while the lights in view are few, tiled\n"
+             "(compute, per-tile light lists) when many; the same image"},
     {"lights", 0, EM_OPT_INT, RENDERS, O(frame.light_limit), 0, 100000000, .value_name = "N",
      .section = SHADING,
      .help = "shade only the scene's first N lights (free lights first,\n"

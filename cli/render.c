@@ -58,14 +58,32 @@ static void print_settings(const frame_loop *loop, const em_device *device, long
                 o->frame.light_limit, o->frame.light_limit, world.light_count);
 }
 
-static void print_summary(const frame_loop *loop, long frames, double seconds, long culled,
-                          long drawn)
+/* What -v sums over the frames rendered. */
+typedef struct {
+    long culled, drawn;
+    long fragment_lit, tiled_lit; /* frames by lighting pass */
+} frame_totals;
+
+static void add_frame(frame_totals *t, const em_frame_info *info)
 {
-    if (loop->request->verbose && frames > 0)
-        fprintf(stderr, "emerald: %ld frames in %.2f s (%.3f s per frame); per frame %.1f meshes "
-                        "drawn, %.1f culled\n",
-                frames, seconds, seconds / frames, (double)drawn / frames,
-                (double)culled / frames);
+    t->culled += info->meshes_culled;
+    t->drawn += info->meshes_drawn;
+    t->fragment_lit += info->lighting == EM_LIGHTING_FRAGMENT;
+    t->tiled_lit += info->lighting == EM_LIGHTING_TILED;
+}
+
+static void print_summary(const frame_loop *loop, long frames, double seconds,
+                          const frame_totals *t)
+{
+    if (!loop->request->verbose || frames <= 0)
+        return;
+    fprintf(stderr, "emerald: %ld frames in %.2f s (%.3f s per frame); per frame %.1f meshes "
+                    "drawn, %.1f culled\n",
+            frames, seconds, seconds / frames, (double)t->drawn / frames,
+            (double)t->culled / frames);
+    if (t->fragment_lit + t->tiled_lit > 0) /* --lighting auto decides by the lights in view */
+        fprintf(stderr, "emerald: lighting pass: fragment in %ld frames, tiled in %ld\n",
+                t->fragment_lit, t->tiled_lit);
 }
 
 /* 0, or 128 + the signal that stopped the loop once the frames begun were written. */
@@ -88,7 +106,7 @@ static int render_frames(frame_loop *loop)
     long total = counts.selected, done = 0;
     em_progress_start(&progress, total, loop->request->quiet);
     double start = em_now_seconds();
-    long culled = 0, drawn = 0;
+    frame_totals totals = {0};
     em_error err = {0};
     for (long i = 0, frame; i < loop->frames->frame_count && !em_signals_caught(); i++) {
         if (!em_frame_selected(loop->request, loop->frames, i, &frame))
@@ -101,8 +119,7 @@ static int render_frames(frame_loop *loop)
             em_batch_finish(loop->batch, false, &ignored); /* nothing half-written is left */
             return err.exit_code;
         }
-        culled += info.meshes_culled;
-        drawn += info.meshes_drawn;
+        add_frame(&totals, &info);
         em_progress_update(&progress, ++done);
     }
     em_progress_finish(&progress);
@@ -110,7 +127,7 @@ static int render_frames(frame_loop *loop)
         em_error_print(&err);
         return err.exit_code;
     }
-    print_summary(loop, done, em_now_seconds() - start, culled, drawn);
+    print_summary(loop, done, em_now_seconds() - start, &totals);
     return stop_status(done);
 }
 

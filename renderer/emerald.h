@@ -64,6 +64,13 @@ typedef enum {
     EM_AO_GTAO,       /* horizon-based, cosine-weighted (gpu/ao_pass, shaders/gtao) */
 } em_ao_method;
 
+/* --lighting: which deferred lighting pass shades a frame (gpu/passes.c). */
+typedef enum {
+    EM_LIGHTING_AUTO,     /* fragment while the lights in view are few, else tiled */
+    EM_LIGHTING_FRAGMENT, /* full screen, lights in a uniform block (tiled above its cap) */
+    EM_LIGHTING_TILED,    /* compute over tiles that keep the lights reaching them */
+} em_lighting;
+
 /* Creation-time settings: they size the targets and the SSAO kernel. Zero: default. */
 typedef struct {
     int width, height; /* pixels; 0: EM_DEFAULT_WIDTH x EM_DEFAULT_HEIGHT */
@@ -93,6 +100,7 @@ typedef struct {
     bool transparent;     /* background RGBA 0 (premultiplied), RGBA PNG: alpha = coverage */
     float time_step;      /* path time per frame */
     bool cull;
+    em_lighting lighting;
     float fov_degrees;    /* vertical */
     float near_plane, far_plane;
     em_tonemap tonemap;
@@ -170,6 +178,8 @@ typedef struct {
     int meshes_drawn, meshes_culled;
     long triangles_drawn;
     int lights_shaded;
+    em_lighting lighting; /* the pass that lit it (after em_batch_render); AUTO: none, as
+                           * in --mode forward */
 } em_frame_info;
 
 void em_world_evaluate(em_world *world, long frame, em_frame_info *info);

@@ -4,6 +4,7 @@
 // near it, not every light of the scene. Lights are kept in a bit mask and shaded in
 // ascending order, as the untiled loop would: the result does not depend on the tiling
 // or on the order threads run in. Alpha is coverage (0 where only background is seen).
+// lighting.frag is the same per pixel without the tiles (few lights): keep the two alike.
 layout(local_size_x = EM_LIGHT_TILE_SIZE, local_size_y = EM_LIGHT_TILE_SIZE) in;
 
 layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
@@ -40,8 +41,9 @@ bool light_reaches_tile(int i, float near_depth, float far_depth)
 {
     if (!u_cull)
         return true;
-    vec3 center = (u_view * vec4(lights[i].position.xyz, 1.0)).xyz;
-    float radius = lights[i].position.w;
+    Light light = em_light(i);
+    vec3 center = (u_view * vec4(light.position.xyz, 1.0)).xyz;
+    float radius = light.position.w;
     float depth = -center.z;
     if (depth + radius < near_depth || depth - radius > far_depth)
         return false;

@@ -267,8 +267,25 @@ static const float *background_of(const em_frame_params *params)
     return params->transparent ? none : params->background;
 }
 
+/* The most lights in view that --lighting auto lights by the fragment pass; with more,
+ * the tiled pass, whose per-tile culling then pays for its depth-range pass and
+ * barriers. Chosen by measurement (bench/README.md, "(g)"): MEASUREMENT. */
+#define FRAGMENT_LIGHTING_MAX_LIGHTS 64
+_Static_assert(FRAGMENT_LIGHTING_MAX_LIGHTS <= EM_MAX_BLOCK_LIGHTS,
+               "the fragment pass holds at most EM_MAX_BLOCK_LIGHTS lights");
+
+static em_lighting lighting_path(em_lighting setting, int lights_in_view)
+{
+    if (lights_in_view > EM_MAX_BLOCK_LIGHTS) /* more than the uniform block holds */
+        return EM_LIGHTING_TILED;
+    if (setting == EM_LIGHTING_AUTO)
+        return lights_in_view <= FRAGMENT_LIGHTING_MAX_LIGHTS ? EM_LIGHTING_FRAGMENT
+                                                              : EM_LIGHTING_TILED;
+    return setting;
+}
+
 /* A compute pass over square tiles, writing the HDR target as an image. */
-static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
+static void tiled_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     const em_programs *g = &p->programs;
     const em_frame_params *params = in->params;
@@ -287,6 +304,32 @@ static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
                       (GLuint)(p->height + EM_LIGHT_TILE_SIZE - 1) / EM_LIGHT_TILE_SIZE, 1);
     /* the flat pass draws into the same texture, the resolve pass samples it */
     glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+}
+
+/* A full-screen pass into the HDR target (its depth untouched), every light in view from
+ * a uniform block. */
+static void fragment_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    const em_programs *g = &p->programs;
+    const em_frame_state *state = in->state;
+    GLsizeiptr bytes = (GLsizeiptr)sizeof(em_light) * state->light_count;
+    if (bytes > 0)
+        glNamedBufferSubData(p->light_block, 0, bytes, state->lights);
+    glBindBufferBase(GL_UNIFORM_BUFFER, EM_LIGHT_BLOCK_BINDING, p->light_block);
+    glUseProgram(g->lighting_fragment);
+    set_shading(&g->lighting_fragment_shading, state, in->params);
+    glUniform3fv(g->lighting_fragment_background, 1, background_of(in->params));
+    bind_gbuffer(p, in->params);
+    fullscreen_pass(p->hdr_fbo, g->lighting_fragment, p);
+}
+
+/* Both passes give the same bytes; one timer slot ("lighting") for either. */
+static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    if (lighting_path(in->params->lighting, in->state->light_count) == EM_LIGHTING_FRAGMENT)
+        fragment_lighting_pass(p, in);
+    else
+        tiled_lighting_pass(p, in);
 }
 
 static void forward_pass(em_pipeline *p, const em_pass_inputs *in)
@@ -443,6 +486,12 @@ static const em_pass PASSES[] = {
     {"view", SLOT_RESOLVE, is_view, view_pass},
     {"floor-output", SLOT_RESOLVE, is_floor, floor_output_pass},
 };
+
+em_lighting em_pass_lighting(const em_pass_inputs *in)
+{
+    return lights_gbuffer(in) ? lighting_path(in->params->lighting, in->state->light_count)
+                              : EM_LIGHTING_AUTO;
+}
 
 const em_pass *em_passes(int *count)
 {

@@ -102,6 +102,22 @@ static void create_ssao_data(em_pipeline *p, int samples)
     glTextureParameteri(p->noise_texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
 }
 
+/* The fragment lighting pass's uniform block, at its full declared size (a smaller
+ * buffer bound to a block is undefined behaviour). */
+static int create_light_block(em_pipeline *p, em_error *err)
+{
+    GLint limit = 0;
+    glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &limit);
+    GLsizeiptr bytes = (GLsizeiptr)sizeof(em_light) * EM_MAX_BLOCK_LIGHTS;
+    if (limit < bytes)
+        return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0,
+                            "GL_MAX_UNIFORM_BLOCK_SIZE is %d bytes, under the %ld of %d lights "
+                            "that OpenGL 4.5 guarantees", limit, (long)bytes, EM_MAX_BLOCK_LIGHTS);
+    glCreateBuffers(1, &p->light_block);
+    glNamedBufferStorage(p->light_block, bytes, NULL, GL_DYNAMIC_STORAGE_BIT);
+    return 0;
+}
+
 int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given,
                        const em_assets *assets, int max_lights, em_error *err)
 {
@@ -121,7 +137,7 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given,
     p->light_buffer_capacity = (GLsizeiptr)sizeof(em_light) * (max_lights > 0 ? max_lights : 1);
     glCreateBuffers(1, &p->light_buffer);
     glNamedBufferStorage(p->light_buffer, p->light_buffer_capacity, NULL, GL_DYNAMIC_STORAGE_BIT);
-    if (em_gpu_scene_upload(&p->gpu, assets, err))
+    if (create_light_block(p, err) || em_gpu_scene_upload(&p->gpu, assets, err))
         return -1;
     /* Writes to the sRGB albedo target are encoded, reads decoded; other targets are
      * linear formats and unaffected. */
@@ -224,6 +240,7 @@ void em_pipeline_destroy(em_pipeline *p)
                              p->hdr_fbo, p->output_fbo, p->aov_fbo, p->filtered_fbo};
     glDeleteFramebuffers(sizeof framebuffers / sizeof framebuffers[0], framebuffers);
     glDeleteBuffers(1, &p->light_buffer);
+    glDeleteBuffers(1, &p->light_block);
     glDeleteBuffers(2, p->pack_buffers);
     glDeleteVertexArrays(1, &p->empty_vertex_array);
     em_programs_destroy(&p->programs);

@@ -61,6 +61,7 @@ typedef struct em_pipeline {
     GLsizeiptr pack_sizes[2];
     GLuint light_buffer;
     GLsizeiptr light_buffer_capacity; /* bytes */
+    GLuint light_block;               /* EM_MAX_BLOCK_LIGHTS lights, fragment lighting */
     GLuint empty_vertex_array;        /* full-screen passes take no attributes */
     em_programs programs;
     em_ao_pass ao_pass; /* --ao gtao */

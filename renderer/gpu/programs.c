@@ -6,8 +6,11 @@
 #include "gl_util.h"
 
 static const char *const MATERIAL_LIBRARY[] = {"material.glsl", NULL};
-static const char *const SHADING_LIBRARY[] = {"shading.glsl", NULL};
-static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl", NULL};
+/* shading.glsl with the lights in a storage buffer, or in a uniform block */
+static const char *const SHADING_LIBRARY[] = {"shading.glsl", "light_buffer.glsl", NULL};
+static const char *const BLOCK_SHADING_LIBRARY[] = {"shading.glsl", "light_block.glsl", NULL};
+static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl",
+                                                "light_buffer.glsl", NULL};
 
 static GLint uniform(GLuint program, const char *name)
 {
@@ -101,6 +104,11 @@ static int build_screen_programs(em_programs *p, em_error *err)
     p->lighting_focal = uniform(p->lighting, "u_focal");
     p->lighting_size = uniform(p->lighting, "u_size");
     p->lighting_cull = uniform(p->lighting, "u_cull");
+    if (!(p->lighting_fragment = em_gl_program(screen, "lighting.frag.glsl",
+                                               BLOCK_SHADING_LIBRARY, err)))
+        return -1;
+    shading_uniforms(p->lighting_fragment, &p->lighting_fragment_shading);
+    p->lighting_fragment_background = uniform(p->lighting_fragment, "u_background");
     if (!(p->resolve = em_gl_program(screen, "resolve.frag.glsl", NULL, err)))
         return -1;
     p->resolve_exposure_scale = uniform(p->resolve, "u_exposure_scale");
@@ -136,8 +144,8 @@ int em_programs_build(em_programs *programs, em_error *err)
 
 void em_programs_destroy(em_programs *p)
 {
-    GLuint all[] = {p->geometry, p->forward, p->ssao, p->blur, p->lighting, p->flat,
-                    p->resolve, p->floor, p->buffer};
+    GLuint all[] = {p->geometry, p->forward, p->ssao, p->blur, p->lighting,
+                    p->lighting_fragment, p->flat, p->resolve, p->floor, p->buffer};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
         glDeleteProgram(all[i]);
     memset(p, 0, sizeof *p);

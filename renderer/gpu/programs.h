@@ -18,7 +18,7 @@ typedef struct {
     GLint ids, frame_size, next_model, next_view_projection; /* id and motion targets */
 } em_material_uniforms;
 
-/* Lighting uniforms (shaders/shading.glsl), shared by the lighting and forward programs. */
+/* Lighting uniforms (shaders/shading.glsl), shared by both lighting programs and forward. */
 typedef struct {
     GLint light_count, camera_position, attenuation, ambient;
 } em_shading_uniforms;
@@ -40,6 +40,10 @@ typedef struct {
     GLuint lighting; /* compute: tiled */
     em_shading_uniforms lighting_shading;
     GLint lighting_background, lighting_view, lighting_focal, lighting_size, lighting_cull;
+
+    GLuint lighting_fragment; /* full screen: few lights, in a uniform block */
+    em_shading_uniforms lighting_fragment_shading;
+    GLint lighting_fragment_background;
 
     GLuint flat;
     GLint flat_model, flat_view_projection, flat_color;

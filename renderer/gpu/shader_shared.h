@@ -9,8 +9,13 @@
 #define EM_MAX_SSAO_SAMPLES 256
 #define EM_LIGHT_TILE_SIZE 16
 
-/* Buffer binding of the light list (shading.glsl, gpu/pipeline.c). */
+/* Buffer binding of the light list (light_buffer.glsl, gpu/pipeline.c). */
 #define EM_LIGHT_BUFFER_BINDING 0
+/* The fragment lighting pass's uniform block of lights (light_block.glsl): 512 lights of
+ * 32 bytes are 16 KiB, the least GL_MAX_UNIFORM_BLOCK_SIZE GL 4.5 allows, so the block
+ * links on every driver (pipeline.c checks the limit anyway). */
+#define EM_LIGHT_BLOCK_BINDING 0
+#define EM_MAX_BLOCK_LIGHTS 512
 
 /* Texture units. */
 #define EM_UNIT_POSITION 0

@@ -24,6 +24,7 @@ void em_render_options_defaults(em_render_options *options)
             .background = {0, 0, 0},
             .time_step = EM_DEFAULT_TIME_STEP,
             .cull = true,
+            .lighting = EM_LIGHTING_AUTO,
             .fov_degrees = EM_DEFAULT_FOV_DEGREES,
             .near_plane = EM_DEFAULT_NEAR,
             .far_plane = EM_DEFAULT_FAR,
