@@ -11,8 +11,10 @@
 #       16-sample --ao hemisphere, on the demo
 #   (f) PNG encode time and size of the default filter (sub) / libpng's adaptive one and
 #       / no filter (issue "Faster than every peer", item 4)
+#   (g) the lighting pass (--timings-sync) of --lighting fragment / tiled on the demo, and
+#       of auto / tiled on bench/lights.txt with 1024 lights (issue 12, item 1)
 # at 1280x720 on the demo and on bench/spider.txt (../shared/models). Targets:
-# (a) <= 4, (b) <= 1.25, (c) <= 3, (d) <= 1.05, (e) <= 1.
+# (a) <= 4, (b) <= 1.25, (c) <= 3, (d) <= 1.05, (e) <= 1, (g) demo < 1, lights <= 1.
 # BENCH_MEMORY_SIZE (default 1280x720) and BENCH_MEMORY_FRAMES (default 1000) size (d).
 set -eu
 cd "$(dirname "$0")/.."
@@ -86,6 +88,25 @@ ao_ms() {
         'BEGIN { printf "%.1f", a + b }'
 }
 
+# (g): median lighting_ms of a scene's frames with --lighting $3 (one run of each path)
+lighting_ms() {
+    scene=$1 frames=$2 path=$3
+    shift 3
+    "$EMERALD" render "$scene" -q -s $SIZE -f "$frames" --no-write --timings-sync \
+        --lighting "$path" "$@" --timings "$work/lighting-$path.csv" -o "$work/lighting/f_#.png"
+    median "$work/lighting-$path.csv" lighting_ms
+}
+lighting_ratios() {
+    fragment=$(lighting_ms scenes/demo.txt 0-8 fragment)
+    tiled=$(lighting_ms scenes/demo.txt 0-8 tiled)
+    g=$(ratio "$fragment" "$tiled")
+    echo "demo (g) lighting fragment / tiled:     $g ($fragment ms / $tiled ms; $(verdict "$g" 0.99) < 1)"
+    auto=$(lighting_ms bench/lights.txt 0-4 auto --light-cutoff 0.004)
+    tiled=$(lighting_ms bench/lights.txt 0-4 tiled --light-cutoff 0.004)
+    g=$(ratio "$auto" "$tiled")
+    echo "lights (g) 1024 lights auto / tiled:    $g ($auto ms / $tiled ms; $(verdict "$g" 1) <= 1)"
+}
+
 # (f): encode ms (median of 10 frames) and bytes of frame 9 for each filter
 png_filters() {
     for filter in sub adaptive none; do
@@ -115,6 +136,7 @@ png_filters() {
     e=$(ratio "$gtao" "$hemisphere")
     echo "demo (e) AO passes gtao / hemisphere-16: $e ($gtao ms / $hemisphere ms; $(verdict "$e" 1) <= 1)"
     png_filters
+    lighting_ratios
     echo
     echo "per-pass medians (ms) of the demo, render-only:"
     cat "$work/demo-floor.csv"

@@ -269,8 +269,13 @@ static const float *background_of(const em_frame_params *params)
 
 /* The most lights in view that --lighting auto lights by the fragment pass; with more,
  * the tiled pass, whose per-tile culling then pays for its depth-range pass and
- * barriers. Chosen by measurement (bench/README.md, "(g)"): MEASUREMENT. */
-#define FRAGMENT_LIGHTING_MAX_LIGHTS 64
+ * barriers. Measured (bench/README.md, "(g)"): lighting pass CPU ms of fragment / tiled
+ * on bench/lights.txt at 1280x720, --light-cutoff 0.004 (small spheres: the tiles cull
+ * well), by lights in view: 1: 0.41, 8: 0.71, 16: 0.85, 20: 0.98, 24: 1.13, 32: 1.10,
+ * 64: 1.75, 512: 4.5. Where lights reach the whole view (the demo's default
+ * attenuation) the fragment pass wins by more (0.50 at 18), so the crossover of the
+ * small-sphere case is the safe one. */
+#define FRAGMENT_LIGHTING_MAX_LIGHTS 20
 _Static_assert(FRAGMENT_LIGHTING_MAX_LIGHTS <= EM_MAX_BLOCK_LIGHTS,
                "the fragment pass holds at most EM_MAX_BLOCK_LIGHTS lights");
 

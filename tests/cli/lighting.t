@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# lighting.t: the two deferred lighting passes (issue 12, item 1): --lighting
+# fragment (full screen, lights in a uniform block) and tiled (compute, per-tile light
+# lists) give the same bytes; auto takes the fragment pass for few lights in view and the
+# tiled one for many, as -v says; bad values are errors with their exit status.
+source "$(dirname "$0")/tap.sh"
+
+DEMO="$REPO_ROOT/scenes/demo.txt"
+MANY="$REPO_ROOT/bench/lights.txt" # 1024 lights, attached to moving markers
+render() { "$EMERALD" render "$@" -q -s 160x90; }
+# the -v line that counts the frames each pass lit
+passes() { "$EMERALD" render "$@" -v --no-write -s 64x36 -o "$tmp/v_#.png" 2>&1 |
+    sed -n 's/^emerald: lighting pass: //p'; }
+
+is_exit 2 "--lighting bogus" -- "$EMERALD" render "$DEMO" --lighting bogus -o "$tmp/u.png"
+like "$ERR" '^emerald: error: --lighting: expected one of auto, fragment, tiled, found "bogus"' \
+    "--lighting bogus: message"
+printf '[render]\nlighting fancy\n[models]\n%s 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n' \
+    "$REPO_ROOT/scenes/demo/crate.obj" >"$tmp/bad.txt"
+is_exit 3 "[render] lighting fancy" -- "$EMERALD" render "$tmp/bad.txt" -o "$tmp/u.png"
+like "$ERR" "^emerald: error: $tmp/bad.txt:2:10: lighting: expected one of auto, fragment, tiled, found \"fancy\"" \
+    "[render] lighting fancy: FILE:LINE:COL message"
+[ ! -e "$tmp/u.png" ]
+ok $? "no output file after the errors"
+
+# Same bytes: PNG files byte for byte (same scene path, so the same metadata), and the
+# HDR image (32-bit float EXR) value for value.
+for frame in 0 7; do
+    render "$DEMO" -f $frame --lighting fragment -o "$tmp/f/demo_#.png" &&
+        render "$DEMO" -f $frame --lighting tiled -o "$tmp/t/demo_#.png" &&
+        cmp -s "$tmp/f/demo_$frame.png" "$tmp/t/demo_$frame.png"
+    ok $? "demo frame $frame: fragment and tiled give the same bytes"
+done
+render "$DEMO" -f 3 --lighting fragment --exr-float -o "$tmp/f.exr" &&
+    render "$DEMO" -f 3 --lighting tiled --exr-float -o "$tmp/t.exr" &&
+    "$EMERALD" compare "$tmp/f.exr" "$tmp/t.exr" --fail 0 >"$tmp/cmp.txt"
+ok $? "demo HDR (EXR float): fragment and tiled give the same values"
+like "$tmp/cmp.txt" '^max abs error[[:space:]]+0[[:space:]]*$' "demo HDR: max abs error 0"
+for args in "--lights 48" "--lights 48 --transparent" "--lights 200 --no-cull"; do
+    render "$MANY" -f 2 $args --lighting fragment -o "$tmp/f/many_#.png" &&
+        render "$MANY" -f 2 $args --lighting tiled -o "$tmp/t/many_#.png" &&
+        cmp -s "$tmp/f/many_2.png" "$tmp/t/many_2.png"
+    ok $? "attached lights ($args): fragment and tiled give the same bytes"
+done
+
+# Which pass ran, as -v says.
+is "$(passes "$DEMO" -f 0-2)" "fragment in 3 frames, tiled in 0" "auto: the demo's 18 lights, fragment"
+is "$(passes "$MANY" -f 0-1)" "fragment in 0 frames, tiled in 2" "auto: 1024 lights in view, tiled"
+is "$(passes "$MANY" -f 0 --lights 8)" "fragment in 1 frames, tiled in 0" "auto: 8 of them, fragment"
+# frames 0-1 of bench/lights.txt see each of its first 64 lights
+is "$(passes "$MANY" -f 0-1 --lights 20)" "fragment in 2 frames, tiled in 0" "auto: 20 lights in view, fragment"
+is "$(passes "$MANY" -f 0-1 --lights 21)" "fragment in 0 frames, tiled in 2" "auto: 21 lights in view, tiled"
+is "$(passes "$DEMO" -f 0 --lighting tiled)" "fragment in 0 frames, tiled in 1" "--lighting tiled"
+is "$(passes "$MANY" -f 0 --lights 8 --lighting fragment)" "fragment in 1 frames, tiled in 0" \
+    "--lighting fragment"
+is "$(passes "$MANY" -f 0 --lighting fragment)" "fragment in 0 frames, tiled in 1" \
+    "--lighting fragment: over the block's 512 lights, tiled"
+# the demo with "lighting tiled" in its [render] section; its models are found by --asset-root
+sed 's/^\[render\]$/[render]\nlighting tiled/' "$DEMO" >scene-tiled.txt
+ROOT="--asset-root $REPO_ROOT/scenes"
+is "$(passes scene-tiled.txt $ROOT -f 0)" "fragment in 0 frames, tiled in 1" "[render] lighting tiled"
+is "$(passes scene-tiled.txt $ROOT -f 0 --lighting auto)" "fragment in 1 frames, tiled in 0" \
+    "--lighting auto over [render] lighting tiled"
+is "$(passes "$DEMO" -f 0 --mode forward)" "" "--mode forward: no lighting pass, no line"
+
+done_testing
