@@ -88,23 +88,31 @@ ao_ms() {
         'BEGIN { printf "%.1f", a + b }'
 }
 
-# (g): median lighting_ms of a scene's frames with --lighting $3 (one run of each path)
-lighting_ms() {
-    scene=$1 frames=$2 path=$3
-    shift 3
-    "$EMERALD" render "$scene" -q -s $SIZE -f "$frames" --no-write --timings-sync \
-        --lighting "$path" "$@" --timings "$work/lighting-$path.csv" -o "$work/lighting/f_#.png"
-    median "$work/lighting-$path.csv" lighting_ms
+# (g): the median lighting_ms of a scene's frames for each of two --lighting paths, the
+# two rendered in turn three times (one path's runs are not all in one stretch of the
+# shared machine's load); prints "MS_A MS_B"
+lighting_pair() {
+    scene=$1 frames=$2 a=$3 b=$4
+    shift 4
+    for round in 1 2 3; do
+        for path in "$a" "$b"; do
+            "$EMERALD" render "$scene" -q -s $SIZE -f "$frames" --no-write --timings-sync \
+                --lighting "$path" "$@" --timings "$work/lighting-$path-$round.csv" \
+                -o "$work/lighting/f_#.png"
+        done
+    done
+    for path in "$a" "$b"; do
+        awk 'FNR > 1 || NR == 1' "$work"/lighting-"$path"-[123].csv >"$work/lighting-$path.csv"
+        printf '%s ' "$(median "$work/lighting-$path.csv" lighting_ms)"
+    done
 }
 lighting_ratios() {
-    fragment=$(lighting_ms scenes/demo.txt 0-8 fragment)
-    tiled=$(lighting_ms scenes/demo.txt 0-8 tiled)
-    g=$(ratio "$fragment" "$tiled")
-    echo "demo (g) lighting fragment / tiled:     $g ($fragment ms / $tiled ms; $(verdict "$g" 0.99) < 1)"
-    auto=$(lighting_ms bench/lights.txt 0-4 auto --light-cutoff 0.004)
-    tiled=$(lighting_ms bench/lights.txt 0-4 tiled --light-cutoff 0.004)
-    g=$(ratio "$auto" "$tiled")
-    echo "lights (g) 1024 lights auto / tiled:    $g ($auto ms / $tiled ms; $(verdict "$g" 1) <= 1)"
+    set -- $(lighting_pair scenes/demo.txt 0-8 fragment tiled)
+    g=$(ratio "$1" "$2")
+    echo "demo (g) lighting fragment / tiled:     $g ($1 ms / $2 ms; $(verdict "$g" 0.99) < 1)"
+    set -- $(lighting_pair bench/lights.txt 0-2 auto tiled --light-cutoff 0.004)
+    g=$(ratio "$1" "$2")
+    echo "lights (g) 1024 lights auto / tiled:    $g ($1 ms / $2 ms; $(verdict "$g" 1) <= 1)"
 }
 
 # (f): encode ms (median of 10 frames) and bytes of frame 9 for each filter
