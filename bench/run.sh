@@ -1,7 +1,7 @@
 #!/bin/sh
 # bench/run.sh: the speed figures of `make bench`, each a ratio of two timings taken in
-# the same run on the same machine, printed and kept in bench/results/ with a
-# description of the machine.
+# the same run on the same machine, printed with its target and kept in bench/results/
+# with a description of the machine.
 #   (a) render-only frame time (deferred + SSAO, nothing written) / the floor pass
 #       (one trivial full-screen pass into the same G-buffer targets, same size)
 #   (b) frame time writing PNG files / render-only (wall time of 20 frames each)
@@ -11,9 +11,23 @@
 #       16-sample --ao hemisphere, on the demo
 #   (f) PNG encode time and size of the default filter (sub) / libpng's adaptive one and
 #       / no filter (issue "Faster than every peer", item 4)
-# at 1280x720 on the demo and on bench/spider.txt (../shared/models). Targets:
-# (a) <= 4, (b) <= 1.25, (c) <= 3, (d) <= 1.05, (e) <= 1.
-# BENCH_MEMORY_SIZE (default 1280x720) and BENCH_MEMORY_FRAMES (default 1000) size (d).
+#   (h) one image per process: wall time of `emerald render MODEL -o x.png` / of
+#       `xvfb-run f3d MODEL -q --output x.png` (f3d's SSAO on), median of 3 each
+#   (i) seconds per frame of a sequence: Blender EEVEE (1 sample, GTAO, via
+#       ../shared/peers/bl_anim.py, start-up and first-frame shader compilation excluded
+#       by timing N and 2N frames) / emerald (--orbit, the -v loop time), on a model
+#       orbit and a Sponza turntable
+#   (j) peak resident memory rendering bench/sponza.txt (5 frames with PNG files), and
+#       Blender's on its Sponza turntable (3 frames) for reference
+# at 1280x720 on the demo, bench/spider.txt and bench/sponza.txt (../shared/models) and,
+# for (h) and (i), ../shared/models/lantern (the textured model with normal maps closest
+# to the nanosuit class). Targets (issue 12, item 6): (a) <= 14 on the demo, <= 10 on
+# bench/sponza.txt (the multi-model scene; the spider's is printed for reference),
+# (b) <= 1.15, (c) <= 3, (d) <= 1.05, (e) <= 1, (h) <= 0.6, (i) >= 15 (model) and >= 12
+# (Sponza), (j) <= 450 MB. (h) and (i) are skipped with a message where f3d, xvfb-run or
+# blender is missing.
+# BENCH_ONLY="a b h" runs only those lines (letters a-j; default all). BENCH_MEMORY_SIZE
+# (default 1280x720) and BENCH_MEMORY_FRAMES (default 1000) size (d).
 set -eu
 cd "$(dirname "$0")/.."
 EMERALD=${EMERALD:-./emerald}
@@ -48,33 +62,102 @@ ratio() {
 verdict() {
     awk -v r="$1" -v t="$2" 'BEGIN { print (r <= t) ? "meets" : "misses" }'
 }
+# for the targets that are a lower bound (how many times faster than a peer)
+verdict_at_least() {
+    awk -v r="$1" -v t="$2" 'BEGIN { print (r >= t) ? "meets" : "misses" }'
+}
+# is line $1 (a letter) among BENCH_ONLY (default every line)?
+want() {
+    case " ${BENCH_ONLY:-a b c d e f h i j} " in
+    *" $1 "*) return 0 ;;
+    esac
+    return 1
+}
+have() {
+    command -v "$1" >/dev/null 2>&1
+}
+median_of() {
+    printf '%s\n' "$@" | sort -g |
+        awk '{ v[n++] = $1 } END { print (n % 2) ? v[int(n / 2)] : (v[n / 2 - 1] + v[n / 2]) / 2 }'
+}
+# wall seconds of a command (output to the log $1); a failure is reported, not fatal
+wall_seconds() {
+    log=$1
+    shift
+    t0=$(date +%s.%N)
+    "$@" >"$log" 2>&1 || { echo "bench: $1 failed (exit $?): $(tail -n 1 "$log")" >&2; }
+    t1=$(date +%s.%N)
+    awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }'
+}
+# runs a command and writes its peak resident memory (kB) to $1: /usr/bin/time where the
+# package is installed, else the last VmHWM read while it runs
+run_peak() {
+    out=$1
+    shift
+    if [ -x /usr/bin/time ]; then
+        /usr/bin/time -o "$out.time" -f %M "$@" || return $?
+        tail -n 1 "$out.time" >"$out"
+        return 0
+    fi
+    "$@" &
+    pid=$!
+    peak=0
+    while kill -0 "$pid" 2>/dev/null; do
+        v=$(awk '/^VmHWM/ { print $2 }' "/proc/$pid/status" 2>/dev/null || true)
+        [ -n "$v" ] && peak=$v
+        sleep 0.1
+    done
+    status=0
+    wait "$pid" || status=$?
+    echo "$peak" >"$out"
+    return $status
+}
+megabytes() {
+    awk -v k="$1" 'BEGIN { printf "%.0f", k * 1.024 / 1000 }'
+}
 
 describe_machine() {
     echo "date: $stamp"
     echo "cpu: $(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2 | sed 's/^ //') x $(nproc)"
     echo "memory: $(awk '/MemTotal/ { printf "%.1f GiB", $2 / 1048576 }' /proc/meminfo)"
+    echo "load: $(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null) (other jobs share the machine where this is high)"
     "$EMERALD" render scenes/demo.txt -s 16x16 --no-write -v -o "$work/probe.png" 2>&1 | sed -n 1p |
         sed 's/^emerald: /gl: /'
     echo "emerald: $("$EMERALD" --version)"
+    if have f3d; then echo "f3d: $(f3d --version 2>&1 | sed -n 1p)"; fi
+    if have blender; then echo "blender: $(blender --version 2>/dev/null | sed -n 1p)"; fi
 }
 
-bench_scene() {
+# (a): render-only / floor pass, against target $3 (none: printed for reference)
+line_a() {
     scene=$1
     name=$2
     "$EMERALD" sweep "$scene" -s $SIZE -f 0-4 --repeat 2 --set mode=deferred,floor \
         --csv "$work/$name-floor.csv" -q
     a=$(ratio "$(sweep_median "$work/$name-floor.csv" deferred)" "$(sweep_median "$work/$name-floor.csv" floor)")
+    if [ -n "${3:-}" ]; then
+        echo "$name (a) render-only / floor pass:   $a ($(verdict "$a" "$3") <= $3)"
+    else
+        echo "$name (a) render-only / floor pass:   $a (for reference; no target for this scene)"
+    fi
+}
+line_b() {
+    scene=$1
+    name=$2
     # wall time of the whole frame loop (-v), the writer thread's last frame included
     render_only=$(loop_seconds "$scene" --no-write -o "$work/$name/f_##.png")
     with_png=$(loop_seconds "$scene" -o "$work/$name/f_##.png")
     b=$(ratio "$with_png" "$render_only")
+    echo "$name (b) with PNG files / render-only: $b ($(verdict "$b" 1.15) <= 1.15)"
+}
+line_d() {
+    scene=$1
+    name=$2
     "$EMERALD" render "$scene" -q -s "$MEMORY_SIZE" -f "0-$((MEMORY_FRAMES - 1))" --no-write \
         -o "$work/$name/m_#.png" --timings "$work/$name-memory.csv"
     early=$(awk -F, 'NR == 11 { print $NF }' "$work/$name-memory.csv")
     late=$(awk -F, 'END { print $NF }' "$work/$name-memory.csv")
     d=$(ratio "$late" "$early")
-    echo "$name (a) render-only / floor pass:   $a ($(verdict "$a" 4) <= 4)"
-    echo "$name (b) with PNG files / render-only: $b ($(verdict "$b" 1.25) <= 1.25)"
     echo "$name (d) memory after $MEMORY_FRAMES / after 10 frames ($MEMORY_SIZE): $d ($early kB -> $late kB; $(verdict "$d" 1.05) <= 1.05)"
 }
 
@@ -97,28 +180,151 @@ png_filters() {
     echo "demo (f) PNG sub / adaptive: encode $(ratio "$encode_sub" "$encode_adaptive"), size $(ratio "$bytes_sub" "$bytes_adaptive"); sub / none: encode $(ratio "$encode_sub" "$encode_none"), size $(ratio "$bytes_sub" "$bytes_none")"
 }
 
+# The peers' model: no model in ../shared/models has the nanosuit's 20-40k triangles;
+# Lantern (5.4k, 3 meshes, base colour, normal, metallic-roughness and emissive maps) is
+# the one of its kind (textured, normal-mapped, several meshes, glTF, which all three
+# programs read).
+PEER_MODEL=$(pwd)/../shared/models/lantern/Lantern.gltf
+SPONZA=$(pwd)/../shared/models/sponza/Sponza.gltf
+XVFB_SCREEN="-screen 0 1920x1080x24"
+
+# (h): one image per process, emerald and f3d taking turns, median of 3 each
+one_image() {
+    if ! have f3d || ! have xvfb-run; then
+        echo "lantern (h) one image per process: skipped, f3d or xvfb-run is missing (apt-get install f3d xvfb)"
+        return 0
+    fi
+    mkdir -p "$work/h"
+    em=
+    f3=
+    for i in 1 2 3; do
+        em="$em $(wall_seconds "$work/h-emerald.log" "$EMERALD" render "$PEER_MODEL" -q -s $SIZE -o "$work/h/emerald.png")"
+        rm -f "$work/h/f3d.png"
+        f3="$f3 $(wall_seconds "$work/h-f3d.log" xvfb-run -a -s "$XVFB_SCREEN" f3d "$PEER_MODEL" -q \
+            --output "$work/h/f3d.png" --resolution "$(echo $SIZE | tr x ,)")"
+        if [ ! -s "$work/h/f3d.png" ]; then
+            echo "lantern (h) one image per process: skipped, f3d wrote no image: $(tail -n 1 "$work/h-f3d.log")"
+            return 0
+        fi
+    done
+    xvfb=$(wall_seconds "$work/h-xvfb.log" xvfb-run -a -s "$XVFB_SCREEN" true)
+    # shellcheck disable=SC2086 # the lists are words on purpose
+    em=$(median_of $em)
+    # shellcheck disable=SC2086
+    f3=$(median_of $f3)
+    h=$(ratio "$em" "$f3")
+    echo "lantern (h) one image per process, emerald / f3d -q: $h ($em s / $f3 s, median of 3, f3d's including ${xvfb} s of xvfb-run alone; $(verdict "$h" 0.6) <= 0.6)"
+}
+
+# Blender's render_anim_s (bl_anim.py's report: import and set-up excluded) for $2
+# frames of its orbit of model $1 at $SIZE; its peak memory goes to $work/bl-$3.rss. A
+# run already made (same tag) is reused.
+blender_seconds() {
+    log="$work/bl-$3.log"
+    if [ ! -s "$log" ]; then
+        # shellcheck disable=SC2046 # W H
+        xvfb-run -a -s "$XVFB_SCREEN" /usr/bin/time -o "$work/bl-$3.time" -f %M \
+            blender -b --factory-startup --python ../shared/peers/bl_anim.py -- \
+            "$1" EEVEE 1 1 $(echo $SIZE | tr x ' ') "$2" "$work/bl-$3/f_####" >"$log" 2>&1 || true
+        tail -n 1 "$work/bl-$3.time" >"$work/bl-$3.rss" 2>/dev/null || true
+    fi
+    sed -n 's/^PEERS setup_s=.* render_anim_s=\([0-9.]*\) .*/\1/p' "$log" | tail -n 1
+}
+blender_usable() {
+    if ! have blender || ! have xvfb-run || [ ! -x /usr/bin/time ]; then
+        echo "$1: skipped, blender, xvfb-run or /usr/bin/time is missing (apt-get install blender xvfb time)"
+        return 1
+    fi
+}
+# (i): Blender's seconds per frame (2N frames less N frames, over N) / emerald's (the
+# loop time of an --orbit of M frames over M); $1 model, $2 name, $3 N, $4 M, $5 target
+per_frame() {
+    blender_usable "$2 (i) per frame vs Blender EEVEE" || return 0
+    short=$(blender_seconds "$1" "$3" "$2-$3")
+    long=$(blender_seconds "$1" "$(($3 * 2))" "$2-$(($3 * 2))")
+    if [ -z "$short" ] || [ -z "$long" ]; then
+        echo "$2 (i) per frame vs Blender EEVEE: skipped, Blender did not render: $(grep -m1 -E 'Error|rror:' "$work/bl-$2-$3.log" || tail -n 1 "$work/bl-$2-$3.log")"
+        return 0
+    fi
+    blender=$(awk -v a="$short" -v b="$long" -v n="$3" 'BEGIN { printf "%.3f", (b - a) / n }')
+    loop=$("$EMERALD" render "$1" -v -s $SIZE --orbit "$4" -o "$work/i-$2/f_###.png" 2>&1 |
+        sed -n "s/^emerald: $4 frames in \([0-9.]*\) s.*/\1/p")
+    emerald=$(awk -v a="$loop" -v n="$4" 'BEGIN { printf "%.3f", a / n }')
+    i=$(ratio "$blender" "$emerald")
+    echo "$2 (i) per frame Blender EEVEE / emerald ($6): $i ($blender s / $emerald s; Blender $3 and $(($3 * 2)) frames: $short s, $long s; emerald $4 frames; $(verdict_at_least "$i" "$5") >= $5)"
+}
+
+# (j): peak memory of emerald on bench/sponza.txt; Blender's on its Sponza turntable
+peak_memory() {
+    mkdir -p "$work/j"
+    run_peak "$work/j.rss" "$EMERALD" render bench/sponza.txt -q -s $SIZE -f 0-4 -o "$work/j/f_#.png"
+    kb=$(cat "$work/j.rss")
+    mb=$(megabytes "$kb")
+    peer="Blender not measured (blender, xvfb-run or /usr/bin/time missing)"
+    if blender_usable "Blender's peak memory" >/dev/null; then
+        blender_seconds "$SPONZA" 3 sponza-3 >/dev/null
+        if [ -s "$work/bl-sponza-3.rss" ]; then
+            peer="Blender EEVEE, Sponza turntable of 3 frames at $SIZE: $(megabytes "$(cat "$work/bl-sponza-3.rss")") MB"
+        fi
+    fi
+    echo "sponza (j) peak memory, bench/sponza.txt 5 frames at $SIZE with PNG files: $mb MB ($kb kB; $(verdict "$mb" 450) <= 450); $peer"
+}
+
 {
     describe_machine
+    echo "lines: ${BENCH_ONLY:-a b c d e f h i j}"
     echo
-    bench_scene scenes/demo.txt demo
-    if [ -d ../shared/models ]; then
-        bench_scene bench/spider.txt spider
-    else
-        echo "spider: skipped, ../shared/models is absent"
+    have_models=yes
+    [ -d ../shared/models ] || have_models=
+    for name in demo spider sponza; do
+        case $name in
+        demo) scene=scenes/demo.txt target=14 ;;
+        spider) scene=bench/spider.txt target= ;;
+        sponza) scene=bench/sponza.txt target=10 ;;
+        esac
+        if [ "$name" != demo ] && [ -z "$have_models" ]; then
+            echo "$name: skipped, ../shared/models is absent"
+            continue
+        fi
+        if want a; then line_a "$scene" "$name" "$target"; fi
+        # Sponza's frames are slow: (b) and (d) stay on the demo and the spider
+        [ "$name" = sponza ] && continue
+        if want b; then line_b "$scene" "$name"; fi
+        if want d; then line_d "$scene" "$name"; fi
+    done
+    if want c; then
+        "$EMERALD" sweep bench/lights.txt -s $SIZE -f 0-2 --repeat 2 --light-cutoff 0.004 \
+            --set lights=1,1024 --csv "$work/lights.csv" -q
+        c=$(ratio "$(sweep_median "$work/lights.csv" 1024)" "$(sweep_median "$work/lights.csv" 1)")
+        echo "lights (c) 1024 lights / 1 light:       $c ($(verdict "$c" 3) <= 3)"
     fi
-    "$EMERALD" sweep bench/lights.txt -s $SIZE -f 0-2 --repeat 2 --light-cutoff 0.004 \
-        --set lights=1,1024 --csv "$work/lights.csv" -q
-    c=$(ratio "$(sweep_median "$work/lights.csv" 1024)" "$(sweep_median "$work/lights.csv" 1)")
-    echo "lights (c) 1024 lights / 1 light:       $c ($(verdict "$c" 3) <= 3)"
-    hemisphere=$(ao_ms hemisphere)
-    gtao=$(ao_ms gtao)
-    e=$(ratio "$gtao" "$hemisphere")
-    echo "demo (e) AO passes gtao / hemisphere-16: $e ($gtao ms / $hemisphere ms; $(verdict "$e" 1) <= 1)"
-    png_filters
-    echo
-    echo "per-pass medians (ms) of the demo, render-only:"
-    cat "$work/demo-floor.csv"
-    echo "lights sweep:"
-    cat "$work/lights.csv"
+    if want e; then
+        hemisphere=$(ao_ms hemisphere)
+        gtao=$(ao_ms gtao)
+        e=$(ratio "$gtao" "$hemisphere")
+        echo "demo (e) AO passes gtao / hemisphere-16: $e ($gtao ms / $hemisphere ms; $(verdict "$e" 1) <= 1)"
+    fi
+    if want f; then png_filters; fi
+    if [ -n "$have_models" ]; then
+        if want h; then one_image; fi
+        if want i; then
+            per_frame "$PEER_MODEL" lantern 4 24 15 "model orbit"
+            per_frame "$SPONZA" sponza 3 12 12 "Sponza turntable"
+        fi
+        if want j; then peak_memory; fi
+    elif want h || want i || want j; then
+        echo "(h), (i), (j): skipped, ../shared/models is absent"
+    fi
+    for name in demo spider sponza; do
+        if [ -s "$work/$name-floor.csv" ]; then
+            echo
+            echo "per-pass medians (ms) of $name, render-only:"
+            cat "$work/$name-floor.csv"
+        fi
+    done
+    if [ -s "$work/lights.csv" ]; then
+        echo "lights sweep:"
+        cat "$work/lights.csv"
+    fi
 } | tee "$result"
 echo "kept in $result"
