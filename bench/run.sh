@@ -14,11 +14,11 @@
 #   (h) one image per process: wall time of `emerald render MODEL -o x.png` / of
 #       `xvfb-run f3d MODEL -q --output x.png` (f3d's SSAO on), median of 3 each
 #   (i) seconds per frame of a sequence: Blender EEVEE (1 sample, GTAO, via
-#       ../shared/peers/bl_anim.py, start-up and first-frame shader compilation excluded
-#       by timing N and 2N frames) / emerald (--orbit, the -v loop time), on a model
-#       orbit and a Sponza turntable
+#       ../shared/peers/bl_anim.py: the median of the frame times it logs, frame 1 and its
+#       shader compilation left out) / emerald (--orbit, the -v loop time over N), on a
+#       model orbit and a Sponza turntable
 #   (j) peak resident memory rendering bench/sponza.txt (5 frames with PNG files), and
-#       Blender's on its Sponza turntable (3 frames) for reference
+#       Blender's on its Sponza turntable (4 frames) for reference
 # at 1280x720 on the demo, bench/spider.txt and bench/sponza.txt (../shared/models) and,
 # for (h) and (i), ../shared/models/lantern (the textured model with normal maps closest
 # to the nanosuit class). Targets (issue 12, item 6): (a) <= 14 on the demo, <= 10 on
@@ -216,19 +216,25 @@ one_image() {
     echo "lantern (h) one image per process, emerald / f3d -q: $h ($em s / $f3 s, median of 3, f3d's including ${xvfb} s of xvfb-run alone; $(verdict "$h" 0.6) <= 0.6)"
 }
 
-# Blender's render_anim_s (bl_anim.py's report: import and set-up excluded) for $2
-# frames of its orbit of model $1 at $SIZE; its peak memory goes to $work/bl-$3.rss. A
-# run already made (same tag) is reused.
-blender_seconds() {
+# runs bl_anim.py for $2 frames of its orbit of model $1 at $SIZE (log $work/bl-$3.log,
+# peak memory in kB to $work/bl-$3.rss); a run already made (same tag) is reused
+blender_run() {
     log="$work/bl-$3.log"
-    if [ ! -s "$log" ]; then
-        # shellcheck disable=SC2046 # W H
-        xvfb-run -a -s "$XVFB_SCREEN" /usr/bin/time -o "$work/bl-$3.time" -f %M \
-            blender -b --factory-startup --python ../shared/peers/bl_anim.py -- \
-            "$1" EEVEE 1 1 $(echo $SIZE | tr x ' ') "$2" "$work/bl-$3/f_####" >"$log" 2>&1 || true
-        tail -n 1 "$work/bl-$3.time" >"$work/bl-$3.rss" 2>/dev/null || true
-    fi
-    sed -n 's/^PEERS setup_s=.* render_anim_s=\([0-9.]*\) .*/\1/p' "$log" | tail -n 1
+    [ -s "$log" ] && return 0
+    # shellcheck disable=SC2046 # W H
+    xvfb-run -a -s "$XVFB_SCREEN" /usr/bin/time -o "$work/bl-$3.time" -f %M \
+        blender -b --factory-startup --python ../shared/peers/bl_anim.py -- \
+        "$1" EEVEE 1 1 $(echo $SIZE | tr x ' ') "$2" "$work/bl-$3/f_####" >"$log" 2>&1 || true
+    tail -n 1 "$work/bl-$3.time" >"$work/bl-$3.rss" 2>/dev/null || true
+}
+# the median of the frame times Blender logs (" Time: 00:02.14 (Saving: ...)", render and
+# PNG file), frame 1 left out: it compiles EEVEE's shaders, which a sequence pays once.
+# (Timing N and 2N frames and taking the difference gave negative figures on the busy
+# machine: the shader compilation's time varies by more than N frames take.)
+blender_frame_seconds() {
+    awk '/^ Time: / { n = split($2, p, ":"); s = 0; for (i = 1; i <= n; i++) s = s * 60 + p[i]
+            if (++f > 1) print s }' "$1" | sort -g |
+        awk '{ v[n++] = $1 } END { if (n) printf "%.3f", (n % 2) ? v[int(n / 2)] : (v[n / 2 - 1] + v[n / 2]) / 2 }'
 }
 blender_usable() {
     if ! have blender || ! have xvfb-run || [ ! -x /usr/bin/time ]; then
@@ -236,22 +242,22 @@ blender_usable() {
         return 1
     fi
 }
-# (i): Blender's seconds per frame (2N frames less N frames, over N) / emerald's (the
-# loop time of an --orbit of M frames over M); $1 model, $2 name, $3 N, $4 M, $5 target
+# (i): Blender's seconds per frame (median of frames 2 to N of bl_anim.py's orbit) /
+# emerald's (the -v loop time of an --orbit of M frames, over M); $1 model, $2 name,
+# $3 N, $4 M, $5 target, $6 what
 per_frame() {
     blender_usable "$2 (i) per frame vs Blender EEVEE" || return 0
-    short=$(blender_seconds "$1" "$3" "$2-$3")
-    long=$(blender_seconds "$1" "$(($3 * 2))" "$2-$(($3 * 2))")
-    if [ -z "$short" ] || [ -z "$long" ]; then
+    blender_run "$1" "$3" "$2-$3"
+    blender=$(blender_frame_seconds "$work/bl-$2-$3.log")
+    if [ -z "$blender" ] || ! grep -q '^PEERS setup_s' "$work/bl-$2-$3.log"; then
         echo "$2 (i) per frame vs Blender EEVEE: skipped, Blender did not render: $(grep -m1 -E 'Error|rror:' "$work/bl-$2-$3.log" || tail -n 1 "$work/bl-$2-$3.log")"
         return 0
     fi
-    blender=$(awk -v a="$short" -v b="$long" -v n="$3" 'BEGIN { printf "%.3f", (b - a) / n }')
     loop=$("$EMERALD" render "$1" -v -s $SIZE --orbit "$4" -o "$work/i-$2/f_###.png" 2>&1 |
         sed -n "s/^emerald: $4 frames in \([0-9.]*\) s.*/\1/p")
     emerald=$(awk -v a="$loop" -v n="$4" 'BEGIN { printf "%.3f", a / n }')
     i=$(ratio "$blender" "$emerald")
-    echo "$2 (i) per frame Blender EEVEE / emerald ($6): $i ($blender s / $emerald s; Blender $3 and $(($3 * 2)) frames: $short s, $long s; emerald $4 frames; $(verdict_at_least "$i" "$5") >= $5)"
+    echo "$2 (i) per frame Blender EEVEE / emerald ($6): $i ($blender s / $emerald s; Blender's median of frames 2-$3, emerald's loop of $4 frames; $(verdict_at_least "$i" "$5") >= $5)"
 }
 
 # (j): peak memory of emerald on bench/sponza.txt; Blender's on its Sponza turntable
@@ -262,9 +268,9 @@ peak_memory() {
     mb=$(megabytes "$kb")
     peer="Blender not measured (blender, xvfb-run or /usr/bin/time missing)"
     if blender_usable "Blender's peak memory" >/dev/null; then
-        blender_seconds "$SPONZA" 3 sponza-3 >/dev/null
-        if [ -s "$work/bl-sponza-3.rss" ]; then
-            peer="Blender EEVEE, Sponza turntable of 3 frames at $SIZE: $(megabytes "$(cat "$work/bl-sponza-3.rss")") MB"
+        blender_run "$SPONZA" 4 sponza-4
+        if [ -s "$work/bl-sponza-4.rss" ]; then
+            peer="Blender EEVEE, Sponza turntable of 4 frames at $SIZE: $(megabytes "$(cat "$work/bl-sponza-4.rss")") MB"
         fi
     fi
     echo "sponza (j) peak memory, bench/sponza.txt 5 frames at $SIZE with PNG files: $mb MB ($kb kB; $(verdict "$mb" 450) <= 450); $peer"
@@ -308,8 +314,8 @@ peak_memory() {
     if [ -n "$have_models" ]; then
         if want h; then one_image; fi
         if want i; then
-            per_frame "$PEER_MODEL" lantern 4 24 15 "model orbit"
-            per_frame "$SPONZA" sponza 3 12 12 "Sponza turntable"
+            per_frame "$PEER_MODEL" lantern 6 24 15 "model orbit"
+            per_frame "$SPONZA" sponza 4 12 12 "Sponza turntable"
         fi
         if want j; then peak_memory; fi
     elif want h || want i || want j; then
