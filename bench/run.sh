@@ -250,7 +250,10 @@ per_frame() {
     blender_run "$1" "$3" "$2-$3"
     blender=$(blender_frame_seconds "$work/bl-$2-$3.log")
     if [ -z "$blender" ] || ! grep -q '^PEERS setup_s' "$work/bl-$2-$3.log"; then
-        echo "$2 (i) per frame vs Blender EEVEE: skipped, Blender did not render: $(grep -m1 -E 'Error|rror:' "$work/bl-$2-$3.log" || tail -n 1 "$work/bl-$2-$3.log")"
+        # the Python exception's last line, e.g. "No module named 'numpy'" where Debian's
+        # blender came without python3-numpy
+        why=$(grep -E '^[A-Za-z.]*(Error|Exception): ' "$work/bl-$2-$3.log" | tail -n 1)
+        echo "$2 (i) per frame vs Blender EEVEE: skipped, Blender did not render: ${why:-$(tail -n 1 "$work/bl-$2-$3.log")}"
         return 0
     fi
     loop=$("$EMERALD" render "$1" -v -s $SIZE --orbit "$4" -o "$work/i-$2/f_###.png" 2>&1 |
