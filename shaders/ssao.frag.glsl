@@ -8,7 +8,7 @@ layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
 layout(binding = EM_UNIT_NOISE) uniform sampler2D u_noise;
 
 uniform mat4 u_view;
-uniform mat4 u_projection;
+uniform vec2 u_focal; // projection[0][0], [1][1]: the symmetric perspective's only terms
 uniform vec3 u_kernel[EM_MAX_SSAO_SAMPLES];
 uniform int u_sample_count;
 uniform float u_radius;
@@ -34,8 +34,8 @@ void main()
     float occlusion = 0.0;
     for (int i = 0; i < u_sample_count; i++) {
         vec3 sample_position = position + (tbn * u_kernel[i]) * u_radius;
-        vec4 clip = u_projection * vec4(sample_position, 1.0);
-        vec2 screen = clip.xy / clip.w * 0.5 + 0.5;
+        // clip.xy = focal * xy and clip.w = -z: the rest of the matrix multiplies zeros
+        vec2 screen = u_focal * sample_position.xy / -sample_position.z * 0.5 + 0.5;
         vec4 hit = texture(g_position, screen);
         if (hit.w == 0.0)
             continue; // background never occludes

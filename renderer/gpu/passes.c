@@ -231,7 +231,7 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     const em_camera *camera = &in->state->camera;
     glUseProgram(g->ssao);
     glUniformMatrix4fv(g->ssao_view, 1, GL_FALSE, (const float *)camera->view);
-    glUniformMatrix4fv(g->ssao_projection, 1, GL_FALSE, (const float *)camera->projection);
+    glUniform2f(g->ssao_focal, camera->projection[0][0], camera->projection[1][1]);
     glUniform3fv(g->ssao_kernel, p->kernel_samples, (const float *)p->kernel);
     glUniform1i(g->ssao_sample_count, p->kernel_samples);
     glUniform1f(g->ssao_radius, params->ssao_radius);

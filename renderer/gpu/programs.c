@@ -85,7 +85,7 @@ static int build_screen_programs(em_programs *p, em_error *err)
     if (!(p->ssao = em_gl_program(screen, "ssao.frag.glsl", NULL, err)))
         return -1;
     p->ssao_view = uniform(p->ssao, "u_view");
-    p->ssao_projection = uniform(p->ssao, "u_projection");
+    p->ssao_focal = uniform(p->ssao, "u_focal");
     p->ssao_kernel = uniform(p->ssao, "u_kernel");
     p->ssao_sample_count = uniform(p->ssao, "u_sample_count");
     p->ssao_radius = uniform(p->ssao, "u_radius");

@@ -32,7 +32,7 @@ typedef struct {
     em_shading_uniforms forward_shading;
 
     GLuint ssao;
-    GLint ssao_view, ssao_projection, ssao_kernel, ssao_sample_count, ssao_radius, ssao_bias,
+    GLint ssao_view, ssao_focal, ssao_kernel, ssao_sample_count, ssao_radius, ssao_bias,
         ssao_noise_scale;
 
     GLuint blur;
