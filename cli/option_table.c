@@ -42,6 +42,8 @@ static const int UP_IS_Z[] = {0, 1};
 static const char *const PNG_FILTERS[] = {"sub", "none", "up", "average", "paeth", "adaptive", NULL};
 static const char *const PATH_PARAMS[] = {"uniform", "centripetal", "chordal", NULL};
 static const char *const AO_METHODS[] = {"hemisphere", "gtao", "off", NULL}; /* em_ao_method, off */
+static const char *const AO_RESOLUTIONS[] = {"full", "half", NULL}; /* em_ao_resolution */
+_Static_assert(sizeof(em_ao_resolution) == sizeof(int), "a CHOICE row stores an int");
 
 static int choice_count(const char *const *choices)
 {
@@ -362,6 +364,11 @@ const em_option em_options[] = {
      .help = "the AO method: the original hemisphere kernel (default\n"
              "for scenes) or horizon-based GTAO (default for models);\n"
              "off is --ssao off"},
+    {"ssao-resolution", 0, EM_OPT_CHOICE, RENDERS, O(frame.ao_resolution),
+     .choices = AO_RESOLUTIONS, .value_name = "full|half", .section = SHADING,
+     .scene_key = true,
+     .help = "AO at every pixel, or at half size per axis with a depth-\n"
+             "aware upsample (default full for scenes, half for models)"},
     {"ssao-samples", 0, EM_OPT_INT, RENDERS, O(renderer.ssao_samples), 1, EM_MAX_SSAO_SAMPLES,
      .value_name = "N", .section = SHADING, .show_default = true, .scene_key = true,
      .help = "hemisphere samples, 1-256"},

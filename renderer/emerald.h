@@ -64,6 +64,12 @@ typedef enum {
     EM_AO_GTAO,       /* horizon-based, cosine-weighted (gpu/ao_pass, shaders/gtao) */
 } em_ao_method;
 
+/* --ssao-resolution: the size the AO pass runs at. */
+typedef enum {
+    EM_AO_FULL, /* every pixel */
+    EM_AO_HALF, /* ceil(w/2) x ceil(h/2), then a depth-aware upsample that also denoises */
+} em_ao_resolution;
+
 /* Creation-time settings: they size the targets and the SSAO kernel. Zero: default. */
 typedef struct {
     int width, height; /* pixels; 0: EM_DEFAULT_WIDTH x EM_DEFAULT_HEIGHT */
@@ -82,6 +88,7 @@ typedef struct {
     em_aov view_aov;      /* shown by EM_MODE_VIEW */
     bool ssao;
     em_ao_method ao_method; /* when ssao is on */
+    em_ao_resolution ao_resolution;
     bool ssao_blur;
     float ssao_radius;
     float ssao_bias;

@@ -1,7 +1,9 @@
 // ao_denoise.frag: the depth-aware denoise of GTAO (renderer/ao_pass.h), run twice: along
 // x (u_step 1,0), then along y (0,1). Four taps (offsets -2..1) each way cover the 4x4
 // pattern of slice rotations once; a neighbour counts only when it lies near the pixel's
-// tangent plane, so AO never bleeds across a silhouette and leaves no halo.
+// tangent plane, so AO never bleeds across a silhouette and leaves no halo. At
+// --ssao-resolution half it runs on the half-size term (u_scale 2: texel q was made from
+// the G-buffer's texel 2q), before the upsample.
 in vec2 v_uv;
 layout(location = 0) out float out_occlusion;
 
@@ -12,6 +14,7 @@ layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 uniform vec3 u_camera_position;
 uniform vec3 u_camera_forward;
 uniform ivec2 u_step;
+uniform int u_scale; // 1, or 2 at half size
 
 // Tangent-plane distance allowed, as a fraction of the view depth.
 #define DENOISE_PLANE 0.02
@@ -19,19 +22,19 @@ uniform ivec2 u_step;
 void main()
 {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec4 world = texelFetch(g_position, pixel, 0);
+    vec4 world = texelFetch(g_position, pixel * u_scale, 0);
     if (world.w == 0.0) {
         out_occlusion = texelFetch(u_occlusion, pixel, 0).r;
         return;
     }
-    vec3 normal = texelFetch(g_normal_shininess, pixel, 0).xyz;
+    vec3 normal = texelFetch(g_normal_shininess, pixel * u_scale, 0).xyz;
     float tolerance = DENOISE_PLANE * dot(world.xyz - u_camera_position, u_camera_forward);
     ivec2 last = textureSize(u_occlusion, 0) - 1;
     float sum = texelFetch(u_occlusion, pixel, 0).r, weights = 1.0; // the pixel itself
     for (int k = 0; k < 3; k++) {
         int i = k - 2 + (k >> 1); // -2, -1, 1
         ivec2 q = clamp(pixel + u_step * i, ivec2(0), last);
-        vec4 other = texelFetch(g_position, q, 0);
+        vec4 other = texelFetch(g_position, q * u_scale, 0);
         float plane = abs(dot(normal, other.xyz - world.xyz));
         float w = other.w == 0.0 ? 0.0 : clamp(1.0 - plane / tolerance, 0.0, 1.0);
         sum += w * texelFetch(u_occlusion, q, 0).r;

@@ -19,7 +19,8 @@ uniform vec3 u_camera_up;
 uniform vec3 u_camera_forward;
 uniform float u_radius;
 uniform float u_pixel_scale; // pixels per world unit at view depth 1
-uniform vec2 u_size;
+uniform vec2 u_size; // the G-buffer's
+uniform int u_scale;  // 1, or 2 at half size: a fragment stands for G-buffer texel 2 x its own
 
 #define GTAO_SLICES 2
 #define GTAO_STEPS 4
@@ -110,13 +111,17 @@ float arc(float h, float n, float cos_n, float sin_n)
 
 void main()
 {
-    vec4 world = texelFetch(g_position, ivec2(gl_FragCoord.xy), 0);
+    // Positions are the G-buffer's pixels throughout; the rotation pattern tiles this
+    // pass's own pixels, so the upsample's 4 x 4 half-size texels cover it once.
+    ivec2 own = ivec2(gl_FragCoord.xy), pixel = own * u_scale;
+    vec2 centre = vec2(pixel) + 0.5;
+    vec4 world = texelFetch(g_position, pixel, 0);
     if (world.w == 0.0) {
         out_occlusion = 1.0;
         return;
     }
     vec3 p = world.xyz;
-    vec3 normal = normalize(texelFetch(g_normal_shininess, ivec2(gl_FragCoord.xy), 0).xyz);
+    vec3 normal = normalize(texelFetch(g_normal_shininess, pixel, 0).xyz);
     vec3 v = normalize(u_camera_position - p);
     float view_depth = dot(p - u_camera_position, u_camera_forward);
     Pixel px = Pixel((p - u_camera_position) / view_depth, view_depth, normal,
@@ -127,8 +132,7 @@ void main()
         out_occlusion = 1.0;
         return;
     }
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
-    int cell = (pixel.x & 3) + 4 * (pixel.y & 3);
+    int cell = (own.x & 3) + 4 * (own.y & 3);
     float rotation = (BAYER[cell] + 0.5) / 16.0;
     float jitter = fract(0.5 + float(cell) * 0.618034);
 
@@ -161,10 +165,10 @@ void main()
             float world_step = pixels / u_pixel_scale; // the ray's shift per unit of depth
             vec3 ray_offset = direction * world_step;
             float facing_offset = direction_facing * world_step;
-            cos_plus = max(cos_plus, horizon_cos(gl_FragCoord.xy + offset,
+            cos_plus = max(cos_plus, horizon_cos(centre + offset,
                                                  px.centre_ray + ray_offset,
                                                  centre_facing + facing_offset, px, low_plus));
-            cos_minus = max(cos_minus, horizon_cos(gl_FragCoord.xy - offset,
+            cos_minus = max(cos_minus, horizon_cos(centre - offset,
                                                    px.centre_ray - ray_offset,
                                                    centre_facing - facing_offset, px, low_minus));
         }

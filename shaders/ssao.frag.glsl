@@ -13,17 +13,22 @@ uniform vec3 u_kernel[EM_MAX_SSAO_SAMPLES];
 uniform int u_sample_count;
 uniform float u_radius;
 uniform float u_bias;
-uniform vec2 u_noise_scale; // screen size / 4: the 4x4 noise tiles across the screen
+uniform vec2 u_noise_scale; // this pass's size / 4: the 4x4 noise tiles across its pixels
+uniform int u_scale; // 1, or 2 at half size: a fragment stands for G-buffer texel 2 x its own
 
 void main()
 {
-    vec4 world = texture(g_position, v_uv);
+    // at full size v_uv itself, which keeps the original's bytes
+    vec2 uv = u_scale == 1 ? v_uv
+                           : (vec2(ivec2(gl_FragCoord.xy) * u_scale) + 0.5) /
+                                 vec2(textureSize(g_position, 0));
+    vec4 world = texture(g_position, uv);
     if (world.w == 0.0) {
         out_occlusion = 1.0;
         return;
     }
     vec3 position = (u_view * vec4(world.xyz, 1.0)).xyz;
-    vec3 normal = normalize(mat3(u_view) * texture(g_normal_shininess, v_uv).xyz);
+    vec3 normal = normalize(mat3(u_view) * texture(g_normal_shininess, uv).xyz);
     vec3 random = texture(u_noise, v_uv * u_noise_scale).xyz;
     vec3 tangent = random - normal * dot(random, normal);
     tangent = dot(tangent, tangent) > 1e-8 ? normalize(tangent)

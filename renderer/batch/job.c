@@ -158,6 +158,8 @@ void em_world_default_options(const em_world *world, em_render_options *options)
         float radius = world->model_radius;
         options->frame.ssao_radius = 0.15f * radius;
         options->frame.ao_method = EM_AO_GTAO; /* closer to ray-traced AO (issue 13) */
+        /* a quarter of GTAO's cost for a small error (bench/README.md, issue 13) */
+        options->frame.ao_resolution = EM_AO_HALF;
         options->frame.far_plane = fmaxf(options->frame.far_plane, 20.0f * radius);
         options->frame.near_plane = fminf(options->frame.near_plane, 0.01f * radius);
         /* the light rig's highlights go past 1: a lone model is not clipped (scenes

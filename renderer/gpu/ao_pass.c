@@ -1,4 +1,4 @@
-/* ao_pass: GTAO and its denoise (ao_pass.h). */
+/* ao_pass: GTAO, its denoise and the half-size path (ao_pass.h). */
 #include "ao_pass.h"
 
 #include <string.h>
@@ -6,15 +6,38 @@
 #include "gl_util.h"
 #include "programs.h"
 
+static int create_target(em_ao_target *t, int width, int height, const char *what,
+                         em_error *err)
+{
+    t->width = width;
+    t->height = height;
+    t->texture = em_gl_texture(GL_R16F, width, height);
+    glCreateFramebuffers(1, &t->fbo);
+    glNamedFramebufferTexture(t->fbo, GL_COLOR_ATTACHMENT0, t->texture, 0);
+    return em_gl_check_framebuffer(t->fbo, what, err);
+}
+
+static void destroy_target(em_ao_target *t)
+{
+    glDeleteFramebuffers(1, &t->fbo);
+    glDeleteTextures(1, &t->texture);
+}
+
+static int create_targets(em_ao_pass *pass, int width, int height, em_error *err)
+{
+    int low_width = (width + 1) / 2, low_height = (height + 1) / 2;
+    if (create_target(&pass->between, width, height, "AO denoise", err) ||
+        create_target(&pass->low, low_width, low_height, "half-size AO", err) ||
+        create_target(&pass->low_between, low_width, low_height, "half-size AO denoise", err) ||
+        create_target(&pass->low_denoised, low_width, low_height, "half-size AO denoised", err))
+        return -1;
+    return 0;
+}
+
 int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_error *err)
 {
     memset(pass, 0, sizeof *pass);
-    pass->width = width;
-    pass->height = height;
-    pass->half_texture = em_gl_texture(GL_R16F, width, height);
-    glCreateFramebuffers(1, &pass->half_fbo);
-    glNamedFramebufferTexture(pass->half_fbo, GL_COLOR_ATTACHMENT0, pass->half_texture, 0);
-    if (em_gl_check_framebuffer(pass->half_fbo, "GTAO denoise", err))
+    if (create_targets(pass, width, height, err))
         return -1;
     const char *screen = "fullscreen.vert.glsl";
     if (!(pass->gtao = em_gl_program(screen, "gtao.frag.glsl", NULL, err)))
@@ -26,11 +49,17 @@ int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_error *err)
     pass->gtao_radius = glGetUniformLocation(pass->gtao, "u_radius");
     pass->gtao_pixel_scale = glGetUniformLocation(pass->gtao, "u_pixel_scale");
     pass->gtao_size = glGetUniformLocation(pass->gtao, "u_size");
+    pass->gtao_scale = glGetUniformLocation(pass->gtao, "u_scale");
     if (!(pass->denoise = em_gl_program(screen, "ao_denoise.frag.glsl", NULL, err)))
         return -1;
     pass->denoise_camera_position = glGetUniformLocation(pass->denoise, "u_camera_position");
     pass->denoise_camera_forward = glGetUniformLocation(pass->denoise, "u_camera_forward");
     pass->denoise_step = glGetUniformLocation(pass->denoise, "u_step");
+    pass->denoise_scale = glGetUniformLocation(pass->denoise, "u_scale");
+    if (!(pass->upsample = em_gl_program(screen, "ao_upsample.frag.glsl", NULL, err)))
+        return -1;
+    pass->upsample_camera_position = glGetUniformLocation(pass->upsample, "u_camera_position");
+    pass->upsample_camera_forward = glGetUniformLocation(pass->upsample, "u_camera_forward");
     return 0;
 }
 
@@ -38,19 +67,32 @@ void em_ao_pass_destroy(em_ao_pass *pass)
 {
     glDeleteProgram(pass->gtao);
     glDeleteProgram(pass->denoise);
-    glDeleteFramebuffers(1, &pass->half_fbo);
-    glDeleteTextures(1, &pass->half_texture);
+    glDeleteProgram(pass->upsample);
+    destroy_target(&pass->between);
+    destroy_target(&pass->low);
+    destroy_target(&pass->low_between);
+    destroy_target(&pass->low_denoised);
     memset(pass, 0, sizeof *pass);
 }
 
-static void draw_fullscreen(const em_ao_targets *t, GLuint fbo)
+static void draw_fullscreen(const em_ao_targets *t, em_ao_target into)
 {
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glViewport(0, 0, t->width, t->height);
+    glBindFramebuffer(GL_FRAMEBUFFER, into.fbo);
+    glViewport(0, 0, into.width, into.height);
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
     glBindVertexArray(t->empty_vertex_array);
     glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+static em_ao_target full_size(const em_ao_targets *t, GLuint fbo)
+{
+    return (em_ao_target){fbo, 0, t->width, t->height};
+}
+
+em_ao_target em_ao_pass_output(const em_ao_pass *pass, const em_ao_targets *t, bool half)
+{
+    return half ? pass->low : (em_ao_target){t->raw_fbo, t->raw_texture, t->width, t->height};
 }
 
 /* The camera's axes in world space: the rows of the view matrix (cglm: [column][row]). */
@@ -64,7 +106,7 @@ static void camera_axes(const em_camera *camera, float right[3], float up[3], fl
 }
 
 void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
-                     float radius)
+                     float radius, bool half)
 {
     float right[3], up[3], forward[3];
     camera_axes(camera, right, up, forward);
@@ -74,27 +116,55 @@ void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *t, const em_ca
     glUniform3fv(pass->gtao_camera_up, 1, up);
     glUniform3fv(pass->gtao_camera_forward, 1, forward);
     glUniform1f(pass->gtao_radius, radius);
-    /* pixels per world unit at view depth 1 */
+    /* pixels per world unit at view depth 1, in G-buffer pixels at either size */
     glUniform1f(pass->gtao_pixel_scale, camera->projection[1][1] * 0.5f * (float)t->height);
     glUniform2f(pass->gtao_size, (float)t->width, (float)t->height);
+    glUniform1i(pass->gtao_scale, half ? 2 : 1);
     glBindTextureUnit(EM_UNIT_POSITION, t->position_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
-    draw_fullscreen(t, t->raw_fbo);
+    draw_fullscreen(t, em_ao_pass_output(pass, t, half));
 }
 
-void em_ao_pass_denoise(const em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera)
+/* The 2x2 upsample of a low target into a full-size one. */
+static void upsample(const em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
+                     GLuint from, GLuint into_fbo)
 {
     float right[3], up[3], forward[3];
     camera_axes(camera, right, up, forward);
+    glUseProgram(pass->upsample);
+    glUniform3fv(pass->upsample_camera_position, 1, camera->position);
+    glUniform3fv(pass->upsample_camera_forward, 1, forward);
+    glBindTextureUnit(EM_UNIT_POSITION, t->position_texture);
+    glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
+    glBindTextureUnit(EM_UNIT_AO, from);
+    draw_fullscreen(t, full_size(t, into_fbo));
+}
+
+void em_ao_pass_denoise(const em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
+                        bool half)
+{
+    float right[3], up[3], forward[3];
+    camera_axes(camera, right, up, forward);
+    em_ao_target between = half ? pass->low_between : pass->between;
+    em_ao_target into = half ? pass->low_denoised : full_size(t, t->denoised_fbo);
     glUseProgram(pass->denoise);
     glUniform3fv(pass->denoise_camera_position, 1, camera->position);
     glUniform3fv(pass->denoise_camera_forward, 1, forward);
+    glUniform1i(pass->denoise_scale, half ? 2 : 1);
     glUniform2i(pass->denoise_step, 1, 0);
     glBindTextureUnit(EM_UNIT_POSITION, t->position_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
-    glBindTextureUnit(EM_UNIT_AO, t->raw_texture);
-    draw_fullscreen(t, pass->half_fbo);
+    glBindTextureUnit(EM_UNIT_AO, half ? pass->low.texture : t->raw_texture);
+    draw_fullscreen(t, between);
     glUniform2i(pass->denoise_step, 0, 1);
-    glBindTextureUnit(EM_UNIT_AO, pass->half_texture);
-    draw_fullscreen(t, t->denoised_fbo);
+    glBindTextureUnit(EM_UNIT_AO, between.texture);
+    draw_fullscreen(t, into);
+    if (half)
+        upsample(pass, t, camera, pass->low_denoised.texture, t->denoised_fbo);
+}
+
+void em_ao_pass_upsample_raw(const em_ao_pass *pass, const em_ao_targets *t,
+                             const em_camera *camera)
+{
+    upsample(pass, t, camera, pass->low.texture, t->raw_fbo);
 }

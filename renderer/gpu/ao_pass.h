@@ -1,4 +1,5 @@
-/* ao_pass: the horizon-based ambient occlusion of `--ao gtao` (issue 13), in the manner
+/* ao_pass: the horizon-based ambient occlusion of `--ao gtao` (issue 13), and the
+ * half-size path of either method (`--ssao-resolution half`, issue 12). GTAO, in the manner
  * of Jimenez et al. 2016 ("Practical Real-Time Strategies for Accurate Indirect
  * Occlusion") and XeGTAO: per pixel a few slices through the view direction, a
  * screen-space horizon search to the radius on both sides, the cosine-weighted
@@ -6,10 +7,17 @@
  * behind each surface in front), then a depth-aware 4x4 denoise (4 taps along x, then 4
  * along y) that never mixes surfaces.
  *
- * Owns its two programs (shaders/gtao.frag.glsl, shaders/ao_denoise.frag.glsl) and the
- * denoise's intermediate target. It writes
- * the same targets as the hemisphere SSAO (raw and blurred AO), so the lighting pass and
- * the ssao / ssao-raw AOVs take whichever method ran. */
+ * At half size the AO pass (GTAO or the hemisphere's) runs at ceil(w/2) x ceil(h/2)
+ * into this module's low targets, each texel q from the G-buffer's texel 2q; the
+ * depth-aware denoise runs there too (a quarter of the pixels), and one full-size pass
+ * (shaders/ao_upsample.frag.glsl) brings the term back with the 2x2 nearest texels that
+ * lie on the pixel's surface. A 4x4 upsample that also blurred was measured at twice
+ * the cost of denoise + 2x2 upsample (bench/README.md), hence the split.
+ *
+ * Owns its programs (gtao, ao_denoise, ao_upsample), the denoise's intermediate targets
+ * and the low targets. It writes the same targets as the full-size hemisphere SSAO (raw
+ * and blurred AO), so the lighting pass and the ssao / ssao-raw AOVs take whichever
+ * method and size ran. */
 #ifndef EM_AO_PASS_H
 #define EM_AO_PASS_H
 
@@ -19,14 +27,24 @@
 #include "camera.h"
 #include "error.h"
 
+/* One single-channel target of the pass. */
+typedef struct {
+    GLuint fbo, texture;
+    int width, height;
+} em_ao_target;
+
 typedef struct {
     GLuint gtao;
     GLint gtao_camera_position, gtao_camera_right, gtao_camera_up, gtao_camera_forward,
-        gtao_radius, gtao_pixel_scale, gtao_size;
+        gtao_radius, gtao_pixel_scale, gtao_size, gtao_scale;
     GLuint denoise;
-    GLint denoise_camera_position, denoise_camera_forward, denoise_step;
-    GLuint half_fbo, half_texture; /* the denoise along x, before the one along y */
-    int width, height;
+    GLint denoise_camera_position, denoise_camera_forward, denoise_step, denoise_scale;
+    GLuint upsample;
+    GLint upsample_camera_position, upsample_camera_forward;
+    em_ao_target between;     /* the full-size denoise along x, before the one along y */
+    em_ao_target low;         /* the half-size AO term */
+    em_ao_target low_between; /* its denoise along x */
+    em_ao_target low_denoised;
 } em_ao_pass;
 
 /* What the pass reads and writes; all at width x height. */
@@ -38,16 +56,25 @@ typedef struct {
     GLuint empty_vertex_array;
 } em_ao_targets;
 
-/* Builds the programs and the pass's own target of width x height. */
+/* Builds the programs and the pass's own targets for a G-buffer of width x height. */
 int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_error *err);
 void em_ao_pass_destroy(em_ao_pass *pass);
 
-/* GTAO to `radius` world units into raw_fbo (the SSAO pass's slot). */
-void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *targets,
-                     const em_camera *camera, float radius);
+/* Where an AO pass draws: raw_fbo at full size, the low target at half size. */
+em_ao_target em_ao_pass_output(const em_ao_pass *pass, const em_ao_targets *targets, bool half);
 
-/* The denoise of raw_texture into denoised_fbo (the blur pass's slot). */
+/* GTAO to `radius` world units into em_ao_pass_output (the SSAO pass's slot). */
+void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *targets,
+                     const em_camera *camera, float radius, bool half);
+
+/* The denoise of raw_texture into denoised_fbo (the blur pass's slot), or at half size of
+ * the low target, brought to full size into denoised_fbo. */
 void em_ao_pass_denoise(const em_ao_pass *pass, const em_ao_targets *targets,
-                        const em_camera *camera);
+                        const em_camera *camera, bool half);
+
+/* Half size: the low target, not denoised, brought to full size into raw_fbo (the blur
+ * pass without blur; the ssao-raw AOV). */
+void em_ao_pass_upsample_raw(const em_ao_pass *pass, const em_ao_targets *targets,
+                             const em_camera *camera);
 
 #endif

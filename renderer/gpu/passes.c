@@ -113,20 +113,27 @@ static void begin_surface_pass(const em_pipeline *p, GLuint fbo, int color_count
     glDisable(GL_CULL_FACE); /* open meshes (planes, walls) are seen from both sides */
 }
 
-/* A full-screen pass over a render target (render size) or a file-size one (--ssaa). */
-static void fullscreen_pass_sized(GLuint fbo, GLuint program, const em_pipeline *p,
-                                  bool file_size)
+/* A full-screen pass over a target of width x height. */
+static void fullscreen_pass_into(GLuint fbo, GLuint program, const em_pipeline *p, int width,
+                                 int height)
 {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    if (file_size)
-        glViewport(0, 0, p->out_width, p->out_height);
-    else
-        glViewport(0, 0, p->width, p->height);
+    glViewport(0, 0, width, height);
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
     glUseProgram(program);
     glBindVertexArray(p->empty_vertex_array);
     glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+/* A full-screen pass over a render target (render size) or a file-size one (--ssaa). */
+static void fullscreen_pass_sized(GLuint fbo, GLuint program, const em_pipeline *p,
+                                  bool file_size)
+{
+    if (file_size)
+        fullscreen_pass_into(fbo, program, p, p->out_width, p->out_height);
+    else
+        fullscreen_pass_into(fbo, program, p, p->width, p->height);
 }
 
 static void fullscreen_pass(GLuint fbo, GLuint program, const em_pipeline *p)
@@ -214,6 +221,11 @@ static em_ao_targets ao_targets(const em_pipeline *p)
                            p->ao_fbo, p->ao_texture, p->blur_fbo, p->empty_vertex_array};
 }
 
+static bool ao_half(const em_frame_params *params)
+{
+    return params->ao_resolution == EM_AO_HALF;
+}
+
 static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     const em_frame_params *params = in->params;
@@ -224,9 +236,12 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     }
     if (params->ao_method == EM_AO_GTAO) {
         em_ao_targets targets = ao_targets(p);
-        em_ao_pass_gtao(&p->ao_pass, &targets, &in->state->camera, params->ssao_radius);
+        em_ao_pass_gtao(&p->ao_pass, &targets, &in->state->camera, params->ssao_radius,
+                        ao_half(params));
         return;
     }
+    em_ao_targets targets = ao_targets(p);
+    em_ao_target into = em_ao_pass_output(&p->ao_pass, &targets, ao_half(params));
     const em_programs *g = &p->programs;
     const em_camera *camera = &in->state->camera;
     glUseProgram(g->ssao);
@@ -236,23 +251,32 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     glUniform1i(g->ssao_sample_count, p->kernel_samples);
     glUniform1f(g->ssao_radius, params->ssao_radius);
     glUniform1f(g->ssao_bias, params->ssao_bias);
-    glUniform2f(g->ssao_noise_scale, p->width / (float)EM_SSAO_NOISE_SIZE,
-                p->height / (float)EM_SSAO_NOISE_SIZE);
+    glUniform2f(g->ssao_noise_scale, into.width / (float)EM_SSAO_NOISE_SIZE,
+                into.height / (float)EM_SSAO_NOISE_SIZE);
+    glUniform1i(g->ssao_scale, ao_half(params) ? 2 : 1);
     glBindTextureUnit(EM_UNIT_POSITION, p->position_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, p->normal_texture);
     glBindTextureUnit(EM_UNIT_NOISE, p->noise_texture);
-    fullscreen_pass(p->ao_fbo, g->ssao, p);
+    fullscreen_pass_into(into.fbo, g->ssao, p, into.width, into.height);
 }
 
+/* At half size the term comes back to full size here: denoised, or (blur off) raw. */
 static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
 {
+    em_ao_targets targets = ao_targets(p);
+    if (ao_half(in->params)) {
+        if (in->params->ssao_blur)
+            em_ao_pass_denoise(&p->ao_pass, &targets, &in->state->camera, true);
+        else
+            em_ao_pass_upsample_raw(&p->ao_pass, &targets, &in->state->camera);
+        return;
+    }
     if (!in->params->ssao_blur) {
         glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, OPEN);
         return;
     }
     if (in->params->ao_method == EM_AO_GTAO) {
-        em_ao_targets targets = ao_targets(p);
-        em_ao_pass_denoise(&p->ao_pass, &targets, &in->state->camera);
+        em_ao_pass_denoise(&p->ao_pass, &targets, &in->state->camera, false);
         return;
     }
     glBindTextureUnit(EM_UNIT_AO, p->ao_texture);
@@ -356,10 +380,21 @@ static void resolve_pass(em_pipeline *p, const em_pass_inputs *in)
     resolve_into(p, in, false);
 }
 
+/* At half size with the blur on, the raw term is brought to full size only for its AOV. */
+static void upsample_raw_for(em_pipeline *p, em_aov aov, const em_frame_state *state,
+                             const em_frame_params *params)
+{
+    if (aov != EM_AOV_SSAO_RAW || !params->ssao || !ao_half(params) || !params->ssao_blur)
+        return;
+    em_ao_targets targets = ao_targets(p);
+    em_ao_pass_upsample_raw(&p->ao_pass, &targets, &state->camera);
+}
+
 void em_pass_draw_aov(em_pipeline *p, em_aov aov, bool visualise, const em_frame_state *state,
                       const em_frame_params *params)
 {
     const em_programs *g = &p->programs;
+    upsample_raw_for(p, aov, state, params);
     glUseProgram(g->buffer);
     glUniform1i(g->buffer_which, (int)aov);
     glUniform1i(g->buffer_visualise, visualise);

@@ -91,6 +91,7 @@ static int build_screen_programs(em_programs *p, em_error *err)
     p->ssao_radius = uniform(p->ssao, "u_radius");
     p->ssao_bias = uniform(p->ssao, "u_bias");
     p->ssao_noise_scale = uniform(p->ssao, "u_noise_scale");
+    p->ssao_scale = uniform(p->ssao, "u_scale");
     if (!(p->blur = em_gl_program(screen, "blur.frag.glsl", NULL, err)))
         return -1;
     if (!(p->lighting = em_gl_compute_program("lighting.comp.glsl", SHADING_LIBRARY, err)))

@@ -33,7 +33,7 @@ typedef struct {
 
     GLuint ssao;
     GLint ssao_view, ssao_focal, ssao_kernel, ssao_sample_count, ssao_radius, ssao_bias,
-        ssao_noise_scale;
+        ssao_noise_scale, ssao_scale;
 
     GLuint blur;
 
