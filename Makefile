@@ -103,6 +103,10 @@ $(BUILD)/tests/test_ao: tests/unit/test_ao.c $(AO_OBJ) $(CLI_LIB_OBJ) $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests -Itests/ao $(LDFLAGS) -o $@ $(filter %.c %.o %.a,$^) $(LDLIBS)
 
+$(BUILD)/tests/test_ao_resolution: tests/unit/test_ao_resolution.c $(AO_OBJ) $(CLI_LIB_OBJ) $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests -Itests/ao $(LDFLAGS) -o $@ $(filter %.c %.o %.a,$^) $(LDLIBS)
+
 $(BUILD)/ao_check: tests/ao/ao_check.c $(AO_OBJ) $(LIB)
 	$(CC) $(CPPFLAGS) $(CFLAGS) -Itests/ao $(LDFLAGS) -o $@ $(filter %.c %.o %.a,$^) $(LDLIBS)
 

@@ -367,8 +367,9 @@ const em_option em_options[] = {
     {"ssao-resolution", 0, EM_OPT_CHOICE, RENDERS, O(frame.ao_resolution),
      .choices = AO_RESOLUTIONS, .value_name = "full|half", .section = SHADING,
      .scene_key = true,
-     .help = "AO at every pixel, or at half size per axis with a depth-\n"
-             "aware upsample (default full for scenes, half for models)"},
+     .help = "AO at every pixel, or at half size\n"
+             "per axis and brought back by a depth-aware upsample\n"
+             "(default full for scenes, half for models)"},
     {"ssao-samples", 0, EM_OPT_INT, RENDERS, O(renderer.ssao_samples), 1, EM_MAX_SSAO_SAMPLES,
      .value_name = "N", .section = SHADING, .show_default = true, .scene_key = true,
      .help = "hemisphere samples, 1-256"},

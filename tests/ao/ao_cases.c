@@ -16,14 +16,20 @@ const int AO_CASE_COUNT = sizeof AO_CASES / sizeof AO_CASES[0];
 int ao_case_render(const ao_case *c, const char *method, int width, int height,
                    const char *folder, ao_gbuffer *g)
 {
+    return ao_case_render_at(c, method, "full", width, height, folder, g);
+}
+
+int ao_case_render_at(const ao_case *c, const char *method, const char *resolution, int width,
+                      int height, const char *folder, ao_gbuffer *g)
+{
     const char *emerald = getenv("EMERALD");
     char path[1024], command[4096];
-    snprintf(path, sizeof path, "%s/ao-%s.exr", folder, method);
+    snprintf(path, sizeof path, "%s/ao-%s-%s.exr", folder, method, resolution);
     snprintf(command, sizeof command,
-             "'%s' render '%s' -f %ld -s %dx%d --ao %s --ssao-radius %g -q --exr-float "
-             "--aov position,normal,depth,ssao,ssao-raw -o '%s'",
+             "'%s' render '%s' -f %ld -s %dx%d --ao %s --ssao-resolution %s --ssao-radius %g "
+             "-q --exr-float --aov position,normal,depth,ssao,ssao-raw -o '%s'",
              emerald && *emerald ? emerald : "./emerald", c->scene, c->frame, width, height,
-             method, (double)c->radius, path);
+             method, resolution, (double)c->radius, path);
     int status = system(command);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         fprintf(stderr, "ao_cases: failed: %s\n", command);

@@ -21,6 +21,10 @@ extern const int AO_CASE_COUNT;
 int ao_case_render(const ao_case *c, const char *method, int width, int height,
                    const char *folder, ao_gbuffer *g);
 
+/* The same with --ssao-resolution `resolution` (full or half). */
+int ao_case_render_at(const ao_case *c, const char *method, const char *resolution, int width,
+                      int height, const char *folder, ao_gbuffer *g);
+
 /* The case's triangles and the reference image of g (width * height floats). */
 int ao_case_reference(const ao_case *c, const ao_gbuffer *g, int rays, float *reference);
 

@@ -38,7 +38,10 @@ int main(int argc, char **argv)
 {
     int width = argc > 3 ? atoi(argv[1]) : 320, height = argc > 3 ? atoi(argv[2]) : 180;
     int rays = argc > 3 ? atoi(argv[3]) : 512;
-    static const char *const methods[] = {"hemisphere", "gtao"};
+    /* method, --ssao-resolution, the row's name */
+    static const char *const methods[][3] = {
+        {"hemisphere", "full", "hemisphere"}, {"gtao", "full", "gtao"}, {"gtao", "half", "gtao half"}};
+    const int method_count = sizeof methods / sizeof methods[0];
     char folder[] = "/tmp/emerald-ao-check-XXXXXX";
     if (!mkdtemp(folder))
         return 4;
@@ -51,9 +54,10 @@ int main(int argc, char **argv)
         float *reference = malloc(sizeof(float) * (size_t)width * (size_t)height);
         char name[128];
         snprintf(name, sizeof name, "%s (%g)", AO_CASES[c].name, (double)AO_CASES[c].radius);
-        for (int m = 0; m < 2 && !rc; m++) {
+        for (int m = 0; m < method_count && !rc; m++) {
             ao_gbuffer g;
-            if (!reference || ao_case_render(&AO_CASES[c], methods[m], width, height, folder, &g)) {
+            if (!reference || ao_case_render_at(&AO_CASES[c], methods[m][0], methods[m][1], width,
+                                                height, folder, &g)) {
                 rc = 1;
                 break;
             }
@@ -62,12 +66,13 @@ int main(int argc, char **argv)
             ao_metrics metrics;
             if (!rc) {
                 ao_measure(&g, reference, false, AO_CASES[c].radius, &metrics);
-                row(name, methods[m], &metrics);
+                row(name, methods[m][2], &metrics);
                 if (m == 0)
                     dump(AO_CASES[c].name, "reference", reference, width, height);
-                dump(AO_CASES[c].name, methods[m], g.ao, width, height);
-                char raw_name[64];
-                snprintf(raw_name, sizeof raw_name, "%s-raw", methods[m]);
+                char dump_name[64], raw_name[64];
+                snprintf(dump_name, sizeof dump_name, "%s-%s", methods[m][0], methods[m][1]);
+                dump(AO_CASES[c].name, dump_name, g.ao, width, height);
+                snprintf(raw_name, sizeof raw_name, "%s-raw", dump_name);
                 dump(AO_CASES[c].name, raw_name, g.ao_raw, width, height);
             }
             ao_gbuffer_free(&g);

@@ -381,7 +381,7 @@ void ao_gbuffer_free(ao_gbuffer *g)
 
 /* ---------------------------------------------------------------- metrics */
 
-static bool beside_nearer_silhouette(const ao_gbuffer *g, int x, int y, float radius)
+bool ao_beside_nearer_silhouette(const ao_gbuffer *g, int x, int y, float radius)
 {
     int i = y * g->width + x;
     float depth = g->depth[i];
@@ -427,7 +427,7 @@ void ao_measure(const ao_gbuffer *g, const float *reference, bool raw, float rad
                 m->crease_pixels++;
                 crease_sum += e;
             }
-            if (r > AO_OPEN_ABOVE && beside_nearer_silhouette(g, x, y, radius)) {
+            if (r > AO_OPEN_ABOVE && ao_beside_nearer_silhouette(g, x, y, radius)) {
                 m->halo_pixels++;
                 halo_sum += e;
             }

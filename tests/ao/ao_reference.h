@@ -77,4 +77,7 @@ typedef struct {
 void ao_measure(const ao_gbuffer *g, const float *reference, bool raw, float radius,
                 ao_metrics *m);
 
+/* Whether pixel (x, y) of g is beside a nearer silhouette, as ao_measure decides it. */
+bool ao_beside_nearer_silhouette(const ao_gbuffer *g, int x, int y, float radius);
+
 #endif
