@@ -62,4 +62,29 @@ ok $? "the ssao AOVs carry the method that ran"
 "$EMERALD" render --help >help.txt
 like help.txt '[-]-ao hemisphere[|]gtao[|]off' "--help names --ao"
 
+# --ssao-resolution full|half (issue 12): how close half is to full is test_ao_resolution's
+is_exit 2 "--ssao-resolution quarter" -- "$EMERALD" render "$DEMO" --ssao-resolution quarter -o "$tmp/u.png"
+like "$ERR" '^emerald: error: --ssao-resolution: expected one of full, half, found "quarter"' \
+    "--ssao-resolution quarter: message"
+printf '[render]\nssao_resolution low\n[models]\n%s 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n' \
+    "$REPO_ROOT/scenes/demo/crate.obj" >"$tmp/bad-resolution.txt"
+is_exit 3 "[render] ssao_resolution low" -- "$EMERALD" render "$tmp/bad-resolution.txt" -o "$tmp/u.png"
+like "$ERR" "^emerald: error: $tmp/bad-resolution.txt:2:17: ssao_resolution: expected one of full, half, found \"low\"" \
+    "[render] ssao_resolution low: FILE:LINE:COL message"
+render "$DEMO" --ssao-resolution full -o full.png && same default.png full.png &&
+    render "$DEMO" --ssao-resolution half -o half.png && ! same half.png full.png
+ok $? "a scene's default is --ssao-resolution full; half renders another AO"
+sed 's/^\[render\]$/[render]\nssao_resolution half/' "$DEMO" >scene-half.txt
+render scene-half.txt $ROOT -o scene-half.png && same scene-half.png half.png &&
+    render scene-half.txt $ROOT --ssao-resolution full -o scene-full.png && same scene-full.png full.png
+ok $? "[render] ssao_resolution half is --ssao-resolution half, and the command line overrides it"
+render "$MODEL" --ssao-resolution half -o model-half.png && same model.png model-half.png &&
+    render "$MODEL" --ssao-resolution full -o model-full.png && ! same model.png model-full.png
+ok $? "a model file's default is --ssao-resolution half"
+"$EMERALD" render "$DEMO" -q -s 63x35 --ssao-resolution half --ao hemisphere --aov ssao,ssao-raw \
+    --exr-float -o odd.exr && "$EMERALD" render "$DEMO" -q -s 63x35 --ssao-resolution half --ao gtao \
+    --ssao-blur off --aov ssao-raw -o odd.png
+ok $? "half resolution renders an odd size (ceil(w/2) x ceil(h/2)), AOVs and blur off included"
+like help.txt '[-]-ssao-resolution full[|]half' "--help names --ssao-resolution"
+
 done_testing
