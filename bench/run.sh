@@ -8,11 +8,13 @@
 #   (c) 1024 lights / 1 light (bench/lights.txt, --light-cutoff 0.004)
 #   (d) resident memory after 1000 frames / after 10
 #   (e) the AO passes (AO + blur or denoise, --timings-sync) of --ao gtao / of the
-#       16-sample --ao hemisphere, on the demo
+#       16-sample --ao hemisphere, on the demo, at full resolution; and
+#       (e2) gtao at --ssao-resolution half / the 16-sample hemisphere at full (issue 13's
+#       cost target), (e3) hemisphere half / hemisphere full (issue 12)
 #   (f) PNG encode time and size of the default filter (sub) / libpng's adaptive one and
 #       / no filter (issue "Faster than every peer", item 4)
 # at 1280x720 on the demo and on bench/spider.txt (../shared/models). Targets:
-# (a) <= 4, (b) <= 1.25, (c) <= 3, (d) <= 1.05, (e) <= 1.
+# (a) <= 4, (b) <= 1.25, (c) <= 3, (d) <= 1.05, (e) <= 1, (e2) <= 1.
 # BENCH_MEMORY_SIZE (default 1280x720) and BENCH_MEMORY_FRAMES (default 1000) size (d).
 set -eu
 cd "$(dirname "$0")/.."
@@ -79,12 +81,34 @@ bench_scene() {
 }
 
 # ms of the AO passes (median AO pass + median blur pass) of 9 demo frames, --ao $1
+# --ssao-resolution $2 (default full)
 ao_ms() {
+    csv="$work/ao-$1-${2:-full}.csv"
     "$EMERALD" render scenes/demo.txt -q -s $SIZE -f 0-8 --no-write --timings-sync \
-        --ao "$1" --ssao-samples 16 --timings "$work/ao-$1.csv" -o "$work/ao/f_#.png"
-    awk -v a="$(median "$work/ao-$1.csv" ssao_ms)" -v b="$(median "$work/ao-$1.csv" blur_ms)" \
+        --ao "$1" --ssao-resolution "${2:-full}" --ssao-samples 16 --timings "$csv" \
+        -o "$work/ao/f_#.png"
+    awk -v a="$(median "$csv" ssao_ms)" -v b="$(median "$csv" blur_ms)" \
         'BEGIN { printf "%.1f", a + b }'
 }
+
+# (e), (e2), (e3): the AO lines, alone with BENCH_AO_ONLY=1
+ao_lines() {
+    hemisphere=$(ao_ms hemisphere)
+    gtao=$(ao_ms gtao)
+    gtao_half=$(ao_ms gtao half)
+    hemisphere_half=$(ao_ms hemisphere half)
+    e=$(ratio "$gtao" "$hemisphere")
+    e2=$(ratio "$gtao_half" "$hemisphere")
+    e3=$(ratio "$hemisphere_half" "$hemisphere")
+    echo "demo (e) AO passes gtao / hemisphere-16: $e ($gtao ms / $hemisphere ms; $(verdict "$e" 1) <= 1)"
+    echo "demo (e2) AO passes gtao half / hemisphere-16 full: $e2 ($gtao_half ms / $hemisphere ms; $(verdict "$e2" 1) <= 1)"
+    echo "demo (e3) AO passes hemisphere-16 half / full: $e3 ($hemisphere_half ms / $hemisphere ms)"
+}
+
+if [ "${BENCH_AO_ONLY:-0}" = 1 ]; then
+    ao_lines
+    exit 0
+fi
 
 # (f): encode ms (median of 10 frames) and bytes of frame 9 for each filter
 png_filters() {
@@ -110,10 +134,7 @@ png_filters() {
         --set lights=1,1024 --csv "$work/lights.csv" -q
     c=$(ratio "$(sweep_median "$work/lights.csv" 1024)" "$(sweep_median "$work/lights.csv" 1)")
     echo "lights (c) 1024 lights / 1 light:       $c ($(verdict "$c" 3) <= 3)"
-    hemisphere=$(ao_ms hemisphere)
-    gtao=$(ao_ms gtao)
-    e=$(ratio "$gtao" "$hemisphere")
-    echo "demo (e) AO passes gtao / hemisphere-16: $e ($gtao ms / $hemisphere ms; $(verdict "$e" 1) <= 1)"
+    ao_lines
     png_filters
     echo
     echo "per-pass medians (ms) of the demo, render-only:"

@@ -69,7 +69,7 @@ int main(int argc, char **argv)
                 row(name, methods[m][2], &metrics);
                 if (m == 0)
                     dump(AO_CASES[c].name, "reference", reference, width, height);
-                char dump_name[64], raw_name[64];
+                char dump_name[64], raw_name[80];
                 snprintf(dump_name, sizeof dump_name, "%s-%s", methods[m][0], methods[m][1]);
                 dump(AO_CASES[c].name, dump_name, g.ao, width, height);
                 snprintf(raw_name, sizeof raw_name, "%s-raw", dump_name);
