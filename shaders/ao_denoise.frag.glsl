@@ -5,7 +5,8 @@
 // --ssao-resolution half it runs on the half-size term (u_scale 2: texel q was made from
 // the G-buffer's texel 2q), before the upsample.
 in vec2 v_uv;
-layout(location = 0) out float out_occlusion;
+// AO, and the view depth (0: background) for the half-size upsample (as gtao.frag)
+layout(location = 0) out vec2 out_occlusion;
 
 layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
 layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
@@ -24,11 +25,12 @@ void main()
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec4 world = texelFetch(g_position, pixel * u_scale, 0);
     if (world.w == 0.0) {
-        out_occlusion = texelFetch(u_occlusion, pixel, 0).r;
+        out_occlusion = vec2(texelFetch(u_occlusion, pixel, 0).r, 0.0);
         return;
     }
     vec3 normal = texelFetch(g_normal_shininess, pixel * u_scale, 0).xyz;
-    float tolerance = DENOISE_PLANE * dot(world.xyz - u_camera_position, u_camera_forward);
+    float depth = dot(world.xyz - u_camera_position, u_camera_forward);
+    float tolerance = DENOISE_PLANE * depth;
     ivec2 last = textureSize(u_occlusion, 0) - 1;
     float sum = texelFetch(u_occlusion, pixel, 0).r, weights = 1.0; // the pixel itself
     for (int k = 0; k < 3; k++) {
@@ -40,5 +42,5 @@ void main()
         sum += w * texelFetch(u_occlusion, q, 0).r;
         weights += w;
     }
-    out_occlusion = sum / weights;
+    out_occlusion = vec2(sum / weights, depth);
 }

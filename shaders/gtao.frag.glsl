@@ -8,7 +8,9 @@
 // closed form. Everything is done in world space: the slice direction on screen is a
 // world direction along the camera's right and up axes.
 in vec2 v_uv;
-layout(location = 0) out float out_occlusion;
+// AO, and the view depth (0: background) that the half-size upsample tests texels by; a
+// full-size target keeps only the AO
+layout(location = 0) out vec2 out_occlusion;
 
 layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
 layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
@@ -117,7 +119,7 @@ void main()
     vec2 centre = vec2(pixel) + 0.5;
     vec4 world = texelFetch(g_position, pixel, 0);
     if (world.w == 0.0) {
-        out_occlusion = 1.0;
+        out_occlusion = vec2(1.0, 0.0);
         return;
     }
     vec3 p = world.xyz;
@@ -129,7 +131,7 @@ void main()
     float centre_facing = dot(px.centre_ray, normal);
     float radius_pixels = u_radius * u_pixel_scale / view_depth;
     if (radius_pixels < GTAO_MIN_PIXELS) {
-        out_occlusion = 1.0;
+        out_occlusion = vec2(1.0, view_depth);
         return;
     }
     int cell = (own.x & 3) + 4 * (own.y & 3);
@@ -178,5 +180,5 @@ void main()
                       (arc(h_plus, n, cos_n, sin_n) + arc(h_minus, n, cos_n, sin_n));
         open += projected_length * (cos_n + n * sin_n);
     }
-    out_occlusion = open > 0.0 ? clamp(visibility / open, 0.0, 1.0) : 1.0;
+    out_occlusion = vec2(open > 0.0 ? clamp(visibility / open, 0.0, 1.0) : 1.0, view_depth);
 }

@@ -1,7 +1,9 @@
 // ssao.frag: normal-oriented hemisphere SSAO (the original's algorithm) in view space,
 // from the world-space G-buffer. Output 1 = open, 0 = fully occluded.
 in vec2 v_uv;
-layout(location = 0) out float out_occlusion;
+// AO, and the view depth (0: background) that the half-size upsample tests texels by; a
+// full-size target keeps only the AO
+layout(location = 0) out vec2 out_occlusion;
 
 layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
 layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
@@ -24,7 +26,7 @@ void main()
                                  vec2(textureSize(g_position, 0));
     vec4 world = texture(g_position, uv);
     if (world.w == 0.0) {
-        out_occlusion = 1.0;
+        out_occlusion = vec2(1.0, 0.0);
         return;
     }
     vec3 position = (u_view * vec4(world.xyz, 1.0)).xyz;
@@ -48,5 +50,5 @@ void main()
         float range = smoothstep(0.0, 1.0, u_radius / abs(position.z - hit_depth));
         occlusion += (hit_depth >= sample_position.z + u_bias ? 1.0 : 0.0) * range;
     }
-    out_occlusion = 1.0 - occlusion / float(u_sample_count);
+    out_occlusion = vec2(1.0 - occlusion / float(u_sample_count), -position.z);
 }

@@ -6,12 +6,12 @@
 #include "gl_util.h"
 #include "programs.h"
 
-static int create_target(em_ao_target *t, int width, int height, const char *what,
-                         em_error *err)
+static int create_target(em_ao_target *t, GLenum format, int width, int height,
+                         const char *what, em_error *err)
 {
     t->width = width;
     t->height = height;
-    t->texture = em_gl_texture(GL_R16F, width, height);
+    t->texture = em_gl_texture(format, width, height);
     glCreateFramebuffers(1, &t->fbo);
     glNamedFramebufferTexture(t->fbo, GL_COLOR_ATTACHMENT0, t->texture, 0);
     return em_gl_check_framebuffer(t->fbo, what, err);
@@ -26,10 +26,13 @@ static void destroy_target(em_ao_target *t)
 static int create_targets(em_ao_pass *pass, int width, int height, em_error *err)
 {
     int low_width = (width + 1) / 2, low_height = (height + 1) / 2;
-    if (create_target(&pass->between, width, height, "AO denoise", err) ||
-        create_target(&pass->low, low_width, low_height, "half-size AO", err) ||
-        create_target(&pass->low_between, low_width, low_height, "half-size AO denoise", err) ||
-        create_target(&pass->low_denoised, low_width, low_height, "half-size AO denoised", err))
+    /* the upsample reads AO and view depth from the low targets (ao_upsample.frag) */
+    if (create_target(&pass->between, GL_R16F, width, height, "AO denoise", err) ||
+        create_target(&pass->low, GL_RG32F, low_width, low_height, "half-size AO", err) ||
+        create_target(&pass->low_between, GL_R16F, low_width, low_height,
+                      "half-size AO denoise", err) ||
+        create_target(&pass->low_denoised, GL_RG32F, low_width, low_height,
+                      "half-size AO denoised", err))
         return -1;
     return 0;
 }
@@ -59,7 +62,11 @@ int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_error *err)
     if (!(pass->upsample = em_gl_program(screen, "ao_upsample.frag.glsl", NULL, err)))
         return -1;
     pass->upsample_camera_position = glGetUniformLocation(pass->upsample, "u_camera_position");
+    pass->upsample_camera_right = glGetUniformLocation(pass->upsample, "u_camera_right");
+    pass->upsample_camera_up = glGetUniformLocation(pass->upsample, "u_camera_up");
     pass->upsample_camera_forward = glGetUniformLocation(pass->upsample, "u_camera_forward");
+    pass->upsample_focal = glGetUniformLocation(pass->upsample, "u_focal");
+    pass->upsample_size = glGetUniformLocation(pass->upsample, "u_size");
     return 0;
 }
 
@@ -133,7 +140,11 @@ static void upsample(const em_ao_pass *pass, const em_ao_targets *t, const em_ca
     camera_axes(camera, right, up, forward);
     glUseProgram(pass->upsample);
     glUniform3fv(pass->upsample_camera_position, 1, camera->position);
+    glUniform3fv(pass->upsample_camera_right, 1, right);
+    glUniform3fv(pass->upsample_camera_up, 1, up);
     glUniform3fv(pass->upsample_camera_forward, 1, forward);
+    glUniform2f(pass->upsample_focal, camera->projection[0][0], camera->projection[1][1]);
+    glUniform2f(pass->upsample_size, (float)t->width, (float)t->height);
     glBindTextureUnit(EM_UNIT_POSITION, t->position_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
     glBindTextureUnit(EM_UNIT_AO, from);

@@ -12,7 +12,9 @@
  * depth-aware denoise runs there too (a quarter of the pixels), and one full-size pass
  * (shaders/ao_upsample.frag.glsl) brings the term back with the 2x2 nearest texels that
  * lie on the pixel's surface. A 4x4 upsample that also blurred was measured at twice
- * the cost of denoise + 2x2 upsample (bench/README.md), hence the split.
+ * the cost of denoise + 2x2 upsample (bench/README.md), hence the split. The low
+ * targets carry each texel's view depth beside its AO, so that the upsample reads no
+ * position but its own pixel's.
  *
  * Owns its programs (gtao, ao_denoise, ao_upsample), the denoise's intermediate targets
  * and the low targets. It writes the same targets as the full-size hemisphere SSAO (raw
@@ -40,11 +42,12 @@ typedef struct {
     GLuint denoise;
     GLint denoise_camera_position, denoise_camera_forward, denoise_step, denoise_scale;
     GLuint upsample;
-    GLint upsample_camera_position, upsample_camera_forward;
+    GLint upsample_camera_position, upsample_camera_right, upsample_camera_up,
+        upsample_camera_forward, upsample_focal, upsample_size;
     em_ao_target between;     /* the full-size denoise along x, before the one along y */
-    em_ao_target low;         /* the half-size AO term */
-    em_ao_target low_between; /* its denoise along x */
-    em_ao_target low_denoised;
+    em_ao_target low;          /* the half-size AO term, RG32F: AO, view depth */
+    em_ao_target low_between;  /* its denoise along x */
+    em_ao_target low_denoised; /* RG32F as low */
 } em_ao_pass;
 
 /* What the pass reads and writes; all at width x height. */
