@@ -8,7 +8,9 @@
 #   (c) 1024 lights / 1 light (bench/lights.txt, --light-cutoff 0.004)
 #   (d) resident memory after 1000 frames / after 10
 #   (e) the AO passes (AO + blur or denoise, --timings-sync) of --ao gtao / of the
-#       16-sample --ao hemisphere, on the demo
+#       16-sample --ao hemisphere, on the demo, at full resolution; and
+#       (e2) gtao at --ssao-resolution half / the 16-sample hemisphere at full (issue 13's
+#       cost target), (e3) hemisphere half / hemisphere full (issue 12)
 #   (f) PNG encode time and size of the default filter (sub) / libpng's adaptive one and
 #       / no filter (issue "Faster than every peer", item 4)
 #   (h) one image per process: wall time of `emerald render MODEL -o x.png` / of
@@ -25,7 +27,7 @@
 # for (h) and (i), ../shared/models/lantern (the textured model with normal maps closest
 # to the nanosuit class). Targets (issue 12, item 6): (a) <= 14 on the demo, <= 10 on
 # bench/sponza.txt (the multi-model scene; the spider's is printed for reference),
-# (b) <= 1.15, (c) <= 3, (d) <= 1.05, (e) <= 1, (g) demo < 1, lights <= 1, (h) <= 0.6, (i) >= 15 (model) and >= 12
+# (b) <= 1.15, (c) <= 3, (d) <= 1.05, (e) <= 1, (e2) <= 1, (g) demo < 1, lights <= 1, (h) <= 0.6, (i) >= 15 (model) and >= 12
 # (Sponza), (j) <= 450 MB. (h) and (i) are skipped with a message where f3d, xvfb-run or
 # blender is missing.
 # BENCH_ONLY="a b h" runs only those lines (letters a-j; default all). BENCH_MEMORY_SIZE
@@ -164,10 +166,13 @@ line_d() {
 }
 
 # ms of the AO passes (median AO pass + median blur pass) of 9 demo frames, --ao $1
+# --ssao-resolution $2 (default full)
 ao_ms() {
+    csv="$work/ao-$1-${2:-full}.csv"
     "$EMERALD" render scenes/demo.txt -q -s $SIZE -f 0-8 --no-write --timings-sync \
-        --ao "$1" --ssao-samples 16 --timings "$work/ao-$1.csv" -o "$work/ao/f_#.png"
-    awk -v a="$(median "$work/ao-$1.csv" ssao_ms)" -v b="$(median "$work/ao-$1.csv" blur_ms)" \
+        --ao "$1" --ssao-resolution "${2:-full}" --ssao-samples 16 --timings "$csv" \
+        -o "$work/ao/f_#.png"
+    awk -v a="$(median "$csv" ssao_ms)" -v b="$(median "$csv" blur_ms)" \
         'BEGIN { printf "%.1f", a + b }'
 }
 
@@ -196,6 +201,20 @@ lighting_ratios() {
     set -- $(lighting_pair bench/lights.txt 0-2 auto tiled --light-cutoff 0.004)
     g=$(ratio "$1" "$2")
     echo "lights (g) 1024 lights auto / tiled:    $g ($1 ms / $2 ms; $(verdict "$g" 1) <= 1)"
+}
+
+# (e), (e2), (e3): the AO lines (BENCH_ONLY=e runs only these)
+ao_lines() {
+    hemisphere=$(ao_ms hemisphere)
+    gtao=$(ao_ms gtao)
+    gtao_half=$(ao_ms gtao half)
+    hemisphere_half=$(ao_ms hemisphere half)
+    e=$(ratio "$gtao" "$hemisphere")
+    e2=$(ratio "$gtao_half" "$hemisphere")
+    e3=$(ratio "$hemisphere_half" "$hemisphere")
+    echo "demo (e) AO passes gtao / hemisphere-16: $e ($gtao ms / $hemisphere ms; $(verdict "$e" 1) <= 1)"
+    echo "demo (e2) AO passes gtao half / hemisphere-16 full: $e2 ($gtao_half ms / $hemisphere ms; $(verdict "$e2" 1) <= 1)"
+    echo "demo (e3) AO passes hemisphere-16 half / full: $e3 ($hemisphere_half ms / $hemisphere ms)"
 }
 
 # (f): encode ms (median of 10 frames) and bytes of frame 9 for each filter
@@ -336,12 +355,7 @@ peak_memory() {
         c=$(ratio "$(sweep_median "$work/lights.csv" 1024)" "$(sweep_median "$work/lights.csv" 1)")
         echo "lights (c) 1024 lights / 1 light:       $c ($(verdict "$c" 3) <= 3)"
     fi
-    if want e; then
-        hemisphere=$(ao_ms hemisphere)
-        gtao=$(ao_ms gtao)
-        e=$(ratio "$gtao" "$hemisphere")
-        echo "demo (e) AO passes gtao / hemisphere-16: $e ($gtao ms / $hemisphere ms; $(verdict "$e" 1) <= 1)"
-    fi
+    if want e; then ao_lines; fi
     if want f; then png_filters; fi
     if want g; then lighting_ratios; fi
     if [ -n "$have_models" ]; then
