@@ -1,13 +1,17 @@
 // ao_denoise.frag: the depth-aware denoise of GTAO (renderer/ao_pass.h), run twice: along
 // x (u_step 1,0), then along y (0,1). Four taps (offsets -2..1) each way cover the 4x4
 // pattern of slice rotations once; a neighbour counts only when it lies near the pixel's
-// tangent plane, so AO never bleeds across a silhouette and leaves no halo.
+// tangent plane, so AO never bleeds across a silhouette and leaves no halo. At
+// --ssao-resolution half it runs on the half-size term (u_scale 2: texel q was made from
+// the G-buffer's texel 2q), before the upsample.
 in vec2 v_uv;
-layout(location = 0) out float out_occlusion;
+// AO, and the view depth (0: background) for the half-size upsample (as gtao.frag)
+layout(location = 0) out vec2 out_occlusion;
 
 layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 
 uniform ivec2 u_step;
+uniform int u_scale; // 1, or 2 at half size
 
 // Tangent-plane distance allowed, as a fraction of the view depth.
 #define DENOISE_PLANE 0.02
@@ -15,24 +19,24 @@ uniform ivec2 u_step;
 void main()
 {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    float view_depth = em_gbuffer_view_depth(pixel);
+    float view_depth = em_gbuffer_view_depth(pixel * u_scale);
     if (view_depth == 0.0) {
-        out_occlusion = texelFetch(u_occlusion, pixel, 0).r;
+        out_occlusion = vec2(texelFetch(u_occlusion, pixel, 0).r, 0.0);
         return;
     }
-    vec3 world = em_gbuffer_position(pixel, view_depth);
-    vec3 normal = em_gbuffer_normal(pixel);
+    vec3 world = em_gbuffer_position(pixel * u_scale, view_depth);
+    vec3 normal = em_gbuffer_normal(pixel * u_scale);
     float tolerance = DENOISE_PLANE * view_depth;
     ivec2 last = textureSize(u_occlusion, 0) - 1;
     float sum = texelFetch(u_occlusion, pixel, 0).r, weights = 1.0; // the pixel itself
     for (int k = 0; k < 3; k++) {
         int i = k - 2 + (k >> 1); // -2, -1, 1
         ivec2 q = clamp(pixel + u_step * i, ivec2(0), last);
-        float other = em_gbuffer_view_depth(q);
-        float plane = abs(dot(normal, em_gbuffer_position(q, other) - world));
+        float other = em_gbuffer_view_depth(q * u_scale);
+        float plane = abs(dot(normal, em_gbuffer_position(q * u_scale, other) - world));
         float w = other == 0.0 ? 0.0 : clamp(1.0 - plane / tolerance, 0.0, 1.0);
         sum += w * texelFetch(u_occlusion, q, 0).r;
         weights += w;
     }
-    out_occlusion = sum / weights;
+    out_occlusion = vec2(sum / weights, view_depth);
 }

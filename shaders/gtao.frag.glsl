@@ -9,10 +9,13 @@
 // world direction along the camera's right and up axes (the camera block of
 // gbuffer.glsl).
 in vec2 v_uv;
-layout(location = 0) out float out_occlusion;
+// AO, and the view depth (0: background) that the half-size upsample tests texels by; a
+// full-size target keeps only the AO
+layout(location = 0) out vec2 out_occlusion;
 
 uniform float u_radius;
 uniform float u_pixel_scale; // pixels per world unit at view depth 1
+uniform int u_scale;  // 1, or 2 at half size: a fragment stands for G-buffer texel 2 x its own
 
 #define GTAO_SLICES 2
 #define GTAO_STEPS 4
@@ -102,10 +105,13 @@ float arc(float h, float n, float cos_n, float sin_n)
 
 void main()
 {
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    // Positions are the G-buffer's pixels throughout; the rotation pattern tiles this
+    // pass's own pixels, so the upsample's 4 x 4 half-size texels cover it once.
+    ivec2 own = ivec2(gl_FragCoord.xy), pixel = own * u_scale;
+    vec2 centre = vec2(pixel) + 0.5;
     float view_depth = em_gbuffer_view_depth(pixel);
     if (view_depth == 0.0) {
-        out_occlusion = 1.0;
+        out_occlusion = vec2(1.0, 0.0);
         return;
     }
     vec3 camera = em_camera.position.xyz;
@@ -117,10 +123,10 @@ void main()
     float centre_facing = dot(px.centre_ray, normal);
     float radius_pixels = u_radius * u_pixel_scale / view_depth;
     if (radius_pixels < GTAO_MIN_PIXELS) {
-        out_occlusion = 1.0;
+        out_occlusion = vec2(1.0, view_depth);
         return;
     }
-    int cell = (pixel.x & 3) + 4 * (pixel.y & 3);
+    int cell = (own.x & 3) + 4 * (own.y & 3);
     float rotation = (BAYER[cell] + 0.5) / 16.0;
     float jitter = fract(0.5 + float(cell) * 0.618034);
 
@@ -153,10 +159,10 @@ void main()
             float world_step = pixels / u_pixel_scale; // the ray's shift per unit of depth
             vec3 ray_offset = direction * world_step;
             float facing_offset = direction_facing * world_step;
-            cos_plus = max(cos_plus, horizon_cos(gl_FragCoord.xy + offset,
+            cos_plus = max(cos_plus, horizon_cos(centre + offset,
                                                  px.centre_ray + ray_offset,
                                                  centre_facing + facing_offset, px, low_plus));
-            cos_minus = max(cos_minus, horizon_cos(gl_FragCoord.xy - offset,
+            cos_minus = max(cos_minus, horizon_cos(centre - offset,
                                                    px.centre_ray - ray_offset,
                                                    centre_facing - facing_offset, px, low_minus));
         }
@@ -166,5 +172,5 @@ void main()
                       (arc(h_plus, n, cos_n, sin_n) + arc(h_minus, n, cos_n, sin_n));
         open += projected_length * (cos_n + n * sin_n);
     }
-    out_occlusion = open > 0.0 ? clamp(visibility / open, 0.0, 1.0) : 1.0;
+    out_occlusion = vec2(open > 0.0 ? clamp(visibility / open, 0.0, 1.0) : 1.0, view_depth);
 }

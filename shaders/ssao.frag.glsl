@@ -1,7 +1,9 @@
 // ssao.frag: normal-oriented hemisphere SSAO (the original's algorithm) in view space,
 // from the G-buffer (gbuffer.glsl). Output 1 = open, 0 = fully occluded.
 in vec2 v_uv;
-layout(location = 0) out float out_occlusion;
+// AO, and the view depth (0: background) that the half-size upsample tests texels by; a
+// full-size target keeps only the AO
+layout(location = 0) out vec2 out_occlusion;
 
 layout(binding = EM_UNIT_NOISE) uniform sampler2D u_noise;
 
@@ -9,14 +11,16 @@ uniform vec3 u_kernel[EM_MAX_SSAO_SAMPLES];
 uniform int u_sample_count;
 uniform float u_radius;
 uniform float u_bias;
-uniform vec2 u_noise_scale; // screen size / 4: the 4x4 noise tiles across the screen
+uniform vec2 u_noise_scale; // this pass's size / 4: the 4x4 noise tiles across its pixels
+uniform int u_scale; // 1, or 2 at half size: a fragment stands for G-buffer texel 2 x its own
 
 void main()
 {
-    ivec2 pixel = ivec2(gl_FragCoord.xy); // v_uv's texel: the pass covers the G-buffer
+    // the G-buffer texel this fragment stands for: its own at full size, 2 x it at half
+    ivec2 pixel = ivec2(gl_FragCoord.xy) * u_scale;
     float view_depth = em_gbuffer_view_depth(pixel);
     if (view_depth == 0.0) {
-        out_occlusion = 1.0;
+        out_occlusion = vec2(1.0, 0.0);
         return;
     }
     vec3 position = em_gbuffer_view_position(pixel, view_depth);
@@ -41,5 +45,5 @@ void main()
         float range = smoothstep(0.0, 1.0, u_radius / abs(position.z - hit_depth));
         occlusion += (hit_depth >= sample_position.z + u_bias ? 1.0 : 0.0) * range;
     }
-    out_occlusion = 1.0 - occlusion / float(u_sample_count);
+    out_occlusion = vec2(1.0 - occlusion / float(u_sample_count), view_depth);
 }

@@ -113,20 +113,27 @@ static void begin_surface_pass(const em_pipeline *p, GLuint fbo, int color_count
     glDisable(GL_CULL_FACE); /* open meshes (planes, walls) are seen from both sides */
 }
 
-/* A full-screen pass over a render target (render size) or a file-size one (--ssaa). */
-static void fullscreen_pass_sized(GLuint fbo, GLuint program, const em_pipeline *p,
-                                  bool file_size)
+/* A full-screen pass over a target of width x height. */
+static void fullscreen_pass_into(GLuint fbo, GLuint program, const em_pipeline *p, int width,
+                                 int height)
 {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    if (file_size)
-        glViewport(0, 0, p->out_width, p->out_height);
-    else
-        glViewport(0, 0, p->width, p->height);
+    glViewport(0, 0, width, height);
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
     glUseProgram(program);
     glBindVertexArray(p->empty_vertex_array);
     glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+/* A full-screen pass over a render target (render size) or a file-size one (--ssaa). */
+static void fullscreen_pass_sized(GLuint fbo, GLuint program, const em_pipeline *p,
+                                  bool file_size)
+{
+    if (file_size)
+        fullscreen_pass_into(fbo, program, p, p->out_width, p->out_height);
+    else
+        fullscreen_pass_into(fbo, program, p, p->width, p->height);
 }
 
 static void fullscreen_pass(GLuint fbo, GLuint program, const em_pipeline *p)
@@ -214,6 +221,11 @@ static em_ao_targets ao_targets(const em_pipeline *p)
                            p->ao_fbo, p->ao_texture, p->blur_fbo, p->empty_vertex_array};
 }
 
+static bool ao_half(const em_frame_params *params)
+{
+    return params->ao_resolution == EM_AO_HALF;
+}
+
 static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     const em_frame_params *params = in->params;
@@ -224,32 +236,44 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     }
     if (params->ao_method == EM_AO_GTAO) {
         em_ao_targets targets = ao_targets(p);
-        em_ao_pass_gtao(&p->ao_pass, &targets, &in->state->camera, params->ssao_radius);
+        em_ao_pass_gtao(&p->ao_pass, &targets, &in->state->camera, params->ssao_radius,
+                        ao_half(params));
         return;
     }
+    em_ao_targets targets = ao_targets(p);
+    em_ao_target into = em_ao_pass_output(&p->ao_pass, &targets, ao_half(params));
     const em_programs *g = &p->programs;
     glUseProgram(g->ssao);
     glUniform3fv(g->ssao_kernel, p->kernel_samples, (const float *)p->kernel);
     glUniform1i(g->ssao_sample_count, p->kernel_samples);
     glUniform1f(g->ssao_radius, params->ssao_radius);
     glUniform1f(g->ssao_bias, params->ssao_bias);
-    glUniform2f(g->ssao_noise_scale, p->width / (float)EM_SSAO_NOISE_SIZE,
-                p->height / (float)EM_SSAO_NOISE_SIZE);
+    glUniform2f(g->ssao_noise_scale, into.width / (float)EM_SSAO_NOISE_SIZE,
+                into.height / (float)EM_SSAO_NOISE_SIZE);
+    glUniform1i(g->ssao_scale, ao_half(params) ? 2 : 1);
     glBindTextureUnit(EM_UNIT_VIEW_DEPTH, p->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, p->normal_texture);
     glBindTextureUnit(EM_UNIT_NOISE, p->noise_texture);
-    fullscreen_pass(p->ao_fbo, g->ssao, p);
+    fullscreen_pass_into(into.fbo, g->ssao, p, into.width, into.height);
 }
 
+/* At half size the term comes back to full size here: denoised, or (blur off) raw. */
 static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
 {
+    em_ao_targets targets = ao_targets(p);
+    if (ao_half(in->params)) {
+        if (in->params->ssao_blur)
+            em_ao_pass_denoise(&p->ao_pass, &targets, true);
+        else
+            em_ao_pass_upsample_raw(&p->ao_pass, &targets);
+        return;
+    }
     if (!in->params->ssao_blur) {
         glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, OPEN);
         return;
     }
     if (in->params->ao_method == EM_AO_GTAO) {
-        em_ao_targets targets = ao_targets(p);
-        em_ao_pass_denoise(&p->ao_pass, &targets);
+        em_ao_pass_denoise(&p->ao_pass, &targets, false);
         return;
     }
     glBindTextureUnit(EM_UNIT_AO, p->ao_texture);
@@ -264,8 +288,30 @@ static const float *background_of(const em_frame_params *params)
     return params->transparent ? none : params->background;
 }
 
+/* The most lights in view that --lighting auto lights by the fragment pass; with more,
+ * the tiled pass, whose per-tile culling then pays for its depth-range pass and
+ * barriers. Measured (bench/README.md, "(g)"): lighting pass CPU ms of fragment / tiled
+ * on bench/lights.txt at 1280x720, --light-cutoff 0.004 (small spheres: the tiles cull
+ * well), by lights in view: 1: 0.41, 8: 0.71, 16: 0.85, 20: 0.98, 24: 1.13, 32: 1.10,
+ * 64: 1.75, 512: 4.5. Where lights reach the whole view (the demo's default
+ * attenuation) the fragment pass wins by more (0.50 at 18), so the crossover of the
+ * small-sphere case is the safe one. */
+#define FRAGMENT_LIGHTING_MAX_LIGHTS 20
+_Static_assert(FRAGMENT_LIGHTING_MAX_LIGHTS <= EM_MAX_BLOCK_LIGHTS,
+               "the fragment pass holds at most EM_MAX_BLOCK_LIGHTS lights");
+
+static em_lighting lighting_path(em_lighting setting, int lights_in_view)
+{
+    if (lights_in_view > EM_MAX_BLOCK_LIGHTS) /* more than the uniform block holds */
+        return EM_LIGHTING_TILED;
+    if (setting == EM_LIGHTING_AUTO)
+        return lights_in_view <= FRAGMENT_LIGHTING_MAX_LIGHTS ? EM_LIGHTING_FRAGMENT
+                                                              : EM_LIGHTING_TILED;
+    return setting;
+}
+
 /* A compute pass over square tiles, writing the HDR target as an image. */
-static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
+static void tiled_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     const em_programs *g = &p->programs;
     const em_frame_params *params = in->params;
@@ -280,6 +326,32 @@ static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
                       (GLuint)(p->height + EM_LIGHT_TILE_SIZE - 1) / EM_LIGHT_TILE_SIZE, 1);
     /* the flat pass draws into the same texture, the resolve pass samples it */
     glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+}
+
+/* A full-screen pass into the HDR target (its depth untouched), every light in view from
+ * a uniform block. */
+static void fragment_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    const em_programs *g = &p->programs;
+    const em_frame_state *state = in->state;
+    GLsizeiptr bytes = (GLsizeiptr)sizeof(em_light) * state->light_count;
+    if (bytes > 0)
+        glNamedBufferSubData(p->light_block, 0, bytes, state->lights);
+    glBindBufferBase(GL_UNIFORM_BUFFER, EM_LIGHT_BLOCK_BINDING, p->light_block);
+    glUseProgram(g->lighting_fragment);
+    set_shading(&g->lighting_fragment_shading, state, in->params);
+    glUniform3fv(g->lighting_fragment_background, 1, background_of(in->params));
+    bind_gbuffer(p, in->params);
+    fullscreen_pass(p->hdr_fbo, g->lighting_fragment, p);
+}
+
+/* Both passes give the same bytes; one timer slot ("lighting") for either. */
+static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    if (lighting_path(in->params->lighting, in->state->light_count) == EM_LIGHTING_FRAGMENT)
+        fragment_lighting_pass(p, in);
+    else
+        tiled_lighting_pass(p, in);
 }
 
 static void forward_pass(em_pipeline *p, const em_pass_inputs *in)
@@ -349,10 +421,20 @@ static void resolve_pass(em_pipeline *p, const em_pass_inputs *in)
     resolve_into(p, in, false);
 }
 
+/* At half size with the blur on, the raw term is brought to full size only for its AOV. */
+static void upsample_raw_for(em_pipeline *p, em_aov aov, const em_frame_params *params)
+{
+    if (aov != EM_AOV_SSAO_RAW || !params->ssao || !ao_half(params) || !params->ssao_blur)
+        return;
+    em_ao_targets targets = ao_targets(p);
+    em_ao_pass_upsample_raw(&p->ao_pass, &targets);
+}
+
 void em_pass_draw_aov(em_pipeline *p, em_aov aov, bool visualise, const em_frame_state *state,
                       const em_frame_params *params)
 {
     const em_programs *g = &p->programs;
+    upsample_raw_for(p, aov, params);
     glUseProgram(g->buffer);
     glUniform1i(g->buffer_which, (int)aov);
     glUniform1i(g->buffer_visualise, visualise);
@@ -435,6 +517,12 @@ static const em_pass PASSES[] = {
     {"view", SLOT_RESOLVE, is_view, view_pass},
     {"floor-output", SLOT_RESOLVE, is_floor, floor_output_pass},
 };
+
+em_lighting em_pass_lighting(const em_pass_inputs *in)
+{
+    return lights_gbuffer(in) ? lighting_path(in->params->lighting, in->state->light_count)
+                              : EM_LIGHTING_AUTO;
+}
 
 const em_pass *em_passes(int *count)
 {

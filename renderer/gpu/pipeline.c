@@ -103,6 +103,22 @@ static void create_ssao_data(em_pipeline *p, int samples)
     glTextureParameteri(p->noise_texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
 }
 
+/* The fragment lighting pass's uniform block, at its full declared size (a smaller
+ * buffer bound to a block is undefined behaviour). */
+static int create_light_block(em_pipeline *p, em_error *err)
+{
+    GLint limit = 0;
+    glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &limit);
+    GLsizeiptr bytes = (GLsizeiptr)sizeof(em_light) * EM_MAX_BLOCK_LIGHTS;
+    if (limit < bytes)
+        return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0,
+                            "GL_MAX_UNIFORM_BLOCK_SIZE is %d bytes, under the %ld of %d lights "
+                            "that OpenGL 4.5 guarantees", limit, (long)bytes, EM_MAX_BLOCK_LIGHTS);
+    glCreateBuffers(1, &p->light_block);
+    glNamedBufferStorage(p->light_block, bytes, NULL, GL_DYNAMIC_STORAGE_BIT);
+    return 0;
+}
+
 int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given,
                        const em_assets *assets, int max_lights, em_error *err)
 {
@@ -124,7 +140,7 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given,
     glCreateBuffers(1, &p->camera_buffer);
     glNamedBufferStorage(p->camera_buffer, sizeof(em_camera_block), NULL, GL_DYNAMIC_STORAGE_BIT);
     glNamedBufferStorage(p->light_buffer, p->light_buffer_capacity, NULL, GL_DYNAMIC_STORAGE_BIT);
-    if (em_gpu_scene_upload(&p->gpu, assets, err))
+    if (create_light_block(p, err) || em_gpu_scene_upload(&p->gpu, assets, err))
         return -1;
     /* Writes to the sRGB albedo target are encoded, reads decoded; other targets are
      * linear formats and unaffected. */
@@ -230,6 +246,7 @@ void em_pipeline_destroy(em_pipeline *p)
     glDeleteFramebuffers(sizeof framebuffers / sizeof framebuffers[0], framebuffers);
     glDeleteBuffers(1, &p->light_buffer);
     glDeleteBuffers(1, &p->camera_buffer);
+    glDeleteBuffers(1, &p->light_block);
     glDeleteBuffers(2, p->pack_buffers);
     glDeleteVertexArrays(1, &p->empty_vertex_array);
     em_programs_destroy(&p->programs);

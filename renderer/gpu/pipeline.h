@@ -22,7 +22,7 @@
  * only; it takes the camera from a uniform block uploaded once per frame. Against the
  * RGBA32F position + RGBA16F normal layout before it (24 bytes a pixel, now 12), the
  * geometry pass takes 0.93-0.98 (demo) and 0.62-0.67 (spider) of its CPU time, the
- * hemisphere SSAO 0.61-0.65 and 0.88-0.97, lighting about the same (bench/README.md (h)). */
+ * hemisphere SSAO 0.61-0.65 and 0.88-0.97, lighting about the same (bench/README.md (k)). */
 #ifndef EM_PIPELINE_H
 #define EM_PIPELINE_H
 
@@ -68,6 +68,7 @@ typedef struct em_pipeline {
     GLuint camera_buffer; /* gbuffer.h: the camera block, once per frame */
     GLuint light_buffer;
     GLsizeiptr light_buffer_capacity; /* bytes */
+    GLuint light_block;               /* EM_MAX_BLOCK_LIGHTS lights, fragment lighting */
     GLuint empty_vertex_array;        /* full-screen passes take no attributes */
     em_programs programs;
     em_ao_pass ao_pass; /* --ao gtao */

@@ -7,8 +7,13 @@
 
 static const char *const GEOMETRY_LIBRARIES[] = {"material.glsl", "gbuffer.glsl", NULL};
 static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
-static const char *const LIGHTING_LIBRARIES[] = {"shading.glsl", "gbuffer.glsl", NULL};
-static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl", NULL};
+/* shading.glsl with the lights in a storage buffer, or in a uniform block */
+static const char *const LIGHTING_LIBRARIES[] = {"shading.glsl", "light_buffer.glsl",
+                                                 "gbuffer.glsl", NULL};
+static const char *const BLOCK_LIGHTING_LIBRARIES[] = {"shading.glsl", "light_block.glsl",
+                                                       "gbuffer.glsl", NULL};
+static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl",
+                                                "light_buffer.glsl", NULL};
 
 static GLint uniform(GLuint program, const char *name)
 {
@@ -90,6 +95,7 @@ static int build_screen_programs(em_programs *p, em_error *err)
     p->ssao_radius = uniform(p->ssao, "u_radius");
     p->ssao_bias = uniform(p->ssao, "u_bias");
     p->ssao_noise_scale = uniform(p->ssao, "u_noise_scale");
+    p->ssao_scale = uniform(p->ssao, "u_scale");
     if (!(p->blur = em_gl_program(screen, "blur.frag.glsl", NULL, err)))
         return -1;
     if (!(p->lighting = em_gl_compute_program("lighting.comp.glsl", LIGHTING_LIBRARIES, err)))
@@ -97,6 +103,11 @@ static int build_screen_programs(em_programs *p, em_error *err)
     shading_uniforms(p->lighting, &p->lighting_shading);
     p->lighting_background = uniform(p->lighting, "u_background");
     p->lighting_cull = uniform(p->lighting, "u_cull");
+    if (!(p->lighting_fragment = em_gl_program(screen, "lighting.frag.glsl",
+                                               BLOCK_LIGHTING_LIBRARIES, err)))
+        return -1;
+    shading_uniforms(p->lighting_fragment, &p->lighting_fragment_shading);
+    p->lighting_fragment_background = uniform(p->lighting_fragment, "u_background");
     if (!(p->resolve = em_gl_program(screen, "resolve.frag.glsl", NULL, err)))
         return -1;
     p->resolve_exposure_scale = uniform(p->resolve, "u_exposure_scale");
@@ -131,8 +142,8 @@ int em_programs_build(em_programs *programs, em_error *err)
 
 void em_programs_destroy(em_programs *p)
 {
-    GLuint all[] = {p->geometry, p->forward, p->ssao, p->blur, p->lighting, p->flat,
-                    p->resolve, p->floor, p->buffer};
+    GLuint all[] = {p->geometry, p->forward, p->ssao, p->blur, p->lighting,
+                    p->lighting_fragment, p->flat, p->resolve, p->floor, p->buffer};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
         glDeleteProgram(all[i]);
     memset(p, 0, sizeof *p);

@@ -18,7 +18,7 @@ typedef struct {
     GLint ids, frame_size, next_model, next_view_projection; /* id and motion targets */
 } em_material_uniforms;
 
-/* Lighting uniforms (shaders/shading.glsl), shared by the lighting and forward programs. */
+/* Lighting uniforms (shaders/shading.glsl), shared by both lighting programs and forward. */
 typedef struct {
     GLint light_count, camera_position, attenuation, ambient;
 } em_shading_uniforms;
@@ -32,14 +32,18 @@ typedef struct {
     em_shading_uniforms forward_shading;
 
     GLuint ssao;
-    GLint ssao_kernel, ssao_sample_count, ssao_radius, ssao_bias,
-        ssao_noise_scale;
+    GLint ssao_kernel, ssao_sample_count, ssao_radius, ssao_bias, ssao_noise_scale,
+        ssao_scale;
 
     GLuint blur;
 
     GLuint lighting; /* compute: tiled */
     em_shading_uniforms lighting_shading;
     GLint lighting_background, lighting_cull;
+
+    GLuint lighting_fragment; /* full screen: few lights, in a uniform block */
+    em_shading_uniforms lighting_fragment_shading;
+    GLint lighting_fragment_background;
 
     GLuint flat;
     GLint flat_model, flat_view_projection, flat_color;
