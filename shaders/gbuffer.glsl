@@ -9,8 +9,8 @@
 //
 // World position is not stored: it is camera + ray(pixel) * view depth, where ray has
 // forward component 1 and passes through the pixel's centre, where the geometry pass
-// sampled the surface. float32 depth keeps it within ~1e-7 relative of the stored
-// position it replaces. The octahedral normal at 16 bits per axis is within 0.004
+// sampled the surface: within 3e-6 of the distance from the camera of the stored
+// position it replaces (demo frame at 1280x720; tests/unit/test_gbuffer.c checks 1e-4). The octahedral normal at 16 bits per axis is within 0.004
 // degrees of the unit normal written (renderer/gpu/gbuffer.h), finer than the half
 // floats it replaces (up to 0.023 degrees).
 //
