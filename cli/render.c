@@ -68,6 +68,24 @@ static void print_summary(const frame_loop *loop, long frames, double seconds, l
                 (double)culled / frames);
 }
 
+/* One line: each start-up stage's seconds, "-" where it was not measured (no texture to
+ * decode, no file written). */
+static void print_startup(const frame_loop *loop)
+{
+    if (!loop->request->verbose)
+        return;
+    fprintf(stderr, "emerald: start-up:");
+    for (int s = 0; s < em_batch_stage_count(); s++) {
+        double seconds = em_batch_stage_seconds(loop->batch, s);
+        fprintf(stderr, "%s %s ", s ? "," : "", em_batch_stage_name(s));
+        if (seconds < 0)
+            fprintf(stderr, "-");
+        else
+            fprintf(stderr, "%.3f s", seconds);
+    }
+    fprintf(stderr, "\n");
+}
+
 /* 0, or 128 + the signal that stopped the loop once the frames begun were written. */
 static int stop_status(long written)
 {
@@ -111,6 +129,7 @@ static int render_frames(frame_loop *loop)
         return err.exit_code;
     }
     print_summary(loop, done, em_now_seconds() - start, culled, drawn);
+    print_startup(loop);
     return stop_status(done);
 }
 

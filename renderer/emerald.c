@@ -17,10 +17,12 @@ int em_device_create(const em_device_desc *desc, em_device **out, em_error *err)
     if (!device)
         return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "out of memory");
     em_context_options options = {desc->choose_gpu ? desc->gpu_index : -1, desc->debug};
+    double start = em_wall_seconds();
     if (em_context_create(&options, &device->context, err)) {
         free(device);
         return -1;
     }
+    em_stage_add(&device->stages, EM_STAGE_CONTEXT, start, em_wall_seconds());
     *out = device;
     return 0;
 }
@@ -41,11 +43,14 @@ void em_device_destroy(em_device *device)
 
 /* ---------------------------------------------------------------- renderer */
 
-int em_renderer_create(em_device *device, const em_world *world, const em_renderer_desc *desc,
+int em_renderer_create(em_device *device, em_world *world, const em_renderer_desc *desc,
                        em_renderer **out, em_error *err)
 {
-    (void)device; /* the context is current; the handle says it must exist */
     *out = NULL;
+    if (world->assets.released)
+        return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0,
+                            "the world's meshes and textures were freed after an earlier "
+                            "renderer's upload (keep_cpu_data)");
     em_renderer_desc resolved = em_renderer_desc_resolve(desc);
     if (em_target_check_size("--size", resolved.width, resolved.height, resolved.bit_depth, err))
         return -1; /* before any target is made */
@@ -57,6 +62,9 @@ int em_renderer_create(em_device *device, const em_world *world, const em_render
         em_renderer_destroy(renderer);
         return -1;
     }
+    /* the context is current; the device's handle carries its stage */
+    em_stage_merge(&renderer->stages, &device->stages);
+    em_stage_merge(&renderer->stages, &renderer->pipeline.stages);
     *out = renderer;
     return 0;
 }

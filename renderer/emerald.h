@@ -71,6 +71,9 @@ typedef struct {
     int ssao_samples;  /* kernel size, 1..EM_MAX_SSAO_SAMPLES; 0: 16 */
     int ssaa;          /* anti-aliasing samples per axis, 1..EM_MAX_SSAA: the targets up to
                         * the HDR image are ssaa times the size, box-filtered down; 0: 1 */
+    bool keep_cpu_data; /* keep the world's vertices, indices and decoded texture pixels
+                         * after the upload, for a caller that reads them later (a CPU ray
+                         * caster beside the render); false: freed once uploaded */
 } em_renderer_desc;
 
 #define EM_MAX_SSAA 4
@@ -226,8 +229,10 @@ void em_device_destroy(em_device *device);
 typedef struct em_renderer em_renderer;
 
 /* Targets and programs for desc's size and kernel, and the world's meshes and textures
- * uploaded once. The device must outlive it. */
-int em_renderer_create(em_device *device, const em_world *world, const em_renderer_desc *desc,
+ * uploaded once; then, unless desc->keep_cpu_data, the world's CPU copies of them are
+ * freed (a later renderer of the same world is refused: exit 5). The device must outlive
+ * it. */
+int em_renderer_create(em_device *device, em_world *world, const em_renderer_desc *desc,
                        em_renderer **renderer, em_error *err);
 
 /* Renders the frame em_world_evaluate placed: the beauty in the HDR and output targets.
@@ -310,6 +315,13 @@ int em_batch_column_count(const em_batch *batch);
 const char *em_batch_column_name(const em_batch *batch, int column);
 long em_batch_row_count(const em_batch *batch);
 double em_batch_row_ms(const em_batch *batch, long row, int column); /* column -1: total */
+
+/* Start-up stages, measured once per process: context, parse, import, decode, upload,
+ * shaders, first_frame, first_write (man/emerald.1, TIMING). Seconds of a stage, or -1
+ * where it was not measured (no frame written yet, nothing to decode). */
+int em_batch_stage_count(void);
+const char *em_batch_stage_name(int stage);
+double em_batch_stage_seconds(const em_batch *batch, int stage);
 
 void em_batch_destroy(em_batch *batch);
 

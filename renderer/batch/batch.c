@@ -64,7 +64,7 @@ static int open_logs(em_batch *b, em_error *err)
     if (d->keep_rows > 0 && em_timing_log_keep_rows(&b->log, d->keep_rows, err))
         return -1;
     bool timed = d->timings_path || d->trace_path || d->keep_rows > 0;
-    em_timer_init(&b->timer, &b->columns, timed, d->timings_sync);
+    em_timer_init(&b->timer, &b->columns, timed, d->timings_sync, b->origin);
     b->timer_ready = true;
     b->output.timer = &b->timer;
     return 0;
@@ -79,6 +79,9 @@ int em_batch_create(em_renderer *renderer, const em_world *world, const em_batch
         return em_error_set(err, EM_EXIT_OUTPUT, NULL, 0, 0, "out of memory");
     b->renderer = renderer;
     b->options = world->options;
+    em_stage_merge(&b->stages, &world->stages);
+    em_stage_merge(&b->stages, &renderer->stages);
+    b->origin = em_stage_origin(&b->stages, em_wall_seconds());
     b->desc = *desc;
     em_output_request request = output_request(desc);
     if (request.exr && !em_exr_can_compress(desc->exr_compression)) {
@@ -123,6 +126,8 @@ int em_batch_render(em_batch *b, em_world *world, long frame, em_frame_info *inf
                     em_error *err)
 {
     /* warm-up frames are not timed */
+    bool first = b->frames_rendered == 0;
+    double start = em_wall_seconds();
     em_timer *timer = b->frames_rendered++ < b->desc.untimed_frames ? NULL : &b->timer;
     b->output.timer = timer;
     em_frame_info shown;
@@ -136,6 +141,12 @@ int em_batch_render(em_batch *b, em_world *world, long frame, em_frame_info *inf
     if (em_frame_output_write(&b->output, &b->renderer->pipeline, &world->state, &world->scene,
                               &b->options, frame, err))
         return -1;
+    if (first) {
+        /* the GL works asynchronously: the first frame is done when its read-back is,
+         * and nothing would overlap with it yet anyway */
+        glFinish();
+        em_stage_add(&b->stages, EM_STAGE_FIRST_FRAME, start, em_wall_seconds());
+    }
     em_frame_timing counts = {.meshes_drawn = shown.meshes_drawn,
                               .meshes_culled = shown.meshes_culled,
                               .triangles_drawn = shown.triangles_drawn,
@@ -144,12 +155,26 @@ int em_batch_render(em_batch *b, em_world *world, long frame, em_frame_info *inf
     return em_timer_log_ready(timer, &b->log, false, err);
 }
 
+/* The writer's time for the first frame's files, once they are written. */
+static void note_first_write(em_batch *b)
+{
+    em_writer *writer = &b->output.writer;
+    pthread_mutex_lock(&writer->lock);
+    if (writer->first_written && !b->stages.measured[EM_STAGE_FIRST_WRITE])
+        em_stage_add(&b->stages, EM_STAGE_FIRST_WRITE, writer->first_start,
+                     writer->first_start + writer->first_seconds);
+    pthread_mutex_unlock(&writer->lock);
+}
+
 int em_batch_finish(em_batch *b, bool keep_logs, em_error *err)
 {
     b->output.timer = &b->timer;
     int status = em_frame_output_finish(&b->output, &b->renderer->pipeline, err);
+    note_first_write(b);
     if (status == 0 && keep_logs)
         status = em_timer_log_ready(&b->timer, &b->log, true, err);
+    if (status == 0 && keep_logs && b->log_open)
+        status = em_timing_log_startup(&b->log, &b->stages, b->origin, err);
     b->rows = b->log.rows; /* kept past the log's closing */
     b->row_count = b->log.row_count;
     b->log.rows = NULL;
@@ -182,6 +207,21 @@ double em_batch_row_ms(const em_batch *b, long row, int column)
 {
     const em_frame_timing *timing = &b->rows[row];
     return column < 0 ? timing->total_ms : timing->pass_ms[column];
+}
+
+int em_batch_stage_count(void)
+{
+    return EM_STAGE_COUNT;
+}
+
+const char *em_batch_stage_name(int stage)
+{
+    return em_stage_name((em_stage)stage);
+}
+
+double em_batch_stage_seconds(const em_batch *b, int stage)
+{
+    return b->stages.measured[stage] ? b->stages.seconds[stage] : -1.0;
 }
 
 void em_batch_destroy(em_batch *b)

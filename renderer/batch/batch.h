@@ -12,10 +12,12 @@
 
 struct em_device {
     em_context context;
+    em_stage_times stages; /* context */
 };
 
 struct em_renderer {
     em_pipeline pipeline;
+    em_stage_times stages; /* the device's and the pipeline's */
 };
 
 struct em_batch {
@@ -34,6 +36,8 @@ struct em_batch {
     long row_count;
     bool output_ready, log_open, timer_ready;
     long frames_rendered;
+    em_stage_times stages;  /* the world's, the renderer's, the first frame's and write */
+    double origin;          /* where the trace's clock starts: the first stage's start */
 };
 
 #endif

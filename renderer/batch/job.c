@@ -210,6 +210,17 @@ static int time_paths(const em_world_desc *r, em_world *job, em_error *err)
 
 /* ---------------------------------------------------------------- the world */
 
+/* The parse stage: the whole load but the assets' import (and the wait for their
+ * decoders); the assets' stages come along. */
+static void note_parse(em_world *world, double start, double end)
+{
+    const em_stage_times *assets = &world->assets.stages;
+    double imported = assets->measured[EM_STAGE_IMPORT] ? assets->seconds[EM_STAGE_IMPORT] : 0;
+    em_stage_add(&world->stages, EM_STAGE_PARSE, start,
+                 end - imported - world->assets.decode_wait_seconds);
+    em_stage_merge(&world->stages, assets);
+}
+
 int em_world_load(const em_world_desc *desc, em_world **out, em_error *err)
 {
     *out = NULL;
@@ -218,11 +229,13 @@ int em_world_load(const em_world_desc *desc, em_world **out, em_error *err)
         return em_error_set(err, EM_EXIT_INPUT, desc->input_path, 0, 0, "out of memory");
     world->desc = *desc;
     em_warn_silence(desc->quiet);
+    double start = em_wall_seconds();
     if (load_inputs(&world->desc, world, err) ||
         (desc->camera_path && load_camera_file(&world->desc, world, err))) {
         em_world_destroy(world);
         return -1;
     }
+    note_parse(world, start, em_wall_seconds());
     world->model_radius = world->model_only ? centre_model(&world->scene, &world->assets) : 1.0f;
     *out = world;
     return 0;

@@ -26,6 +26,7 @@ struct em_world {
     em_render_options options; /* fixed by em_world_prepare */
     em_frame_state state;
     bool prepared;
+    em_stage_times stages; /* parse, import, decode (em_world_load) */
 };
 
 #endif

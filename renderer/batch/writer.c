@@ -56,8 +56,15 @@ static void *work(void *argument)
         if (!batch)
             break;
         pthread_mutex_unlock(&writer->lock);
+        double start = em_wall_seconds();
         write_batch(batch); /* the main thread does not touch a queued batch */
+        double end = em_wall_seconds();
         pthread_mutex_lock(&writer->lock);
+        if (!writer->first_written && batch->file_count > 0) {
+            writer->first_written = true;
+            writer->first_start = start;
+            writer->first_seconds = end - start;
+        }
         batch->state = BATCH_DONE;
         pthread_cond_broadcast(&writer->changed);
     }

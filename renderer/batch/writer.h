@@ -54,6 +54,10 @@ typedef struct {
     int next;      /* the batch the main thread fills next */
     bool stopping;
     bool started;
+    /* the first batch with files: when the worker began it and how long it took (the
+     * start-up stage first_write), under lock */
+    bool first_written;
+    double first_start, first_seconds;
 } em_writer;
 
 int em_writer_start(em_writer *writer, em_error *err);

@@ -33,6 +33,43 @@ double em_wall_seconds(void)
     return (double)now.tv_sec + now.tv_nsec * 1e-9;
 }
 
+/* ---------------------------------------------------------------- start-up stages */
+
+static const char *const STAGE_NAMES[EM_STAGE_COUNT] = {
+    "context", "parse", "import", "decode", "upload", "shaders", "first_frame", "first_write"};
+
+const char *em_stage_name(em_stage stage)
+{
+    return STAGE_NAMES[stage];
+}
+
+void em_stage_add(em_stage_times *times, em_stage stage, double start, double end)
+{
+    if (!times->measured[stage] || start < times->start[stage])
+        times->start[stage] = start;
+    times->seconds[stage] += end - start;
+    times->measured[stage] = true;
+}
+
+void em_stage_merge(em_stage_times *into, const em_stage_times *from)
+{
+    for (int s = 0; s < EM_STAGE_COUNT; s++)
+        if (from->measured[s]) {
+            into->start[s] = from->start[s];
+            into->seconds[s] = from->seconds[s];
+            into->measured[s] = true;
+        }
+}
+
+double em_stage_origin(const em_stage_times *times, double fallback)
+{
+    double origin = fallback;
+    for (int s = 0; s < EM_STAGE_COUNT; s++)
+        if (times->measured[s] && times->start[s] < origin)
+            origin = times->start[s];
+    return origin;
+}
+
 /* ---------------------------------------------------------------- log files */
 
 
@@ -132,6 +169,46 @@ int em_timing_log_row(em_timing_log *log, const em_frame_timing *row, bool sync,
     return 0;
 }
 
+static void write_startup_json(FILE *file, const em_stage_times *stages)
+{
+    fputs("{\"startup\": {", file);
+    for (int s = 0; s < EM_STAGE_COUNT; s++) {
+        fprintf(file, "%s\"%s_ms\": ", s ? ", " : "", STAGE_NAMES[s]);
+        if (stages->measured[s])
+            fprintf(file, "%.4f", stages->seconds[s] * 1e3);
+        else
+            fputs("null", file);
+    }
+    fputs("}}\n", file);
+}
+
+static void write_startup_events(em_timing_log *log, const em_stage_times *stages, double origin)
+{
+    for (int s = 0; s < EM_STAGE_COUNT; s++) {
+        if (!stages->measured[s])
+            continue;
+        fprintf(log->trace.file,
+                "%s{\"name\": \"%s\", \"cat\": \"startup\", \"ph\": \"X\", \"ts\": %.3f, "
+                "\"dur\": %.3f, \"pid\": 1, \"tid\": 0}",
+                log->trace_has_events ? ",\n" : "", STAGE_NAMES[s],
+                (stages->start[s] - origin) * 1e6, stages->seconds[s] * 1e6);
+        log->trace_has_events = true;
+    }
+}
+
+int em_timing_log_startup(em_timing_log *log, const em_stage_times *stages, double origin,
+                          em_error *err)
+{
+    FILE *table = log->table.file, *trace = log->trace.file;
+    if (table && log->jsonl)
+        write_startup_json(table, stages);
+    if (trace)
+        write_startup_events(log, stages, origin);
+    if ((table && ferror(table)) || (trace && ferror(trace)))
+        return em_error_set(err, EM_EXIT_OUTPUT, table ? log->table.path : log->trace.path,
+                            0, 0, "cannot write the timing log");
+    return 0;
+}
 
 int em_timing_log_close(em_timing_log *log, bool keep, em_error *err)
 {

@@ -59,6 +59,30 @@ typedef struct {
 
 double em_wall_seconds(void);
 
+/* Start-up stages, each measured once per process (man/emerald.1, TIMING): where each
+ * first began (em_wall_seconds) and the seconds it took in all. Texture decoding runs on
+ * worker threads beside the import: its time overlaps import's. */
+typedef enum {
+    EM_STAGE_CONTEXT, EM_STAGE_PARSE, EM_STAGE_IMPORT, EM_STAGE_DECODE, EM_STAGE_UPLOAD,
+    EM_STAGE_SHADERS, EM_STAGE_FIRST_FRAME, EM_STAGE_FIRST_WRITE, EM_STAGE_COUNT
+} em_stage;
+
+typedef struct {
+    double start[EM_STAGE_COUNT];
+    double seconds[EM_STAGE_COUNT];
+    bool measured[EM_STAGE_COUNT];
+} em_stage_times;
+
+/* "context", "parse", "import", "decode", "upload", "shaders", "first_frame",
+ * "first_write": the names in -v, the JSON Lines record and the trace. */
+const char *em_stage_name(em_stage stage);
+/* Adds end - start to the stage (start: its first beginning). */
+void em_stage_add(em_stage_times *times, em_stage stage, double start, double end);
+/* The measured stages of from into into. */
+void em_stage_merge(em_stage_times *into, const em_stage_times *from);
+/* The earliest start of a measured stage, or fallback when none is. */
+double em_stage_origin(const em_stage_times *times, double fallback);
+
 /* Opens the files (either path may be NULL); the table's format follows its extension
  * (.csv or .jsonl). Files are written under temporary names and renamed by close. */
 int em_timing_log_open(em_timing_log *log, const em_timing_columns *columns,
@@ -66,6 +90,11 @@ int em_timing_log_open(em_timing_log *log, const em_timing_columns *columns,
 /* Also keeps up to capacity rows in log->rows (freed by close). */
 int em_timing_log_keep_rows(em_timing_log *log, long capacity, em_error *err);
 int em_timing_log_row(em_timing_log *log, const em_frame_timing *row, bool sync, em_error *err);
+/* The start-up record: a JSON Lines line {"startup": {"context_ms": ..., ...}} (the CSV's
+ * header and rows stay as they are) and one trace event per stage (category "startup",
+ * tid 0, at the stage's start since origin). Unmeasured stages: null, and no event. */
+int em_timing_log_startup(em_timing_log *log, const em_stage_times *stages, double origin,
+                          em_error *err);
 int em_timing_log_close(em_timing_log *log, bool keep, em_error *err);
 
 #endif

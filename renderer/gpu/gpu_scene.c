@@ -34,30 +34,55 @@ static GLuint upload_image(const em_texture *image, GLenum internal_format)
     return texture;
 }
 
-static void upload_once(GLuint *textures, const em_assets *assets, int image,
-                        GLenum internal_format)
+/* The colour spaces each image is used in: diffuse and emissive maps are sRGB, the
+ * other maps linear data (an image may be both). */
+static void image_roles(const em_assets *assets, bool *srgb, bool *linear)
 {
-    if (image != EM_NO_IMAGE && !textures[image])
-        textures[image] = upload_image(&assets->images[image], internal_format);
-}
-
-static void upload_textures(em_gpu_scene *gpu, const em_assets *assets)
-{
-    for (int i = 0; i < assets->image_count; i++)
-        gpu->opacity_has_alpha[i] = assets->images[i].has_alpha;
     for (int m = 0; m < assets->model_count; m++) {
         const em_model *model = &assets->models[m];
         for (int i = 0; i < model->material_count; i++) {
             const em_material *material = &model->materials[i];
-            upload_once(gpu->srgb_textures, assets, material->diffuse_image, GL_SRGB8_ALPHA8);
-            upload_once(gpu->srgb_textures, assets, material->emissive_image, GL_SRGB8_ALPHA8);
+            int srgb_images[] = {material->diffuse_image, material->emissive_image};
             int data_images[] = {material->specular_image, material->normal_image,
                                  material->occlusion_image, material->metallic_roughness_image,
                                  material->opacity_image};
-            for (size_t d = 0; d < sizeof data_images / sizeof data_images[0]; d++)
-                upload_once(gpu->linear_textures, assets, data_images[d], GL_RGBA8);
+            for (size_t k = 0; k < sizeof srgb_images / sizeof srgb_images[0]; k++)
+                if (srgb_images[k] != EM_NO_IMAGE)
+                    srgb[srgb_images[k]] = true;
+            for (size_t k = 0; k < sizeof data_images / sizeof data_images[0]; k++)
+                if (data_images[k] != EM_NO_IMAGE)
+                    linear[data_images[k]] = true;
         }
     }
+}
+
+/* Image by image, each freed right after its upload when release: the GL's copy (with
+ * its mipmaps, in main memory on llvmpipe) and the decoded one never all coexist. */
+static int upload_textures(em_gpu_scene *gpu, em_assets *assets, bool release)
+{
+    int images = assets->image_count ? assets->image_count : 1;
+    bool *srgb = calloc((size_t)images, sizeof *srgb), *linear = calloc((size_t)images, sizeof *linear);
+    if (!srgb || !linear) {
+        free(srgb);
+        free(linear);
+        return -1;
+    }
+    image_roles(assets, srgb, linear);
+    for (int i = 0; i < assets->image_count; i++) {
+        em_texture *image = &assets->images[i];
+        gpu->opacity_has_alpha[i] = image->has_alpha;
+        if (srgb[i])
+            gpu->srgb_textures[i] = upload_image(image, GL_SRGB8_ALPHA8);
+        if (linear[i])
+            gpu->linear_textures[i] = upload_image(image, GL_RGBA8);
+        if (release) {
+            free(image->pixels); /* stb_image's, allocated by malloc */
+            image->pixels = NULL;
+        }
+    }
+    free(srgb);
+    free(linear);
+    return 0;
 }
 
 static void describe_vertex_layout(GLuint vertex_array)
@@ -80,7 +105,7 @@ static void describe_vertex_layout(GLuint vertex_array)
     }
 }
 
-static int upload_model(em_gpu_model *gpu_model, const em_model *model)
+static int upload_model(em_gpu_model *gpu_model, em_model *model, bool release)
 {
     long vertices = 0, indices = 0;
     for (int i = 0; i < model->mesh_count; i++) {
@@ -105,6 +130,12 @@ static int upload_model(em_gpu_model *gpu_model, const em_model *model)
         gpu_model->meshes[i] = (em_gpu_mesh){(GLint)index_at, mesh->index_count, (GLint)vertex_at};
         vertex_at += mesh->vertex_count;
         index_at += mesh->index_count;
+        if (release) {
+            free(model->meshes[i].vertices);
+            free(model->meshes[i].indices);
+            model->meshes[i].vertices = NULL;
+            model->meshes[i].indices = NULL;
+        }
     }
     glCreateVertexArrays(1, &gpu_model->vertex_array);
     glVertexArrayVertexBuffer(gpu_model->vertex_array, 0, gpu_model->vertex_buffer, 0,
@@ -114,7 +145,7 @@ static int upload_model(em_gpu_model *gpu_model, const em_model *model)
     return 0;
 }
 
-int em_gpu_scene_upload(em_gpu_scene *gpu, const em_assets *assets, em_error *err)
+int em_gpu_scene_upload(em_gpu_scene *gpu, em_assets *assets, bool release, em_error *err)
 {
     memset(gpu, 0, sizeof *gpu);
     int images = assets->image_count ? assets->image_count : 1;
@@ -126,12 +157,16 @@ int em_gpu_scene_upload(em_gpu_scene *gpu, const em_assets *assets, em_error *er
     if (!gpu->models || !gpu->srgb_textures || !gpu->linear_textures || !gpu->opacity_has_alpha)
         return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "out of memory uploading the scene");
     for (int m = 0; m < assets->model_count; m++) {
-        if (upload_model(&gpu->models[m], &assets->models[m]))
+        if (upload_model(&gpu->models[m], &assets->models[m], release))
             return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "out of memory uploading %s",
                                 assets->models[m].path);
         gpu->model_count = m + 1;
     }
-    upload_textures(gpu, assets);
+    if (upload_textures(gpu, assets, release))
+        return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "out of memory uploading the scene");
+    if (release)
+        em_assets_release(assets); /* what no material uses */
+    glFinish(); /* the mipmaps are made by then: the upload stage's time is theirs too */
     return em_gl_check_errors("scene upload", err);
 }
 

@@ -31,7 +31,10 @@ typedef struct {
     int image_count;
 } em_gpu_scene;
 
-int em_gpu_scene_upload(em_gpu_scene *gpu, const em_assets *assets, em_error *err);
+/* Uploads the assets; with release, frees each mesh's vertices and indices and each
+ * image's pixels as soon as the GL has them (em_assets_release), which keeps the peak
+ * memory down: on llvmpipe the GL's copies are main memory too. */
+int em_gpu_scene_upload(em_gpu_scene *gpu, em_assets *assets, bool release, em_error *err);
 void em_gpu_scene_free(em_gpu_scene *gpu);
 
 #endif

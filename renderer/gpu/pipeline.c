@@ -102,8 +102,8 @@ static void create_ssao_data(em_pipeline *p, int samples)
     glTextureParameteri(p->noise_texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
 }
 
-int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given,
-                       const em_assets *assets, int max_lights, em_error *err)
+int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets *assets,
+                       int max_lights, em_error *err)
 {
     memset(p, 0, sizeof *p);
     em_renderer_desc desc = em_renderer_desc_resolve(given);
@@ -113,16 +113,22 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given,
     p->width = desc.width * p->ssaa;
     p->height = desc.height * p->ssaa;
     p->bit_depth = desc.bit_depth;
+    double start = em_wall_seconds();
     if (em_programs_build(&p->programs, err) ||
-        em_ao_pass_create(&p->ao_pass, p->width, p->height, err) || create_targets(p, err))
+        em_ao_pass_create(&p->ao_pass, p->width, p->height, err))
+        return -1;
+    em_stage_add(&p->stages, EM_STAGE_SHADERS, start, em_wall_seconds());
+    if (create_targets(p, err))
         return -1;
     create_ssao_data(p, desc.ssao_samples);
     glCreateVertexArrays(1, &p->empty_vertex_array);
     p->light_buffer_capacity = (GLsizeiptr)sizeof(em_light) * (max_lights > 0 ? max_lights : 1);
     glCreateBuffers(1, &p->light_buffer);
     glNamedBufferStorage(p->light_buffer, p->light_buffer_capacity, NULL, GL_DYNAMIC_STORAGE_BIT);
-    if (em_gpu_scene_upload(&p->gpu, assets, err))
+    start = em_wall_seconds();
+    if (em_gpu_scene_upload(&p->gpu, assets, !given->keep_cpu_data, err))
         return -1;
+    em_stage_add(&p->stages, EM_STAGE_UPLOAD, start, em_wall_seconds());
     /* Writes to the sRGB albedo target are encoded, reads decoded; other targets are
      * linear formats and unaffected. */
     glEnable(GL_FRAMEBUFFER_SRGB);

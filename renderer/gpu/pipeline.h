@@ -67,12 +67,14 @@ typedef struct em_pipeline {
     em_gpu_scene gpu;
     float kernel[EM_MAX_SSAO_SAMPLES][3];
     int kernel_samples; /* how many of kernel were generated */
+    em_stage_times stages; /* shaders and upload (em_pipeline_create) */
 } em_pipeline;
 
 /* Creates targets and programs for desc's size, bit depth and SSAO kernel (zero fields:
- * defaults) and uploads the scene's assets. */
-int em_pipeline_create(em_pipeline *pipeline, const em_renderer_desc *desc,
-                       const em_assets *assets, int max_lights, em_error *err);
+ * defaults) and uploads the scene's assets, freeing their CPU copies as it goes unless
+ * desc->keep_cpu_data. */
+int em_pipeline_create(em_pipeline *pipeline, const em_renderer_desc *desc, em_assets *assets,
+                       int max_lights, em_error *err);
 
 /* Renders one frame by the pass table (passes.h): the beauty image in the HDR target
  * and, resolved, in the output target (or, in EM_MODE_VIEW, the chosen buffer's

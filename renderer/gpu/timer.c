@@ -21,13 +21,14 @@ static long resident_kb(void)
 /* Every slot's boundary of every row in flight. */
 #define QUERY_COUNT (EM_TIMER_SLOTS * (EM_MAX_GPU_SLOTS + 1))
 
-void em_timer_init(em_timer *timer, const em_timing_columns *columns, bool enabled, bool sync)
+void em_timer_init(em_timer *timer, const em_timing_columns *columns, bool enabled, bool sync,
+                   double origin)
 {
     memset(timer, 0, sizeof *timer);
     timer->enabled = enabled;
     timer->sync = sync;
     timer->columns = *columns;
-    timer->origin = em_wall_seconds();
+    timer->origin = origin;
     if (enabled && !sync)
         glGenQueries(QUERY_COUNT, &timer->queries[0][0]);
 }

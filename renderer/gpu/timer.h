@@ -36,8 +36,10 @@ typedef struct {
     int current_slot;
 } em_timer;
 
-/* Needs a current context when enabled. */
-void em_timer_init(em_timer *timer, const em_timing_columns *columns, bool enabled, bool sync);
+/* Needs a current context when enabled. origin: em_wall_seconds of the render's start
+ * (frames' start_seconds count from it). */
+void em_timer_init(em_timer *timer, const em_timing_columns *columns, bool enabled, bool sync,
+                   double origin);
 void em_timer_destroy(em_timer *timer);
 
 /* Frame boundaries (a NULL or disabled timer ignores them): begin before the first GPU

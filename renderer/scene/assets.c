@@ -7,6 +7,7 @@
 #include <assimp/scene.h>
 #include <errno.h>
 #include <limits.h>
+#include <malloc.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -15,7 +16,9 @@
 
 #include "material_rules.h"
 #include "model_guard.h"
+#include "texture_decode.h"
 #include "texture_lookup.h"
+#include "timing.h"
 #include "util.h"
 #include "stb_image.h"
 
@@ -28,12 +31,16 @@ static const unsigned READ_FLAGS = aiProcess_ValidateDataStructure;
 static const unsigned POST_FLAGS = aiProcess_Triangulate | aiProcess_GenNormals |
                                    aiProcess_CalcTangentSpace | aiProcess_SortByPType;
 
-/* ---------------------------------------------------------------- small helpers */
-
-
-
 /* ---------------------------------------------------------------- images */
 
+/* What the material pass reads textures with: the assets it adds them to, the model,
+ * and the textures decoded ahead on worker threads (prefetch_textures). */
+typedef struct {
+    em_assets *assets;
+    const char *model_path;
+    const struct aiScene *ai_scene;
+    em_decode_batch *decoded;
+} texture_reader;
 
 static int find_image(const em_assets *assets, const char *name)
 {
@@ -43,47 +50,26 @@ static int find_image(const em_assets *assets, const char *name)
     return EM_NO_IMAGE;
 }
 
-/* Takes ownership of pixels (top row first, RGBA8). */
-static int add_image(em_assets *assets, const char *name, unsigned char *pixels, int width,
-                     int height)
+/* Takes the decoded pixels out of image (or, when it failed, prints its warning). */
+static int add_image(em_assets *assets, const char *name, em_decoded_image *image)
 {
+    if (!image->pixels) {
+        if (image->problem)
+            em_warn("%s", image->problem);
+        return EM_NO_IMAGE;
+    }
     em_texture *images = em_array_grow(assets->images, assets->image_count, sizeof *images);
     char *name_copy = strdup(name);
     if (images)
         assets->images = images;
     if (!images || !name_copy) {
         free(name_copy);
-        stbi_image_free(pixels);
-        return EM_NO_IMAGE;
+        return EM_NO_IMAGE; /* the pixels stay with image, freed by its owner */
     }
-    em_flip_rows(pixels, (size_t)width * 4, height);
-    bool has_alpha = false;
-    for (size_t i = 3; i < (size_t)width * height * 4 && !has_alpha; i += 4)
-        has_alpha = pixels[i] < 255;
-    images[assets->image_count] = (em_texture){pixels, width, height, name_copy, has_alpha};
+    images[assets->image_count] =
+        (em_texture){image->pixels, image->width, image->height, name_copy, image->has_alpha};
+    image->pixels = NULL;
     return assets->image_count++;
-}
-
-/* stb_image leaves its reason unset on some failures; a NULL must never reach printf. */
-static const char *decode_failure(void)
-{
-    const char *reason = stbi_failure_reason();
-    return reason && *reason ? reason : "corrupt or unsupported image";
-}
-
-/* Checked on the header's size before decoding (EM_MAX_TEXTURE_SIDE, _BYTES). */
-static bool texture_size_allowed(long width, long height)
-{
-    return width >= 1 && height >= 1 && width <= EM_MAX_TEXTURE_SIDE &&
-           height <= EM_MAX_TEXTURE_SIDE &&
-           (size_t)width * (size_t)height * 4 <= EM_MAX_TEXTURE_BYTES;
-}
-
-static void warn_too_large(const char *model_path, const char *what, long width, long height)
-{
-    em_warn("%s: %s is %ldx%ld, over the limit of %d per side and %zu MiB decoded; using the "
-            "default",
-            model_path, what, width, height, EM_MAX_TEXTURE_SIDE, EM_MAX_TEXTURE_BYTES >> 20);
 }
 
 static unsigned char *texels_to_rgba(const struct aiTexture *texture)
@@ -118,95 +104,59 @@ static const struct aiTexture *embedded_texture(const struct aiScene *ai_scene,
     return NULL;
 }
 
-/* A PNG's size straight from its IHDR chunk: stb_image's own header check refuses a very
- * large one as "unknown image type", which would hide the size limit from the message. */
-static bool png_header_size(const unsigned char *bytes, size_t size, long *width, long *height)
-{
-    static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-    if (size < 24 || memcmp(bytes, signature, 8) != 0 || memcmp(bytes + 12, "IHDR", 4) != 0)
-        return false;
-    const unsigned char *field = bytes + 16;
-    *width = (long)((uint32_t)field[0] << 24 | (uint32_t)field[1] << 16 |
-                    (uint32_t)field[2] << 8 | field[3]);
-    *height = (long)((uint32_t)field[4] << 24 | (uint32_t)field[5] << 16 |
-                     (uint32_t)field[6] << 8 | field[7]);
-    return true;
-}
-
-/* Encoded image bytes (PNG, JPEG, TGA, BMP, ...) to RGBA8, top row first, after checking
- * the header's size; NULL, with a warning naming what (e.g. "texture PATH"), when they
- * cannot be used. */
-static unsigned char *decode_image(const char *model_path, const char *what,
-                                   const unsigned char *bytes, size_t size, int *width,
-                                   int *height)
-{
-    int channels;
-    long png_width, png_height;
-    if (size > INT_MAX) {
-        em_warn("%s: %s is too large (%zu bytes); using the default", model_path, what, size);
-        return NULL;
-    }
-    if (png_header_size(bytes, size, &png_width, &png_height) &&
-        !texture_size_allowed(png_width, png_height)) {
-        warn_too_large(model_path, what, png_width, png_height);
-        return NULL;
-    }
-    if (!stbi_info_from_memory(bytes, (int)size, width, height, &channels)) {
-        em_warn("%s: %s cannot be decoded (%s); using the default", model_path, what,
-                decode_failure());
-        return NULL;
-    }
-    if (!texture_size_allowed(*width, *height)) {
-        warn_too_large(model_path, what, *width, *height);
-        return NULL;
-    }
-    unsigned char *pixels = stbi_load_from_memory(bytes, (int)size, width, height, &channels, 4);
-    if (!pixels)
-        em_warn("%s: %s cannot be decoded (%s); using the default", model_path, what,
-                decode_failure());
-    return pixels;
-}
-
 /* An uncompressed embedded texture: mWidth x mHeight texels. */
-static unsigned char *convert_texels(const char *model_path, const struct aiTexture *texture,
-                                     const char *what, int *width, int *height)
+static void convert_texels(const char *model_path, const struct aiTexture *texture,
+                           const char *what, em_decoded_image *out)
 {
-    if (!texture_size_allowed(texture->mWidth, texture->mHeight)) {
-        warn_too_large(model_path, what, (long)texture->mWidth, (long)texture->mHeight);
-        return NULL;
+    if (!em_texture_size_allowed(texture->mWidth, texture->mHeight)) {
+        em_texture_set_problem(out, "%s: %s is %ldx%ld, over the limit of %d per side and %zu "
+                                    "MiB decoded; using the default",
+                               model_path, what, (long)texture->mWidth,
+                               (long)texture->mHeight, EM_MAX_TEXTURE_SIDE,
+                               EM_MAX_TEXTURE_BYTES >> 20);
+        return;
     }
     unsigned char *pixels = texels_to_rgba(texture);
-    if (!pixels)
-        em_warn("%s: %s: out of memory; using the default", model_path, what);
-    *width = (int)texture->mWidth;
-    *height = (int)texture->mHeight;
-    return pixels;
+    if (!pixels) {
+        em_texture_set_problem(out, "%s: %s: out of memory; using the default", model_path, what);
+        return;
+    }
+    em_texture_adopt_pixels(pixels, (int)texture->mWidth, (int)texture->mHeight, out);
 }
 
-static int load_embedded_image(em_assets *assets, const char *model_path,
-                               const struct aiTexture *texture, const char *reference)
+static void embedded_image_name(const char *model_path, const char *reference, char *out,
+                                size_t size)
+{
+    snprintf(out, size, "%s%s%s", model_path, reference[0] == '*' ? "" : "*", reference);
+}
+
+/* Decoded ahead when prefetch_textures could, else here. */
+static int load_embedded_image(texture_reader *reader, const struct aiTexture *texture,
+                               const char *reference)
 {
     char name[4096], what[4200];
-    snprintf(name, sizeof name, "%s%s%s", model_path, reference[0] == '*' ? "" : "*",
-             reference);
-    int found = find_image(assets, name);
+    embedded_image_name(reader->model_path, reference, name, sizeof name);
+    int found = find_image(reader->assets, name);
     if (found != EM_NO_IMAGE)
         return found;
     snprintf(what, sizeof what, "embedded texture %s", reference);
     if (!texture->pcData) {
-        em_warn("%s: %s has no data; using the default", model_path, what);
+        em_warn("%s: %s has no data; using the default", reader->model_path, what);
         return EM_NO_IMAGE;
     }
-    int width, height;
+    em_decoded_image *ahead = em_decode_batch_find(reader->decoded, name);
+    if (ahead)
+        return add_image(reader->assets, name, ahead);
+    em_decoded_image image = {0};
     /* mHeight 0: compressed bytes (PNG, JPEG, ...), mWidth of them */
-    unsigned char *pixels =
-        texture->mHeight == 0
-            ? decode_image(model_path, what, (const unsigned char *)texture->pcData,
-                           texture->mWidth, &width, &height)
-            : convert_texels(model_path, texture, what, &width, &height);
-    if (!pixels)
-        return EM_NO_IMAGE;
-    return add_image(assets, name, pixels, width, height);
+    if (texture->mHeight == 0)
+        em_texture_decode_bytes(reader->model_path, what, (const unsigned char *)texture->pcData,
+                                texture->mWidth, &image);
+    else
+        convert_texels(reader->model_path, texture, what, &image);
+    int index = add_image(reader->assets, name, &image);
+    em_decoded_image_free(&image);
+    return index;
 }
 
 /* Texture paths in .mtl files written on Windows use backslashes (`map_Kd .\tex.jpg`). */
@@ -223,36 +173,18 @@ static void texture_file_path(const char *model_path, const char *reference, cha
         snprintf(out, size, "%.*s/%s", (int)(slash - model_path), model_path, relative);
 }
 
-/* Only regular files are opened: opening a FIFO named by a material would block, and a
- * device could feed the read forever. NULL, with a warning, when the file cannot be read. */
-static unsigned char *read_texture_file(const char *model_path, const char *path,
-                                        size_t *size)
+/* The file a reference names (the case-insensitive match where it does not exist);
+ * true when that is a match of another case. */
+static bool resolve_texture_file(const char *model_path, const char *reference, char *path,
+                                 size_t size, char *named, size_t named_size)
 {
-    struct stat info;
-    FILE *file = NULL;
-    const char *problem = NULL;
-    unsigned char *bytes = NULL;
-    if (stat(path, &info) != 0)
-        problem = strerror(errno);
-    else if (!S_ISREG(info.st_mode))
-        problem = "not a regular file";
-    else if (!(file = fopen(path, "rb")))
-        problem = strerror(errno);
-    else if ((uintmax_t)info.st_size > INT_MAX)
-        problem = "larger than 2 GiB";
-    else if (!(bytes = malloc(info.st_size ? (size_t)info.st_size : 1)))
-        problem = "out of memory";
-    else if ((*size = fread(bytes, 1, (size_t)info.st_size, file)) != (size_t)info.st_size)
-        problem = "read error";
-    if (file)
-        fclose(file);
-    if (problem) {
-        em_warn("%s: texture %s cannot be read (%s); using the default", model_path, path,
-                problem);
-        free(bytes);
-        return NULL;
-    }
-    return bytes;
+    char found_path[8192];
+    texture_file_path(model_path, reference, named, named_size);
+    snprintf(path, size, "%s", named);
+    if (!em_texture_case_insensitive(named, model_path, found_path, sizeof found_path))
+        return false;
+    snprintf(path, size, "%s", found_path);
+    return true;
 }
 
 /* Remembered once per path, for emerald info. */
@@ -273,65 +205,123 @@ static void note_missing(em_assets *assets, const char *path)
     grown[assets->missing_texture_count++] = copy;
 }
 
-static int load_file_image(em_assets *assets, const char *model_path, const char *reference)
+static int load_file_image(texture_reader *reader, const char *reference)
 {
-    char path[8192], what[8300], found_path[8192];
-    texture_file_path(model_path, reference, path, sizeof path);
-    if (em_texture_case_insensitive(path, model_path, found_path, sizeof found_path)) {
+    char path[8192], named[8192], what[8300];
+    if (resolve_texture_file(reader->model_path, reference, path, sizeof path, named,
+                             sizeof named))
         em_warn("%s: texture %s does not exist; using %s (the same name but for letter "
-                "case)", model_path, path, found_path);
-        snprintf(path, sizeof path, "%s", found_path);
-    }
-    int found = find_image(assets, path);
+                "case)", reader->model_path, named, path);
+    int found = find_image(reader->assets, path);
     if (found != EM_NO_IMAGE)
         return found;
-    size_t size;
-    unsigned char *bytes = read_texture_file(model_path, path, &size);
-    if (!bytes) {
-        note_missing(assets, path);
-        return EM_NO_IMAGE;
+    em_decoded_image image = {0}, *ahead = em_decode_batch_find(reader->decoded, path);
+    if (!ahead) {
+        snprintf(what, sizeof what, "texture %s", path);
+        em_texture_decode_file(reader->model_path, path, what, &image);
     }
-    snprintf(what, sizeof what, "texture %s", path);
-    int width, height;
-    unsigned char *pixels = decode_image(model_path, what, bytes, size, &width, &height);
-    free(bytes);
-    if (!pixels) {
-        note_missing(assets, path);
-        return EM_NO_IMAGE;
-    }
-    return add_image(assets, path, pixels, width, height);
+    int index = add_image(reader->assets, path, ahead ? ahead : &image);
+    em_decoded_image_free(&image);
+    if (index == EM_NO_IMAGE)
+        note_missing(reader->assets, path);
+    return index;
 }
 
-static int material_image(em_assets *assets, const char *model_path,
-                          const struct aiScene *ai_scene, const struct aiMaterial *material,
+/* The texture a material names for type: the reference, and the embedded texture it
+ * names, if any. False when it names none. */
+static bool material_reference(const struct aiScene *ai_scene, const struct aiMaterial *material,
+                               enum aiTextureType type, struct aiString *reference,
+                               const struct aiTexture **embedded)
+{
+    if (aiGetMaterialTextureCount(material, type) == 0 ||
+        aiGetMaterialTexture(material, type, 0, reference, NULL, NULL, NULL, NULL, NULL,
+                             NULL) != AI_SUCCESS)
+        return false;
+    *embedded = embedded_texture(ai_scene, reference->data);
+    return true;
+}
+
+static int material_image(texture_reader *reader, const struct aiMaterial *material,
                           enum aiTextureType type)
 {
     struct aiString reference;
-    if (aiGetMaterialTextureCount(material, type) == 0 ||
-        aiGetMaterialTexture(material, type, 0, &reference, NULL, NULL, NULL, NULL, NULL,
-                             NULL) != AI_SUCCESS)
+    const struct aiTexture *embedded;
+    if (!material_reference(reader->ai_scene, material, type, &reference, &embedded))
         return EM_NO_IMAGE;
-    const struct aiTexture *embedded = embedded_texture(ai_scene, reference.data);
     if (embedded)
-        return load_embedded_image(assets, model_path, embedded, reference.data);
+        return load_embedded_image(reader, embedded, reference.data);
     if (reference.data[0] == '*') {
-        em_warn("%s: embedded texture %s does not exist; using the default", model_path,
-                reference.data);
+        em_warn("%s: embedded texture %s does not exist; using the default",
+                reader->model_path, reference.data);
         return EM_NO_IMAGE;
     }
-    return load_file_image(assets, model_path, reference.data);
+    return load_file_image(reader, reference.data);
+}
+
+/* ---------------------------------------------------------------- decoding ahead */
+
+/* The texture types read_material asks for (the occlusion and metallic-roughness maps
+ * only of metallic-roughness materials); a normal map falls back to NORMALS only where
+ * HEIGHT names none, else a failed HEIGHT is simply decoded later, on this thread. */
+static void prefetch_reference(em_decode_batch *batch, const em_assets *assets,
+                               const struct aiScene *ai_scene, const struct aiMaterial *material,
+                               enum aiTextureType type)
+{
+    struct aiString reference;
+    const struct aiTexture *embedded;
+    char path[8192], named[8192], what[4200];
+    if (!material_reference(ai_scene, material, type, &reference, &embedded))
+        return;
+    if (embedded) {
+        if (!embedded->pcData || embedded->mHeight != 0)
+            return; /* no data, or texels: nothing to decode */
+        embedded_image_name(batch->model_path, reference.data, path, sizeof path);
+        snprintf(what, sizeof what, "embedded texture %s", reference.data);
+        if (find_image(assets, path) == EM_NO_IMAGE)
+            em_decode_batch_add_bytes(batch, path, what, embedded->pcData, embedded->mWidth);
+        return;
+    }
+    if (reference.data[0] == '*')
+        return;
+    resolve_texture_file(batch->model_path, reference.data, path, sizeof path, named,
+                         sizeof named);
+    if (find_image(assets, path) == EM_NO_IMAGE)
+        em_decode_batch_add_file(batch, path);
+}
+
+/* Starts decoding every texture the model's materials name, on worker threads, while
+ * this thread goes on with Assimp's post-processing and the meshes. A texture that
+ * cannot be added here is decoded when the material pass reaches it. */
+static void prefetch_textures(em_decode_batch *batch, const em_assets *assets,
+                              const struct aiScene *ai_scene)
+{
+    static const enum aiTextureType types[] = {
+        aiTextureType_DIFFUSE, aiTextureType_SPECULAR, aiTextureType_HEIGHT,
+        aiTextureType_EMISSIVE, aiTextureType_OPACITY};
+    for (unsigned m = 0; m < ai_scene->mNumMaterials; m++) {
+        const struct aiMaterial *source = ai_scene->mMaterials[m];
+        for (size_t t = 0; t < sizeof types / sizeof types[0]; t++)
+            prefetch_reference(batch, assets, ai_scene, source, types[t]);
+        if (aiGetMaterialTextureCount(source, aiTextureType_HEIGHT) == 0)
+            prefetch_reference(batch, assets, ai_scene, source, aiTextureType_NORMALS);
+        em_material factors = em_material_default();
+        em_material_read_factors(source, &factors);
+        if (factors.metallic_roughness) {
+            prefetch_reference(batch, assets, ai_scene, source, aiTextureType_LIGHTMAP);
+            prefetch_reference(batch, assets, ai_scene, source, aiTextureType_UNKNOWN);
+        }
+    }
+    em_decode_batch_start(batch);
 }
 
 /* ---------------------------------------------------------------- materials */
 
 /* The maps beyond the original's three: emissive, occlusion (glTF, Assimp's LIGHTMAP
  * slot), metallic-roughness (glTF, Assimp's UNKNOWN slot) and OBJ's map_d. */
-static void read_material_maps(em_assets *assets, const char *model_path,
-                               const struct aiScene *ai_scene, const struct aiMaterial *source,
+static void read_material_maps(texture_reader *reader, const struct aiMaterial *source,
                                em_material *material)
 {
-    material->emissive_image = material_image(assets, model_path, ai_scene, source,
-                                              aiTextureType_EMISSIVE);
+    material->emissive_image = material_image(reader, source, aiTextureType_EMISSIVE);
     if (material->emissive_image != EM_NO_IMAGE &&
         aiGetMaterialTextureCount(source, aiTextureType_EMISSIVE) > 0 &&
         !material->metallic_roughness) {
@@ -341,35 +331,28 @@ static void read_material_maps(em_assets *assets, const char *model_path,
             e[0] = e[1] = e[2] = 1.0f;
     }
     if (material->metallic_roughness) {
-        material->occlusion_image = material_image(assets, model_path, ai_scene, source,
-                                                   aiTextureType_LIGHTMAP);
-        material->metallic_roughness_image = material_image(assets, model_path, ai_scene,
-                                                            source, aiTextureType_UNKNOWN);
+        material->occlusion_image = material_image(reader, source, aiTextureType_LIGHTMAP);
+        material->metallic_roughness_image =
+            material_image(reader, source, aiTextureType_UNKNOWN);
     }
-    material->opacity_image = material_image(assets, model_path, ai_scene, source,
-                                             aiTextureType_OPACITY);
+    material->opacity_image = material_image(reader, source, aiTextureType_OPACITY);
     if (material->opacity_image != EM_NO_IMAGE) {
         material->alpha_source = EM_ALPHA_OPACITY_MAP;
         material->alpha_cutoff = 0.5f;
     }
 }
 
-static void read_material(em_assets *assets, const char *model_path,
-                          const struct aiScene *ai_scene, const struct aiMaterial *source,
+static void read_material(texture_reader *reader, const struct aiMaterial *source,
                           em_material *material)
 {
     *material = em_material_default();
-    material->diffuse_image = material_image(assets, model_path, ai_scene, source,
-                                             aiTextureType_DIFFUSE);
-    material->specular_image = material_image(assets, model_path, ai_scene, source,
-                                              aiTextureType_SPECULAR);
-    material->normal_image = material_image(assets, model_path, ai_scene, source,
-                                            aiTextureType_HEIGHT);
+    material->diffuse_image = material_image(reader, source, aiTextureType_DIFFUSE);
+    material->specular_image = material_image(reader, source, aiTextureType_SPECULAR);
+    material->normal_image = material_image(reader, source, aiTextureType_HEIGHT);
     if (material->normal_image == EM_NO_IMAGE)
-        material->normal_image = material_image(assets, model_path, ai_scene, source,
-                                                aiTextureType_NORMALS);
+        material->normal_image = material_image(reader, source, aiTextureType_NORMALS);
     em_material_read_factors(source, material);
-    read_material_maps(assets, model_path, ai_scene, source, material);
+    read_material_maps(reader, source, material);
 }
 
 /* ---------------------------------------------------------------- meshes */
@@ -633,22 +616,26 @@ static void warn_about_content(const char *where, const em_model *model, long sk
                 model->path);
 }
 
-/* What both import paths share: materials (decoding their textures), meshes baked with
- * their node transforms, and bounds. Returns -1 only when memory runs out. */
+/* What both import paths share: meshes baked with their node transforms (while the
+ * textures decode on the workers), materials (taking the decoded textures), and bounds.
+ * Returns -1 only when memory runs out. */
 static int convert_scene(em_assets *assets, const struct aiScene *ai_scene, const char *where,
-                         em_model *model)
+                         em_model *model, em_decode_batch *decoded)
 {
+    struct aiMatrix4x4 identity;
+    aiIdentityMatrix4(&identity);
+    node_walk walk = {ai_scene, model, 0, 0};
+    add_node_meshes(&walk, ai_scene->mRootNode, &identity);
+    double waited = em_wall_seconds();
+    em_decode_batch_wait(decoded);
+    assets->decode_wait_seconds += em_wall_seconds() - waited;
     model->material_count = (int)ai_scene->mNumMaterials;
     model->materials = calloc(ai_scene->mNumMaterials ? ai_scene->mNumMaterials : 1,
                               sizeof *model->materials);
+    texture_reader reader = {assets, model->path, ai_scene, decoded};
     for (unsigned i = 0; model->materials && i < ai_scene->mNumMaterials; i++)
-        read_material(assets, model->path, ai_scene, ai_scene->mMaterials[i],
-                      &model->materials[i]);
-    struct aiMatrix4x4 identity;
-    aiIdentityMatrix4(&identity);
-    node_walk walk = {ai_scene, model, 0, !model->materials};
-    add_node_meshes(&walk, ai_scene->mRootNode, &identity);
-    if (walk.failed)
+        read_material(&reader, ai_scene->mMaterials[i], &model->materials[i]);
+    if (walk.failed || !model->materials)
         return -1;
     for (int m = 0; m < model->mesh_count; m++)
         if (model->meshes[m].material >= model->material_count)
@@ -699,15 +686,35 @@ static const struct aiScene *post_process(const struct aiScene *ai_scene,
     return processed;
 }
 
-/* Converts what Assimp read, or reports why there is nothing; releases it. */
+/* The decode stage: from the workers' start to the last texture decoded (em_decode_batch
+ * tells the last), or to the wait's end. */
+static void note_decode(em_assets *assets, const em_decode_batch *decoded, double start)
+{
+    if (decoded->count > 0)
+        em_stage_add(&assets->stages, EM_STAGE_DECODE, start,
+                     decoded->finished > start ? decoded->finished : start);
+}
+
+/* Converts what Assimp read, or reports why there is nothing; releases it. The model's
+ * textures start decoding on worker threads as soon as its materials are read, before
+ * the post-processing (which leaves materials alone). */
 static int finish_import(em_assets *assets, const struct aiScene *read,
                          const import_origin *origin, em_model *model, em_error *err)
 {
+    em_decode_batch decoded;
+    em_decode_batch_init(&decoded, model->path);
+    double decode_start = em_wall_seconds();
+    if (read && read->mRootNode)
+        prefetch_textures(&decoded, assets, read);
     const struct aiScene *ai_scene = post_process(read, origin, model, err);
+    int failed = ai_scene ? convert_scene(assets, ai_scene, origin->file, model, &decoded) : -1;
+    if (ai_scene)
+        aiReleaseImport(ai_scene); /* the whole Assimp scene, before the next model's */
+    em_decode_batch_wait(&decoded);
+    note_decode(assets, &decoded, decode_start);
+    em_decode_batch_free(&decoded);
     if (!ai_scene)
         return -1;
-    int failed = convert_scene(assets, ai_scene, origin->file, model);
-    aiReleaseImport(ai_scene);
     if (failed)
         return em_error_set(err, EM_EXIT_INPUT, origin->file, origin->line, origin->column,
                             "out of memory importing %s", model->path);
@@ -802,9 +809,8 @@ static int find_model(const em_assets *assets, const char *path)
     return -1;
 }
 
-int em_assets_load(const em_scene *scene, em_assets *assets, em_error *err)
+static int load_models(const em_scene *scene, em_assets *assets, em_error *err)
 {
-    memset(assets, 0, sizeof *assets);
     assets->instance_count = scene->instance_count;
     assets->instance_model = calloc(scene->instance_count ? scene->instance_count : 1, sizeof(int));
     assets->models = calloc(scene->instance_count ? scene->instance_count : 1, sizeof *assets->models);
@@ -823,6 +829,31 @@ int em_assets_load(const em_scene *scene, em_assets *assets, em_error *err)
         assets->instance_model[i] = index;
     }
     return 0;
+}
+
+/* Decoded textures and meshes are freed once uploaded, while the GL's copies (main
+ * memory on llvmpipe) grow: glibc must give their pages back then. Its dynamic mmap
+ * threshold rises past a block's size when such a block is freed, after which the next
+ * ones come from the heaps (the decoders' per-thread arenas among them) and stay resident
+ * when freed; a fixed threshold keeps every block of a megabyte or more mapped on its own. */
+static void return_large_blocks(void)
+{
+    static bool done;
+    if (!done)
+        mallopt(M_MMAP_THRESHOLD, 1 << 20);
+    done = true;
+}
+
+/* The import stage: the whole load but the time spent waiting for the decoders. */
+int em_assets_load(const em_scene *scene, em_assets *assets, em_error *err)
+{
+    memset(assets, 0, sizeof *assets);
+    return_large_blocks();
+    double start = em_wall_seconds();
+    int status = load_models(scene, assets, err);
+    em_stage_add(&assets->stages, EM_STAGE_IMPORT, start,
+                 em_wall_seconds() - assets->decode_wait_seconds);
+    return status;
 }
 
 void em_assets_free(em_assets *assets)
@@ -846,4 +877,19 @@ void em_assets_free(em_assets *assets)
     free(assets->images);
     free(assets->instance_model);
     memset(assets, 0, sizeof *assets);
+}
+
+void em_assets_release(em_assets *assets)
+{
+    for (int i = 0; i < assets->model_count; i++)
+        for (int m = 0; m < assets->models[i].mesh_count; m++) {
+            free_mesh(&assets->models[i].meshes[m]);
+            assets->models[i].meshes[m].vertices = NULL;
+            assets->models[i].meshes[m].indices = NULL;
+        }
+    for (int i = 0; i < assets->image_count; i++) {
+        stbi_image_free(assets->images[i].pixels);
+        assets->images[i].pixels = NULL;
+    }
+    assets->released = true;
 }

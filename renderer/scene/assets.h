@@ -15,6 +15,7 @@
 
 #include "error.h"
 #include "scene.h"
+#include "timing.h"
 
 /* Interleaved vertex: position, normal, texture coordinate, tangent. tangent[3] is the
  * frame's handedness, +1 or -1: the bitangent is tangent[3] * cross(normal, tangent), so
@@ -111,6 +112,9 @@ typedef struct {
     int image_count;
     char **missing_textures; /* paths named by materials that could not be used */
     int missing_texture_count;
+    em_stage_times stages;       /* import and decode (em_assets_load) */
+    double decode_wait_seconds;  /* of the import, spent waiting for the decoders */
+    bool released;               /* vertices, indices and pixels freed (em_assets_release) */
 } em_assets;
 
 /* Imports every model the (resolved) scene uses, once per file, and the textures they
@@ -127,5 +131,10 @@ int em_assets_load(const em_scene *scene, em_assets *assets, em_error *err);
 int em_assets_import_memory(const void *data, size_t size, const char *format_hint,
                             const char *name, em_assets *assets, em_error *err);
 void em_assets_free(em_assets *assets);
+
+/* Frees what only the upload reads: every mesh's vertices and indices and every
+ * texture's pixels (NULL from then on). Counts, names, sizes, materials and bounding
+ * spheres stay. */
+void em_assets_release(em_assets *assets);
 
 #endif

@@ -22,10 +22,12 @@ wait_for_frames() {
     done
 }
 
-# trace_events FILE: the number of trace events, or "invalid" when FILE is not JSON
+# trace_events FILE: the number of the frames' trace events (not the start-up stages'),
+# or "invalid" when FILE is not JSON
 trace_events() {
     perl -MJSON::PP -e 'local $/; my $j = eval { decode_json(<STDIN>) };
-        print $j ? scalar @{$j->{traceEvents}} : "invalid"' <"$1" 2>/dev/null
+        print $j ? scalar grep({ $_->{cat} ne "startup" } @{$j->{traceEvents}}) : "invalid"' \
+        <"$1" 2>/dev/null
 }
 
 for signal in TERM INT HUP; do

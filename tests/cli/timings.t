@@ -26,19 +26,42 @@ like "$tmp/log/t.csv" "^5,.*,$meshes,0,$triangles,$lights,[1-9][0-9]*\$" \
 is_exit 0 "--timings FILE.jsonl --timings-sync --trace" \
     -- "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 -o "$tmp/b/f_#.png" --timings "$tmp/t.jsonl" \
     --timings-sync --trace "$tmp/trace.json"
-is "$(wc -l < "$tmp/t.jsonl" | tr -d ' ')" "3" "three JSON lines"
+is "$(wc -l < "$tmp/t.jsonl" | tr -d ' ')" "4" "three JSON lines of frames and the start-up record"
 like "$tmp/t.jsonl" '^\{"frame": 0, "time": 0, "clock": "cpu", "geometry_ms": [0-9.]+' "--timings-sync uses the CPU clock"
 if command -v python3 >/dev/null 2>&1; then
     python3 -c 'import json,sys; [json.loads(l) for l in open(sys.argv[1])]' "$tmp/t.jsonl"
     ok $? "every line is JSON"
-    python3 -c 'import json,sys; e=json.load(open(sys.argv[1]))["traceEvents"]; assert len(e)==27 and all(x["ph"]=="X" for x in e)' "$tmp/trace.json"
+    python3 -c 'import json,sys; e=[x for x in json.load(open(sys.argv[1]))["traceEvents"] if x["cat"]!="startup"]; assert len(e)==27 and all(x["ph"]=="X" for x in e)' "$tmp/trace.json"
     ok $? "the trace is Chrome trace-event JSON: 9 complete events per frame"
 else
     # without python3, the same counts by pattern (the check does not vanish)
     is "$(grep -c '^{"frame": [0-9]*, ' "$tmp/t.jsonl")" "3" "every line is a JSON object of a frame"
-    is "$(grep -o '"ph": "X"' "$tmp/trace.json" | wc -l | tr -d ' ')" "27" \
+    is "$(grep -v '"cat": "startup"' "$tmp/trace.json" | grep -o '"ph": "X"' | wc -l | tr -d ' ')" "27" \
         "the trace is Chrome trace-event JSON: 9 complete events per frame"
 fi
+
+# start-up stages, once per process: -v, the JSON Lines record and one trace event each
+# name every stage with a number (the demo has textures to decode and writes its frames)
+STAGES="context parse import decode upload shaders first_frame first_write"
+is_exit 0 "-v with --timings FILE.jsonl and --trace" \
+    -- "$EMERALD" render "$DEMO" -v -s 64x36 -f 0-1 -o "$tmp/st/f_#.png" --timings "$tmp/st.jsonl" \
+    --trace "$tmp/st.json"
+for stage in $STAGES; do
+    like "$ERR" "^emerald: start-up:.* $stage [0-9]+\.[0-9]{3} s" "-v: the $stage stage in seconds"
+    like "$tmp/st.jsonl" "^\\{\"startup\": \\{.*\"${stage}_ms\": [0-9]+\\.[0-9]+" \
+        "JSON Lines: the start-up record's ${stage}_ms"
+    like "$tmp/st.json" "\"name\": \"$stage\", \"cat\": \"startup\", \"ph\": \"X\", \"ts\": [0-9.]+, \"dur\": [0-9.]+" \
+        "trace: one $stage event"
+done
+is "$(grep -c '"cat": "startup"' "$tmp/st.json")" "8" "trace: eight start-up events"
+is "$(grep -c '"startup"' "$tmp/st.jsonl")" "1" "JSON Lines: one start-up record"
+is_exit 0 "--timings FILE.csv: the start-up stages stay out of the CSV" \
+    -- "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-1 -o "$tmp/st2/f_#.png" --timings "$tmp/st.csv"
+is "$(grep -vc '^[0-9]' "$tmp/st.csv")" "1" "the CSV: its header and frame rows only"
+is_exit 0 "--no-write: nothing is written, so no first write" \
+    -- "$EMERALD" render "$DEMO" -v -s 32x18 --no-write -o "$tmp/nw2/f.png" --timings "$tmp/nw2.jsonl"
+like "$ERR" "^emerald: start-up:.* first_frame [0-9.]+ s, first_write -\$" "-v: first_write - without a file"
+like "$tmp/nw2.jsonl" '"first_write_ms": null' "JSON Lines: first_write_ms null without a file"
 unlike <(ls -a "$tmp") '\.tmp' "no temporary log file is left"
 
 is_exit 0 "--no-write renders and writes nothing" \
