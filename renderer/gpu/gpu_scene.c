@@ -1,6 +1,7 @@
 /* gpu_scene: one-time upload of meshes and textures. */
 #include "gpu_scene.h"
 
+#include <malloc.h>
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
@@ -56,6 +57,24 @@ static void image_roles(const em_assets *assets, bool *srgb, bool *linear)
     }
 }
 
+/* Decoded pixels come from the decoders' per-thread malloc arenas, whose freed pages
+ * glibc keeps resident (no later allocation of this thread reuses them); malloc_trim
+ * hands them back. Once per TRIM_BYTES freed keeps its cost (a walk of the free lists)
+ * small. A fixed mmap threshold would do it too, but re-maps (and faults in) stb_image's
+ * big temporaries at every decode: measured 64k more page faults on Sponza. */
+#define TRIM_BYTES ((size_t)64 << 20)
+
+static void free_pixels(em_texture *image, size_t *freed)
+{
+    free(image->pixels); /* stb_image's, allocated by malloc */
+    image->pixels = NULL;
+    *freed += (size_t)image->width * (size_t)image->height * 4;
+    if (*freed >= TRIM_BYTES) {
+        malloc_trim(0);
+        *freed = 0;
+    }
+}
+
 /* Image by image, each freed right after its upload when release: the GL's copy (with
  * its mipmaps, in main memory on llvmpipe) and the decoded one never all coexist. */
 static int upload_textures(em_gpu_scene *gpu, em_assets *assets, bool release)
@@ -68,6 +87,7 @@ static int upload_textures(em_gpu_scene *gpu, em_assets *assets, bool release)
         return -1;
     }
     image_roles(assets, srgb, linear);
+    size_t freed = 0;
     for (int i = 0; i < assets->image_count; i++) {
         em_texture *image = &assets->images[i];
         gpu->opacity_has_alpha[i] = image->has_alpha;
@@ -75,11 +95,11 @@ static int upload_textures(em_gpu_scene *gpu, em_assets *assets, bool release)
             gpu->srgb_textures[i] = upload_image(image, GL_SRGB8_ALPHA8);
         if (linear[i])
             gpu->linear_textures[i] = upload_image(image, GL_RGBA8);
-        if (release) {
-            free(image->pixels); /* stb_image's, allocated by malloc */
-            image->pixels = NULL;
-        }
+        if (release)
+            free_pixels(image, &freed);
     }
+    if (release)
+        malloc_trim(0);
     free(srgb);
     free(linear);
     return 0;

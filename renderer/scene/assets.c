@@ -7,7 +7,6 @@
 #include <assimp/scene.h>
 #include <errno.h>
 #include <limits.h>
-#include <malloc.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -831,24 +830,10 @@ static int load_models(const em_scene *scene, em_assets *assets, em_error *err)
     return 0;
 }
 
-/* Decoded textures and meshes are freed once uploaded, while the GL's copies (main
- * memory on llvmpipe) grow: glibc must give their pages back then. Its dynamic mmap
- * threshold rises past a block's size when such a block is freed, after which the next
- * ones come from the heaps (the decoders' per-thread arenas among them) and stay resident
- * when freed; a fixed threshold keeps every block of a megabyte or more mapped on its own. */
-static void return_large_blocks(void)
-{
-    static bool done;
-    if (!done)
-        mallopt(M_MMAP_THRESHOLD, 1 << 20);
-    done = true;
-}
-
 /* The import stage: the whole load but the time spent waiting for the decoders. */
 int em_assets_load(const em_scene *scene, em_assets *assets, em_error *err)
 {
     memset(assets, 0, sizeof *assets);
-    return_large_blocks();
     double start = em_wall_seconds();
     int status = load_models(scene, assets, err);
     em_stage_add(&assets->stages, EM_STAGE_IMPORT, start,
