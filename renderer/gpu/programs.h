@@ -32,8 +32,8 @@ typedef struct {
     em_shading_uniforms forward_shading;
 
     GLuint ssao;
-    GLint ssao_view, ssao_projection, ssao_kernel, ssao_sample_count, ssao_radius, ssao_bias,
-        ssao_noise_scale;
+    GLint ssao_view, ssao_focal, ssao_kernel, ssao_sample_count, ssao_radius, ssao_bias,
+        ssao_noise_scale, ssao_scale;
 
     GLuint blur;
 
