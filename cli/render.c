@@ -101,7 +101,7 @@ static void print_startup(const frame_loop *loop)
         else
             fprintf(stderr, "%.3f s", seconds);
     }
-    fprintf(stderr, "\n");
+    fprintf(stderr, "; %d shader programs built\n", em_batch_programs_built(loop->batch));
 }
 
 /* 0, or 128 + the signal that stopped the loop once the frames begun were written. */

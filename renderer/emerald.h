@@ -339,6 +339,8 @@ double em_batch_row_ms(const em_batch *batch, long row, int column); /* column -
 int em_batch_stage_count(void);
 const char *em_batch_stage_name(int stage);
 double em_batch_stage_seconds(const em_batch *batch, int stage);
+/* Shader programs built so far: each is built the first time a frame needs it. */
+int em_batch_programs_built(const em_batch *batch);
 
 void em_batch_destroy(em_batch *batch);
 

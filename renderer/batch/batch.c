@@ -127,7 +127,8 @@ int em_batch_render(em_batch *b, em_world *world, long frame, em_frame_info *inf
 {
     /* warm-up frames are not timed */
     bool first = b->frames_rendered == 0;
-    double start = em_wall_seconds();
+    const em_program_book *book = &b->renderer->pipeline.programs.book;
+    double start = em_wall_seconds(), compiled = book->seconds;
     em_timer *timer = b->frames_rendered++ < b->desc.untimed_frames ? NULL : &b->timer;
     b->output.timer = timer;
     em_frame_info shown;
@@ -143,11 +144,17 @@ int em_batch_render(em_batch *b, em_world *world, long frame, em_frame_info *inf
     if (em_frame_output_write(&b->output, &b->renderer->pipeline, &world->state, &world->scene,
                               &b->options, frame, err))
         return -1;
+    if (book->failed) { /* a program its passes needed for the first time */
+        *err = book->err;
+        return -1;
+    }
     if (first) {
         /* the GL works asynchronously: the first frame is done when its read-back is,
-         * and nothing would overlap with it yet anyway */
+         * and nothing would overlap with it yet anyway; its programs' building is the
+         * shaders stage's */
         glFinish();
-        em_stage_add(&b->stages, EM_STAGE_FIRST_FRAME, start, em_wall_seconds());
+        em_stage_add(&b->stages, EM_STAGE_FIRST_FRAME, start,
+                     em_wall_seconds() - (book->seconds - compiled));
     }
     em_frame_timing counts = {.meshes_drawn = shown.meshes_drawn,
                               .meshes_culled = shown.meshes_culled,
@@ -156,6 +163,8 @@ int em_batch_render(em_batch *b, em_world *world, long frame, em_frame_info *inf
     em_timer_end_frame(timer, &counts);
     return em_timer_log_ready(timer, &b->log, false, err);
 }
+
+static em_stage_times stages_now(const em_batch *b);
 
 /* The writer's time for the first frame's files, once they are written. */
 static void note_first_write(em_batch *b)
@@ -175,8 +184,9 @@ int em_batch_finish(em_batch *b, bool keep_logs, em_error *err)
     note_first_write(b);
     if (status == 0 && keep_logs)
         status = em_timer_log_ready(&b->timer, &b->log, true, err);
+    em_stage_times stages = stages_now(b);
     if (status == 0 && keep_logs && b->log_open)
-        status = em_timing_log_startup(&b->log, &b->stages, b->origin, err);
+        status = em_timing_log_startup(&b->log, &stages, b->origin, err);
     b->rows = b->log.rows; /* kept past the log's closing */
     b->row_count = b->log.row_count;
     b->log.rows = NULL;
@@ -221,9 +231,26 @@ const char *em_batch_stage_name(int stage)
     return em_stage_name((em_stage)stage);
 }
 
+/* The stages with the shaders' time so far (programs are built as frames need them). */
+static em_stage_times stages_now(const em_batch *b)
+{
+    em_stage_times stages = b->stages;
+    const em_program_book *book = &b->renderer->pipeline.programs.book;
+    if (book->built > 0)
+        em_stage_add(&stages, EM_STAGE_SHADERS, book->first_start,
+                     book->first_start + book->seconds);
+    return stages;
+}
+
 double em_batch_stage_seconds(const em_batch *b, int stage)
 {
-    return b->stages.measured[stage] ? b->stages.seconds[stage] : -1.0;
+    em_stage_times stages = stages_now(b);
+    return stages.measured[stage] ? stages.seconds[stage] : -1.0;
+}
+
+int em_batch_programs_built(const em_batch *b)
+{
+    return b->renderer->pipeline.programs.book.built;
 }
 
 void em_batch_destroy(em_batch *b)

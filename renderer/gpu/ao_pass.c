@@ -1,6 +1,7 @@
 /* ao_pass: GTAO, its denoise and the half-size path (ao_pass.h). */
 #include "ao_pass.h"
 
+#include <stddef.h>
 #include <string.h>
 
 #include "gl_util.h"
@@ -34,33 +35,59 @@ static int create_targets(em_ao_pass *pass, int width, int height, em_error *err
     return 0;
 }
 
-int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_error *err)
+/* ---------------------------------------------------------------- programs */
+
+static void locate_gtao(void *owner, GLuint program)
+{
+    em_ao_pass *pass = owner;
+    pass->gtao_camera_position = glGetUniformLocation(program, "u_camera_position");
+    pass->gtao_camera_right = glGetUniformLocation(program, "u_camera_right");
+    pass->gtao_camera_up = glGetUniformLocation(program, "u_camera_up");
+    pass->gtao_camera_forward = glGetUniformLocation(program, "u_camera_forward");
+    pass->gtao_radius = glGetUniformLocation(program, "u_radius");
+    pass->gtao_pixel_scale = glGetUniformLocation(program, "u_pixel_scale");
+    pass->gtao_size = glGetUniformLocation(program, "u_size");
+    pass->gtao_scale = glGetUniformLocation(program, "u_scale");
+}
+
+static void locate_denoise(void *owner, GLuint program)
+{
+    em_ao_pass *pass = owner;
+    pass->denoise_camera_position = glGetUniformLocation(program, "u_camera_position");
+    pass->denoise_camera_forward = glGetUniformLocation(program, "u_camera_forward");
+    pass->denoise_step = glGetUniformLocation(program, "u_step");
+    pass->denoise_scale = glGetUniformLocation(program, "u_scale");
+}
+
+static void locate_upsample(void *owner, GLuint program)
+{
+    em_ao_pass *pass = owner;
+    pass->upsample_camera_position = glGetUniformLocation(program, "u_camera_position");
+    pass->upsample_camera_forward = glGetUniformLocation(program, "u_camera_forward");
+}
+
+/* Each built the first time a frame uses it (programs.h). */
+static const em_program_def GTAO = {offsetof(em_ao_pass, gtao), "fullscreen.vert.glsl",
+                                    "gtao.frag.glsl", NULL, locate_gtao};
+static const em_program_def DENOISE = {offsetof(em_ao_pass, denoise), "fullscreen.vert.glsl",
+                                       "ao_denoise.frag.glsl", NULL, locate_denoise};
+static const em_program_def UPSAMPLE = {offsetof(em_ao_pass, upsample), "fullscreen.vert.glsl",
+                                        "ao_upsample.frag.glsl", NULL, locate_upsample};
+
+/* The program, built now if this is its first use (0 when it cannot be). */
+static GLuint use(em_ao_pass *pass, const em_program_def *def)
+{
+    GLuint program = em_program_need(pass->book, pass, def);
+    glUseProgram(program);
+    return program;
+}
+
+int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_program_book *book,
+                      em_error *err)
 {
     memset(pass, 0, sizeof *pass);
-    if (create_targets(pass, width, height, err))
-        return -1;
-    const char *screen = "fullscreen.vert.glsl";
-    if (!(pass->gtao = em_gl_program(screen, "gtao.frag.glsl", NULL, err)))
-        return -1;
-    pass->gtao_camera_position = glGetUniformLocation(pass->gtao, "u_camera_position");
-    pass->gtao_camera_right = glGetUniformLocation(pass->gtao, "u_camera_right");
-    pass->gtao_camera_up = glGetUniformLocation(pass->gtao, "u_camera_up");
-    pass->gtao_camera_forward = glGetUniformLocation(pass->gtao, "u_camera_forward");
-    pass->gtao_radius = glGetUniformLocation(pass->gtao, "u_radius");
-    pass->gtao_pixel_scale = glGetUniformLocation(pass->gtao, "u_pixel_scale");
-    pass->gtao_size = glGetUniformLocation(pass->gtao, "u_size");
-    pass->gtao_scale = glGetUniformLocation(pass->gtao, "u_scale");
-    if (!(pass->denoise = em_gl_program(screen, "ao_denoise.frag.glsl", NULL, err)))
-        return -1;
-    pass->denoise_camera_position = glGetUniformLocation(pass->denoise, "u_camera_position");
-    pass->denoise_camera_forward = glGetUniformLocation(pass->denoise, "u_camera_forward");
-    pass->denoise_step = glGetUniformLocation(pass->denoise, "u_step");
-    pass->denoise_scale = glGetUniformLocation(pass->denoise, "u_scale");
-    if (!(pass->upsample = em_gl_program(screen, "ao_upsample.frag.glsl", NULL, err)))
-        return -1;
-    pass->upsample_camera_position = glGetUniformLocation(pass->upsample, "u_camera_position");
-    pass->upsample_camera_forward = glGetUniformLocation(pass->upsample, "u_camera_forward");
-    return 0;
+    pass->book = book;
+    return create_targets(pass, width, height, err);
 }
 
 void em_ao_pass_destroy(em_ao_pass *pass)
@@ -105,12 +132,13 @@ static void camera_axes(const em_camera *camera, float right[3], float up[3], fl
     }
 }
 
-void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
+void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
                      float radius, bool half)
 {
     float right[3], up[3], forward[3];
     camera_axes(camera, right, up, forward);
-    glUseProgram(pass->gtao);
+    if (!use(pass, &GTAO))
+        return;
     glUniform3fv(pass->gtao_camera_position, 1, camera->position);
     glUniform3fv(pass->gtao_camera_right, 1, right);
     glUniform3fv(pass->gtao_camera_up, 1, up);
@@ -126,12 +154,13 @@ void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *t, const em_ca
 }
 
 /* The 2x2 upsample of a low target into a full-size one. */
-static void upsample(const em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
+static void upsample(em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
                      GLuint from, GLuint into_fbo)
 {
     float right[3], up[3], forward[3];
     camera_axes(camera, right, up, forward);
-    glUseProgram(pass->upsample);
+    if (!use(pass, &UPSAMPLE))
+        return;
     glUniform3fv(pass->upsample_camera_position, 1, camera->position);
     glUniform3fv(pass->upsample_camera_forward, 1, forward);
     glBindTextureUnit(EM_UNIT_POSITION, t->position_texture);
@@ -140,14 +169,15 @@ static void upsample(const em_ao_pass *pass, const em_ao_targets *t, const em_ca
     draw_fullscreen(t, full_size(t, into_fbo));
 }
 
-void em_ao_pass_denoise(const em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
+void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
                         bool half)
 {
     float right[3], up[3], forward[3];
     camera_axes(camera, right, up, forward);
     em_ao_target between = half ? pass->low_between : pass->between;
     em_ao_target into = half ? pass->low_denoised : full_size(t, t->denoised_fbo);
-    glUseProgram(pass->denoise);
+    if (!use(pass, &DENOISE))
+        return;
     glUniform3fv(pass->denoise_camera_position, 1, camera->position);
     glUniform3fv(pass->denoise_camera_forward, 1, forward);
     glUniform1i(pass->denoise_scale, half ? 2 : 1);
@@ -163,7 +193,7 @@ void em_ao_pass_denoise(const em_ao_pass *pass, const em_ao_targets *t, const em
         upsample(pass, t, camera, pass->low_denoised.texture, t->denoised_fbo);
 }
 
-void em_ao_pass_upsample_raw(const em_ao_pass *pass, const em_ao_targets *t,
+void em_ao_pass_upsample_raw(em_ao_pass *pass, const em_ao_targets *t,
                              const em_camera *camera)
 {
     upsample(pass, t, camera, pass->low.texture, t->raw_fbo);

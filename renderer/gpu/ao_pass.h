@@ -26,6 +26,7 @@
 
 #include "camera.h"
 #include "error.h"
+#include "programs.h"
 
 /* One single-channel target of the pass. */
 typedef struct {
@@ -45,6 +46,7 @@ typedef struct {
     em_ao_target low;         /* the half-size AO term */
     em_ao_target low_between; /* its denoise along x */
     em_ao_target low_denoised;
+    em_program_book *book; /* where building its programs is accounted */
 } em_ao_pass;
 
 /* What the pass reads and writes; all at width x height. */
@@ -56,25 +58,27 @@ typedef struct {
     GLuint empty_vertex_array;
 } em_ao_targets;
 
-/* Builds the programs and the pass's own targets for a G-buffer of width x height. */
-int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_error *err);
+/* The pass's own targets for a G-buffer of width x height; its programs are built on
+ * their first use, their cost and failure kept in book (the pipeline's programs'). */
+int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_program_book *book,
+                      em_error *err);
 void em_ao_pass_destroy(em_ao_pass *pass);
 
 /* Where an AO pass draws: raw_fbo at full size, the low target at half size. */
 em_ao_target em_ao_pass_output(const em_ao_pass *pass, const em_ao_targets *targets, bool half);
 
 /* GTAO to `radius` world units into em_ao_pass_output (the SSAO pass's slot). */
-void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *targets,
+void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *targets,
                      const em_camera *camera, float radius, bool half);
 
 /* The denoise of raw_texture into denoised_fbo (the blur pass's slot), or at half size of
  * the low target, brought to full size into denoised_fbo. */
-void em_ao_pass_denoise(const em_ao_pass *pass, const em_ao_targets *targets,
+void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *targets,
                         const em_camera *camera, bool half);
 
 /* Half size: the low target, not denoised, brought to full size into raw_fbo (the blur
  * pass without blur; the ssao-raw AOV). */
-void em_ao_pass_upsample_raw(const em_ao_pass *pass, const em_ao_targets *targets,
+void em_ao_pass_upsample_raw(em_ao_pass *pass, const em_ao_targets *targets,
                              const em_camera *camera);
 
 #endif

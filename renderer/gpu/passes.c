@@ -191,6 +191,7 @@ static void geometry_pass(em_pipeline *p, const em_pass_inputs *in)
         glClearBufferuiv(GL_COLOR, 3, no_id);
         glClearBufferfv(GL_COLOR, 4, ZERO);
     }
+    em_programs_need(&p->programs, EM_PROGRAM_GEOMETRY); /* built on first use */
     glUseProgram(p->programs.geometry);
     draw_lit_meshes(p, &p->programs.geometry_material, in->assets, in->state);
 }
@@ -201,6 +202,7 @@ static void floor_pass(em_pipeline *p, const em_pass_inputs *in)
     (void)in;
     begin_surface_pass(p, p->gbuffer_fbo, 3, ZERO);
     glDepthFunc(GL_ALWAYS);
+    em_programs_need(&p->programs, EM_PROGRAM_FLOOR);
     glUseProgram(p->programs.floor);
     glBindVertexArray(p->empty_vertex_array);
     glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -244,6 +246,7 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     em_ao_target into = em_ao_pass_output(&p->ao_pass, &targets, ao_half(params));
     const em_programs *g = &p->programs;
     const em_camera *camera = &in->state->camera;
+    em_programs_need(&p->programs, EM_PROGRAM_SSAO);
     glUseProgram(g->ssao);
     glUniformMatrix4fv(g->ssao_view, 1, GL_FALSE, (const float *)camera->view);
     glUniform2f(g->ssao_focal, camera->projection[0][0], camera->projection[1][1]);
@@ -280,6 +283,7 @@ static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
         return;
     }
     glBindTextureUnit(EM_UNIT_AO, p->ao_texture);
+    em_programs_need(&p->programs, EM_PROGRAM_BLUR);
     fullscreen_pass(p->blur_fbo, p->programs.blur, p);
 }
 
@@ -315,6 +319,7 @@ static void tiled_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
     const em_frame_params *params = in->params;
     const em_camera *camera = &in->state->camera;
     upload_lights(p, in->state);
+    em_programs_need(&p->programs, EM_PROGRAM_LIGHTING);
     glUseProgram(g->lighting);
     set_shading(&g->lighting_shading, in->state, params);
     glUniform3fv(g->lighting_background, 1, background_of(params));
@@ -340,6 +345,7 @@ static void fragment_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
     if (bytes > 0)
         glNamedBufferSubData(p->light_block, 0, bytes, state->lights);
     glBindBufferBase(GL_UNIFORM_BUFFER, EM_LIGHT_BLOCK_BINDING, p->light_block);
+    em_programs_need(&p->programs, EM_PROGRAM_LIGHTING_FRAGMENT);
     glUseProgram(g->lighting_fragment);
     set_shading(&g->lighting_fragment_shading, state, in->params);
     glUniform3fv(g->lighting_fragment_background, 1, background_of(in->params));
@@ -362,6 +368,7 @@ static void forward_pass(em_pipeline *p, const em_pass_inputs *in)
     const float background[4] = {b[0], b[1], b[2], 0.0f};
     begin_surface_pass(p, p->hdr_fbo, 1, background);
     upload_lights(p, in->state);
+    em_programs_need(&p->programs, EM_PROGRAM_FORWARD);
     glUseProgram(p->programs.forward);
     set_shading(&p->programs.forward_shading, in->state, in->params);
     draw_lit_meshes(p, &p->programs.forward_material, in->assets, in->state);
@@ -382,6 +389,7 @@ static void flat_pass(em_pipeline *p, const em_pass_inputs *in)
     glBindFramebuffer(GL_FRAMEBUFFER, p->hdr_fbo);
     glEnable(GL_DEPTH_TEST);
     glDepthMask(GL_TRUE);
+    em_programs_need(&p->programs, EM_PROGRAM_FLAT);
     glUseProgram(p->programs.flat);
     glUniformMatrix4fv(p->programs.flat_view_projection, 1, GL_FALSE,
                        (const float *)state->camera.view_projection);
@@ -399,6 +407,7 @@ static void flat_pass(em_pipeline *p, const em_pass_inputs *in)
 static void resolve_into(em_pipeline *p, const em_pass_inputs *in, bool raw)
 {
     const em_programs *g = &p->programs;
+    em_programs_need(&p->programs, EM_PROGRAM_RESOLVE);
     glUseProgram(g->resolve);
     glUniform1f(g->resolve_exposure_scale, exp2f(in->params->exposure));
     glUniform1i(g->resolve_tonemap, (int)in->params->tonemap);
@@ -438,6 +447,7 @@ void em_pass_draw_aov(em_pipeline *p, em_aov aov, bool visualise, const em_frame
 {
     const em_programs *g = &p->programs;
     upsample_raw_for(p, aov, state, params);
+    em_programs_need(&p->programs, EM_PROGRAM_BUFFER);
     glUseProgram(g->buffer);
     glUniform1i(g->buffer_which, (int)aov);
     glUniform1i(g->buffer_visualise, visualise);

@@ -68,7 +68,7 @@ typedef struct em_pipeline {
     em_gpu_scene gpu;
     float kernel[EM_MAX_SSAO_SAMPLES][3];
     int kernel_samples; /* how many of kernel were generated */
-    em_stage_times stages; /* shaders and upload (em_pipeline_create) */
+    em_stage_times stages; /* upload (em_pipeline_create); the shaders' are programs.book */
 } em_pipeline;
 
 /* Creates targets and programs for desc's size, bit depth and SSAO kernel (zero fields:

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "gl_util.h"
+#include "timing.h"
 
 static const char *const MATERIAL_LIBRARY[] = {"material.glsl", NULL};
 /* shading.glsl with the lights in a storage buffer, or in a uniform block */
@@ -62,92 +63,147 @@ static void shading_uniforms(GLuint program, em_shading_uniforms *u)
     u->ambient = uniform(program, "u_ambient");
 }
 
-static int build_surface_programs(em_programs *p, em_error *err)
+/* ---------------------------------------------------------------- look-ups */
+
+static void locate_geometry(void *owner, GLuint program)
 {
-    p->geometry = em_gl_program("geometry.vert.glsl", "geometry.frag.glsl", MATERIAL_LIBRARY, err);
-    if (!p->geometry)
-        return -1;
-    material_uniforms(p->geometry, &p->geometry_material);
-    p->forward = em_gl_program("geometry.vert.glsl", "forward.frag.glsl", FORWARD_LIBRARIES, err);
-    if (!p->forward)
-        return -1;
-    material_uniforms(p->forward, &p->forward_material);
-    shading_uniforms(p->forward, &p->forward_shading);
-    p->flat = em_gl_program("flat.vert.glsl", "flat.frag.glsl", NULL, err);
-    if (!p->flat)
-        return -1;
-    p->flat_model = uniform(p->flat, "u_model");
-    p->flat_view_projection = uniform(p->flat, "u_view_projection");
-    p->flat_color = uniform(p->flat, "u_color");
-    return 0;
+    material_uniforms(program, &((em_programs *)owner)->geometry_material);
 }
 
-static int build_screen_programs(em_programs *p, em_error *err)
+static void locate_forward(void *owner, GLuint program)
 {
-    const char *screen = "fullscreen.vert.glsl";
-    if (!(p->ssao = em_gl_program(screen, "ssao.frag.glsl", NULL, err)))
-        return -1;
-    p->ssao_view = uniform(p->ssao, "u_view");
-    p->ssao_focal = uniform(p->ssao, "u_focal");
-    p->ssao_kernel = uniform(p->ssao, "u_kernel");
-    p->ssao_sample_count = uniform(p->ssao, "u_sample_count");
-    p->ssao_radius = uniform(p->ssao, "u_radius");
-    p->ssao_bias = uniform(p->ssao, "u_bias");
-    p->ssao_noise_scale = uniform(p->ssao, "u_noise_scale");
-    p->ssao_scale = uniform(p->ssao, "u_scale");
-    if (!(p->blur = em_gl_program(screen, "blur.frag.glsl", NULL, err)))
-        return -1;
-    if (!(p->lighting = em_gl_compute_program("lighting.comp.glsl", SHADING_LIBRARY, err)))
-        return -1;
-    shading_uniforms(p->lighting, &p->lighting_shading);
-    p->lighting_background = uniform(p->lighting, "u_background");
-    p->lighting_view = uniform(p->lighting, "u_view");
-    p->lighting_focal = uniform(p->lighting, "u_focal");
-    p->lighting_size = uniform(p->lighting, "u_size");
-    p->lighting_cull = uniform(p->lighting, "u_cull");
-    if (!(p->lighting_fragment = em_gl_program(screen, "lighting.frag.glsl",
-                                               BLOCK_SHADING_LIBRARY, err)))
-        return -1;
-    shading_uniforms(p->lighting_fragment, &p->lighting_fragment_shading);
-    p->lighting_fragment_background = uniform(p->lighting_fragment, "u_background");
-    if (!(p->resolve = em_gl_program(screen, "resolve.frag.glsl", NULL, err)))
-        return -1;
-    p->resolve_exposure_scale = uniform(p->resolve, "u_exposure_scale");
-    p->resolve_tonemap = uniform(p->resolve, "u_tonemap");
-    p->resolve_srgb = uniform(p->resolve, "u_srgb");
-    p->resolve_ssaa = uniform(p->resolve, "u_ssaa");
-    p->resolve_raw = uniform(p->resolve, "u_raw");
-    p->resolve_keep_alpha = uniform(p->resolve, "u_keep_alpha");
-    if (!(p->floor = em_gl_program(screen, "floor.frag.glsl", NULL, err)))
-        return -1;
-    if (!(p->buffer = em_gl_program(screen, "buffer.frag.glsl", NULL, err)))
-        return -1;
-    p->buffer_which = uniform(p->buffer, "u_buffer");
-    p->buffer_visualise = uniform(p->buffer, "u_visualise");
-    p->buffer_srgb = uniform(p->buffer, "u_srgb");
-    p->buffer_view = uniform(p->buffer, "u_view");
-    p->buffer_bounds = uniform(p->buffer, "u_bounds");
-    p->buffer_depth_range = uniform(p->buffer, "u_depth_range");
-    p->buffer_far = uniform(p->buffer, "u_far");
-    p->buffer_shininess_range = uniform(p->buffer, "u_shininess_range");
-    p->buffer_ssaa = uniform(p->buffer, "u_ssaa");
-    p->buffer_motion_range = uniform(p->buffer, "u_motion_range");
-    return 0;
+    em_programs *p = owner;
+    material_uniforms(program, &p->forward_material);
+    shading_uniforms(program, &p->forward_shading);
 }
 
-int em_programs_build(em_programs *programs, em_error *err)
+static void locate_flat(void *owner, GLuint program)
+{
+    em_programs *p = owner;
+    p->flat_model = uniform(program, "u_model");
+    p->flat_view_projection = uniform(program, "u_view_projection");
+    p->flat_color = uniform(program, "u_color");
+}
+
+static void locate_ssao(void *owner, GLuint program)
+{
+    em_programs *p = owner;
+    p->ssao_view = uniform(program, "u_view");
+    p->ssao_focal = uniform(program, "u_focal");
+    p->ssao_kernel = uniform(program, "u_kernel");
+    p->ssao_sample_count = uniform(program, "u_sample_count");
+    p->ssao_radius = uniform(program, "u_radius");
+    p->ssao_bias = uniform(program, "u_bias");
+    p->ssao_noise_scale = uniform(program, "u_noise_scale");
+    p->ssao_scale = uniform(program, "u_scale");
+}
+
+static void locate_lighting(void *owner, GLuint program)
+{
+    em_programs *p = owner;
+    shading_uniforms(program, &p->lighting_shading);
+    p->lighting_background = uniform(program, "u_background");
+    p->lighting_view = uniform(program, "u_view");
+    p->lighting_focal = uniform(program, "u_focal");
+    p->lighting_size = uniform(program, "u_size");
+    p->lighting_cull = uniform(program, "u_cull");
+}
+
+static void locate_lighting_fragment(void *owner, GLuint program)
+{
+    em_programs *p = owner;
+    shading_uniforms(program, &p->lighting_fragment_shading);
+    p->lighting_fragment_background = uniform(program, "u_background");
+}
+
+static void locate_resolve(void *owner, GLuint program)
+{
+    em_programs *p = owner;
+    p->resolve_exposure_scale = uniform(program, "u_exposure_scale");
+    p->resolve_tonemap = uniform(program, "u_tonemap");
+    p->resolve_srgb = uniform(program, "u_srgb");
+    p->resolve_ssaa = uniform(program, "u_ssaa");
+    p->resolve_raw = uniform(program, "u_raw");
+    p->resolve_keep_alpha = uniform(program, "u_keep_alpha");
+}
+
+static void locate_buffer(void *owner, GLuint program)
+{
+    em_programs *p = owner;
+    p->buffer_which = uniform(program, "u_buffer");
+    p->buffer_visualise = uniform(program, "u_visualise");
+    p->buffer_srgb = uniform(program, "u_srgb");
+    p->buffer_view = uniform(program, "u_view");
+    p->buffer_bounds = uniform(program, "u_bounds");
+    p->buffer_depth_range = uniform(program, "u_depth_range");
+    p->buffer_far = uniform(program, "u_far");
+    p->buffer_shininess_range = uniform(program, "u_shininess_range");
+    p->buffer_ssaa = uniform(program, "u_ssaa");
+    p->buffer_motion_range = uniform(program, "u_motion_range");
+}
+
+/* ---------------------------------------------------------------- the table */
+
+#define SCREEN "fullscreen.vert.glsl"
+#define AT(field) offsetof(em_programs, field)
+
+static const em_program_def PROGRAMS[EM_PROGRAM_COUNT] = {
+    [EM_PROGRAM_GEOMETRY] = {AT(geometry), "geometry.vert.glsl", "geometry.frag.glsl",
+                             MATERIAL_LIBRARY, locate_geometry},
+    [EM_PROGRAM_FORWARD] = {AT(forward), "geometry.vert.glsl", "forward.frag.glsl",
+                            FORWARD_LIBRARIES, locate_forward},
+    [EM_PROGRAM_FLAT] = {AT(flat), "flat.vert.glsl", "flat.frag.glsl", NULL, locate_flat},
+    [EM_PROGRAM_SSAO] = {AT(ssao), SCREEN, "ssao.frag.glsl", NULL, locate_ssao},
+    [EM_PROGRAM_BLUR] = {AT(blur), SCREEN, "blur.frag.glsl", NULL, NULL},
+    [EM_PROGRAM_LIGHTING] = {AT(lighting), NULL, "lighting.comp.glsl", SHADING_LIBRARY,
+                             locate_lighting},
+    [EM_PROGRAM_LIGHTING_FRAGMENT] = {AT(lighting_fragment), SCREEN, "lighting.frag.glsl",
+                                      BLOCK_SHADING_LIBRARY, locate_lighting_fragment},
+    [EM_PROGRAM_RESOLVE] = {AT(resolve), SCREEN, "resolve.frag.glsl", NULL, locate_resolve},
+    [EM_PROGRAM_FLOOR] = {AT(floor), SCREEN, "floor.frag.glsl", NULL, NULL},
+    [EM_PROGRAM_BUFFER] = {AT(buffer), SCREEN, "buffer.frag.glsl", NULL, locate_buffer},
+};
+
+/* ---------------------------------------------------------------- building */
+
+GLuint em_program_need(em_program_book *book, void *owner, const em_program_def *def)
+{
+    GLuint *program = (GLuint *)((char *)owner + def->field);
+    if (*program)
+        return *program;
+    double start = em_wall_seconds();
+    em_error err = {0};
+    *program = def->vertex ? em_gl_program(def->vertex, def->fragment, def->libraries, &err)
+                           : em_gl_compute_program(def->fragment, def->libraries, &err);
+    if (*program && def->locate)
+        def->locate(owner, *program);
+    if (book->built++ == 0)
+        book->first_start = start;
+    book->seconds += em_wall_seconds() - start;
+    if (!*program && !book->failed) {
+        book->failed = true;
+        book->err = err;
+    }
+    return *program;
+}
+
+void em_programs_init(em_programs *programs)
 {
     memset(programs, 0, sizeof *programs);
-    if (build_surface_programs(programs, err) || build_screen_programs(programs, err))
-        return -1;
-    return 0;
+}
+
+bool em_programs_need(em_programs *programs, em_program_id id)
+{
+    if (!programs->tried[id]) { /* a failed build is not tried again every frame */
+        programs->tried[id] = true;
+        em_program_need(&programs->book, programs, &PROGRAMS[id]);
+    }
+    return *(const GLuint *)((const char *)programs + PROGRAMS[id].field) != 0;
 }
 
 void em_programs_destroy(em_programs *p)
 {
-    GLuint all[] = {p->geometry, p->forward, p->ssao, p->blur, p->lighting,
-                    p->lighting_fragment, p->flat, p->resolve, p->floor, p->buffer};
-    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
-        glDeleteProgram(all[i]);
+    for (int i = 0; i < EM_PROGRAM_COUNT; i++)
+        glDeleteProgram(*(GLuint *)((char *)p + PROGRAMS[i].field)); /* 0 is ignored */
     memset(p, 0, sizeof *p);
 }

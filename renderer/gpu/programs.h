@@ -1,9 +1,14 @@
-/* programs: every shader program of the pipeline with the uniform locations its passes
- * set, built once from the embedded sources. */
+/* programs: the shader programs of the pipeline with the uniform locations its passes
+ * set, each built from the embedded sources the first time a pass needs it (a frame
+ * compiles only what its mode, AO method, lighting path and AOVs use), and the book of
+ * what building them cost. A new program is one entry of the table in programs.c (its
+ * shaders and its uniform look-up), its id in em_program_id and its fields here. */
 #ifndef EM_PROGRAMS_H
 #define EM_PROGRAMS_H
 
 #include <epoxy/gl.h>
+#include <stdbool.h>
+#include <stddef.h>
 
 #include "error.h"
 #include "shader_shared.h" /* texture units, the light buffer binding */
@@ -23,7 +28,39 @@ typedef struct {
     GLint light_count, camera_position, attenuation, ambient;
 } em_shading_uniforms;
 
+/* Compile time and the first failure of the programs built so far. */
 typedef struct {
+    double seconds;     /* in all */
+    double first_start; /* em_wall_seconds when the first build began */
+    int built;
+    bool failed;
+    em_error err;       /* the first failure's (exit 5) */
+} em_program_book;
+
+/* One program: its shaders and what to look up once it is linked. The owner (em_programs,
+ * em_ao_pass) holds its id at `field`. */
+typedef struct {
+    size_t field;                 /* offsetof(owner's type, its GLuint) */
+    const char *vertex;           /* NULL: `fragment` is a compute shader */
+    const char *fragment;
+    const char *const *libraries; /* prepended to the fragment or compute shader */
+    void (*locate)(void *owner, GLuint program); /* uniforms and sampler units, or NULL */
+} em_program_def;
+
+/* Builds def's program into owner unless it is there (or failed before); the time and
+ * a failure go to book. Returns the program, 0 on a failure. */
+GLuint em_program_need(em_program_book *book, void *owner, const em_program_def *def);
+
+typedef enum {
+    EM_PROGRAM_GEOMETRY, EM_PROGRAM_FORWARD, EM_PROGRAM_FLAT, EM_PROGRAM_SSAO, EM_PROGRAM_BLUR,
+    EM_PROGRAM_LIGHTING, EM_PROGRAM_LIGHTING_FRAGMENT, EM_PROGRAM_RESOLVE, EM_PROGRAM_FLOOR,
+    EM_PROGRAM_BUFFER, EM_PROGRAM_COUNT
+} em_program_id;
+
+typedef struct {
+    em_program_book book;
+    bool tried[EM_PROGRAM_COUNT];
+
     GLuint geometry;
     em_material_uniforms geometry_material;
 
@@ -60,7 +97,12 @@ typedef struct {
 } em_programs;
 
 
-int em_programs_build(em_programs *programs, em_error *err);
+/* Nothing is compiled yet. */
+void em_programs_init(em_programs *programs);
+/* The programs built, for a pass about to use them: each built on its first need.
+ * Returns false when one fails (its id stays 0, so the pass draws nothing; the error is
+ * in programs->book). */
+bool em_programs_need(em_programs *programs, em_program_id id);
 void em_programs_destroy(em_programs *programs);
 
 #endif

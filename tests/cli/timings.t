@@ -60,8 +60,21 @@ is_exit 0 "--timings FILE.csv: the start-up stages stay out of the CSV" \
 is "$(grep -vc '^[0-9]' "$tmp/st.csv")" "1" "the CSV: its header and frame rows only"
 is_exit 0 "--no-write: nothing is written, so no first write" \
     -- "$EMERALD" render "$DEMO" -v -s 32x18 --no-write -o "$tmp/nw2/f.png" --timings "$tmp/nw2.jsonl"
-like "$ERR" "^emerald: start-up:.* first_frame [0-9.]+ s, first_write -\$" "-v: first_write - without a file"
+like "$ERR" "^emerald: start-up:.* first_frame [0-9.]+ s, first_write -; " "-v: first_write - without a file"
 like "$tmp/nw2.jsonl" '"first_write_ms": null' "JSON Lines: first_write_ms null without a file"
+
+# programs are built when a frame first needs them: a mode compiles only its own
+programs_for() {
+    "$EMERALD" render "$DEMO" -v -s 32x18 -f 60 --no-write -o "$tmp/p.png" "$@" 2>&1 |
+        sed -n 's/^emerald: start-up: .*; \([0-9]*\) shader programs built$/\1/p'
+}
+is "$(programs_for --mode floor)" "1" "--mode floor builds one program (floor)"
+is "$(programs_for --mode forward)" "3" "--mode forward builds forward, flat and resolve"
+is "$(programs_for --ao hemisphere)" "6" \
+    "deferred with hemisphere SSAO: geometry, ssao, blur, a lighting pass, flat, resolve"
+is "$(programs_for --ao hemisphere --aov normal)" "7" "an AOV adds the buffer program"
+is "$(programs_for --ao gtao --ssao-resolution half)" "7" \
+    "GTAO at half size: gtao, its denoise and upsample instead of ssao and blur"
 unlike <(ls -a "$tmp") '\.tmp' "no temporary log file is left"
 
 is_exit 0 "--no-write renders and writes nothing" \
