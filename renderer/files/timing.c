@@ -188,8 +188,8 @@ static void write_startup_events(em_timing_log *log, const em_stage_times *stage
         if (!stages->measured[s])
             continue;
         fprintf(log->trace.file,
-                "%s{\"name\": \"%s\", \"cat\": \"startup\", \"ph\": \"X\", \"ts\": %.3f, "
-                "\"dur\": %.3f, \"pid\": 1, \"tid\": 0}",
+                "%s{\"name\": \"%s\", \"cat\": \"startup\", \"ph\": \"X\", "
+                "\"ts\": %.3f, \"dur\": %.3f, \"pid\": 1, \"tid\": 0}",
                 log->trace_has_events ? ",\n" : "", STAGE_NAMES[s],
                 (stages->start[s] - origin) * 1e6, stages->seconds[s] * 1e6);
         log->trace_has_events = true;

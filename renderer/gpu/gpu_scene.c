@@ -80,7 +80,8 @@ static void free_pixels(em_texture *image, size_t *freed)
 static int upload_textures(em_gpu_scene *gpu, em_assets *assets, bool release)
 {
     int images = assets->image_count ? assets->image_count : 1;
-    bool *srgb = calloc((size_t)images, sizeof *srgb), *linear = calloc((size_t)images, sizeof *linear);
+    bool *srgb = calloc((size_t)images, sizeof *srgb);
+    bool *linear = calloc((size_t)images, sizeof *linear);
     if (!srgb || !linear) {
         free(srgb);
         free(linear);
