@@ -13,8 +13,11 @@
 #       cost target), (e3) hemisphere half / hemisphere full (issue 12)
 #   (f) PNG encode time and size of the default filter (sub) / libpng's adaptive one and
 #       / no filter (issue "Faster than every peer", item 4)
+#   (g) the lighting pass (--timings-sync) of --lighting fragment / tiled on the demo, and
+#       of auto / tiled on bench/lights.txt with 1024 lights (issue 12, item 1)
 # at 1280x720 on the demo and on bench/spider.txt (../shared/models). Targets:
-# (a) <= 4, (b) <= 1.25, (c) <= 3, (d) <= 1.05, (e) <= 1, (e2) <= 1.
+# (a) <= 4, (b) <= 1.25, (c) <= 3, (d) <= 1.05, (e) <= 1, (e2) <= 1, (g) demo < 1,
+# lights <= 1.
 # BENCH_MEMORY_SIZE (default 1280x720) and BENCH_MEMORY_FRAMES (default 1000) size (d).
 set -eu
 cd "$(dirname "$0")/.."
@@ -91,6 +94,33 @@ ao_ms() {
         'BEGIN { printf "%.1f", a + b }'
 }
 
+# (g): the median lighting_ms of a scene's frames for each of two --lighting paths, the
+# two rendered in turn three times (one path's runs are not all in one stretch of the
+# shared machine's load); prints "MS_A MS_B"
+lighting_pair() {
+    scene=$1 frames=$2 a=$3 b=$4
+    shift 4
+    for round in 1 2 3; do
+        for path in "$a" "$b"; do
+            "$EMERALD" render "$scene" -q -s $SIZE -f "$frames" --no-write --timings-sync \
+                --lighting "$path" "$@" --timings "$work/lighting-$path-$round.csv" \
+                -o "$work/lighting/f_#.png"
+        done
+    done
+    for path in "$a" "$b"; do
+        awk 'FNR > 1 || NR == 1' "$work"/lighting-"$path"-[123].csv >"$work/lighting-$path.csv"
+        printf '%s ' "$(median "$work/lighting-$path.csv" lighting_ms)"
+    done
+}
+lighting_ratios() {
+    set -- $(lighting_pair scenes/demo.txt 0-8 fragment tiled)
+    g=$(ratio "$1" "$2")
+    echo "demo (g) lighting fragment / tiled:     $g ($1 ms / $2 ms; $(verdict "$g" 0.99) < 1)"
+    set -- $(lighting_pair bench/lights.txt 0-2 auto tiled --light-cutoff 0.004)
+    g=$(ratio "$1" "$2")
+    echo "lights (g) 1024 lights auto / tiled:    $g ($1 ms / $2 ms; $(verdict "$g" 1) <= 1)"
+}
+
 # (e), (e2), (e3): the AO lines, alone with BENCH_AO_ONLY=1
 ao_lines() {
     hemisphere=$(ao_ms hemisphere)
@@ -136,6 +166,7 @@ png_filters() {
     echo "lights (c) 1024 lights / 1 light:       $c ($(verdict "$c" 3) <= 3)"
     ao_lines
     png_filters
+    lighting_ratios
     echo
     echo "per-pass medians (ms) of the demo, render-only:"
     cat "$work/demo-floor.csv"
