@@ -108,8 +108,9 @@ static void test_errors(void)
     expect_error("time_step 0", "[render]\ntime_step 0\n", "scene.txt:2:11: ",
                  "time_step: expected a number from 1e-09");
     expect_error("unknown render key", "[render]\n\tgamma 2.2\n", "scene.txt:2:2: ",
-                 "unknown [render] key \"gamma\" (expected ao, ssao_samples, ssao_radius, "
-                 "ssao_bias, ssaa, ambient, attenuation, background, lighting, time_step)");
+                 "unknown [render] key \"gamma\" (expected ao, ssao_resolution, ssao_samples, "
+                 "ssao_radius, ssao_bias, ssaa, ambient, attenuation, background, lighting, "
+                 "time_step)");
     expect_error("a command-line-only option is no [render] key", "[render]\noutput x.png\n",
                  "scene.txt:2:1: ", "unknown [render] key \"output\"");
 }
