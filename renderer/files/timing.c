@@ -182,6 +182,10 @@ static void write_startup_json(FILE *file, const em_stage_times *stages)
     fputs("}}\n", file);
 }
 
+/* A row of its own per stage: decode overlaps import (worker threads) and the shaders
+ * built at the first frame's passes fall inside first_frame. */
+#define EM_TRACE_STARTUP_TID 10
+
 static void write_startup_events(em_timing_log *log, const em_stage_times *stages, double origin)
 {
     for (int s = 0; s < EM_STAGE_COUNT; s++) {
@@ -189,9 +193,10 @@ static void write_startup_events(em_timing_log *log, const em_stage_times *stage
             continue;
         fprintf(log->trace.file,
                 "%s{\"name\": \"%s\", \"cat\": \"startup\", \"ph\": \"X\", "
-                "\"ts\": %.3f, \"dur\": %.3f, \"pid\": 1, \"tid\": 0}",
+                "\"ts\": %.3f, \"dur\": %.3f, \"pid\": 1, \"tid\": %d}",
                 log->trace_has_events ? ",\n" : "", STAGE_NAMES[s],
-                (stages->start[s] - origin) * 1e6, stages->seconds[s] * 1e6);
+                (stages->start[s] - origin) * 1e6, stages->seconds[s] * 1e6,
+                EM_TRACE_STARTUP_TID + s);
         log->trace_has_events = true;
     }
 }

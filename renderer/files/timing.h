@@ -92,7 +92,8 @@ int em_timing_log_keep_rows(em_timing_log *log, long capacity, em_error *err);
 int em_timing_log_row(em_timing_log *log, const em_frame_timing *row, bool sync, em_error *err);
 /* The start-up record: a JSON Lines line {"startup": {"context_ms": ..., ...}} (the CSV's
  * header and rows stay as they are) and one trace event per stage (category "startup",
- * tid 0, at the stage's start since origin). Unmeasured stages: null, and no event. */
+ * tid 10 + the stage, at the stage's start since origin). Unmeasured stages: null, and no
+ * event. */
 int em_timing_log_startup(em_timing_log *log, const em_stage_times *stages, double origin,
                           em_error *err);
 int em_timing_log_close(em_timing_log *log, bool keep, em_error *err);
