@@ -8,12 +8,8 @@ in vec2 v_uv;
 // AO, and the view depth (0: background) for the half-size upsample (as gtao.frag)
 layout(location = 0) out vec2 out_occlusion;
 
-layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
-layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
 layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 
-uniform vec3 u_camera_position;
-uniform vec3 u_camera_forward;
 uniform ivec2 u_step;
 uniform int u_scale; // 1, or 2 at half size
 
@@ -23,24 +19,24 @@ uniform int u_scale; // 1, or 2 at half size
 void main()
 {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec4 world = texelFetch(g_position, pixel * u_scale, 0);
-    if (world.w == 0.0) {
+    float view_depth = em_gbuffer_view_depth(pixel * u_scale);
+    if (view_depth == 0.0) {
         out_occlusion = vec2(texelFetch(u_occlusion, pixel, 0).r, 0.0);
         return;
     }
-    vec3 normal = texelFetch(g_normal_shininess, pixel * u_scale, 0).xyz;
-    float depth = dot(world.xyz - u_camera_position, u_camera_forward);
-    float tolerance = DENOISE_PLANE * depth;
+    vec3 world = em_gbuffer_position(pixel * u_scale, view_depth);
+    vec3 normal = em_gbuffer_normal(pixel * u_scale);
+    float tolerance = DENOISE_PLANE * view_depth;
     ivec2 last = textureSize(u_occlusion, 0) - 1;
     float sum = texelFetch(u_occlusion, pixel, 0).r, weights = 1.0; // the pixel itself
     for (int k = 0; k < 3; k++) {
         int i = k - 2 + (k >> 1); // -2, -1, 1
         ivec2 q = clamp(pixel + u_step * i, ivec2(0), last);
-        vec4 other = texelFetch(g_position, q * u_scale, 0);
-        float plane = abs(dot(normal, other.xyz - world.xyz));
-        float w = other.w == 0.0 ? 0.0 : clamp(1.0 - plane / tolerance, 0.0, 1.0);
+        float other = em_gbuffer_view_depth(q * u_scale);
+        float plane = abs(dot(normal, em_gbuffer_position(q * u_scale, other) - world));
+        float w = other == 0.0 ? 0.0 : clamp(1.0 - plane / tolerance, 0.0, 1.0);
         sum += w * texelFetch(u_occlusion, q, 0).r;
         weights += w;
     }
-    out_occlusion = vec2(sum / weights, depth);
+    out_occlusion = vec2(sum / weights, view_depth);
 }

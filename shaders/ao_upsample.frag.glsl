@@ -6,21 +6,12 @@
 // does (a detail thinner than the half-size grid), the one nearest the plane.
 //
 // The texels carry their view depth beside the AO, and the point is rebuilt on its
-// camera ray: on llvmpipe four fetches of the RGBA32F positions cost more than the rest
-// of the pass.
+// camera ray (the camera block of gbuffer.glsl): on llvmpipe four fetches of the old
+// RGBA32F positions cost more than the rest of the pass.
 in vec2 v_uv;
 layout(location = 0) out float out_occlusion;
 
-layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
-layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
 layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion; // half size: AO, view depth
-
-uniform vec3 u_camera_position;
-uniform vec3 u_camera_right;
-uniform vec3 u_camera_up;
-uniform vec3 u_camera_forward;
-uniform vec2 u_focal; // projection[0][0], [1][1]
-uniform vec2 u_size;  // the G-buffer's
 
 // Tangent-plane distance allowed, as a fraction of the view depth (as ao_denoise.frag).
 #define UPSAMPLE_PLANE 0.02
@@ -29,19 +20,21 @@ uniform vec2 u_size;  // the G-buffer's
 void main()
 {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec4 world = texelFetch(g_position, pixel, 0);
-    if (world.w == 0.0) {
+    float view_depth = em_gbuffer_view_depth(pixel);
+    if (view_depth == 0.0) {
         out_occlusion = 1.0; // as the AO passes write for the background
         return;
     }
-    vec3 normal = texelFetch(g_normal_shininess, pixel, 0).xyz;
-    vec3 offset = world.xyz - u_camera_position;
-    float tolerance = UPSAMPLE_PLANE * dot(offset, u_camera_forward);
+    vec3 normal = em_gbuffer_normal(pixel);
+    vec3 offset = em_gbuffer_position(pixel, view_depth) - em_camera.position.xyz;
+    float tolerance = UPSAMPLE_PLANE * view_depth;
     // a point at view depth d on the ray through window position w is camera + ray(w) d,
     // ray(w) = forward + right ndc.x / focal.x + up ndc.y / focal.y; its distance to the
     // plane is d dot(normal, ray(w)) - dot(normal, offset), linear in ndc
-    vec3 normal_view = vec3(dot(normal, u_camera_right) / u_focal.x,
-                            dot(normal, u_camera_up) / u_focal.y, dot(normal, u_camera_forward));
+    vec2 focal = em_camera.focal_size.xy;
+    vec3 normal_view = vec3(dot(normal, em_camera.right.xyz) / focal.x,
+                            dot(normal, em_camera.up.xyz) / focal.y,
+                            dot(normal, em_camera.forward.xyz));
     float normal_offset = dot(normal, offset);
     ivec2 first = pixel >> 1, last = textureSize(u_occlusion, 0) - 1;
     vec2 second = vec2(pixel & 1) * 0.5; // bilinear weight of the farther texel per axis
@@ -50,7 +43,7 @@ void main()
         ivec2 corner = ivec2(k & 1, k >> 1);
         ivec2 q = min(first + corner, last);
         vec2 texel = texelFetch(u_occlusion, q, 0).rg; // AO, view depth (0: background)
-        vec2 ndc = (vec2(q * 2) + 0.5) / u_size * 2.0 - 1.0;
+        vec2 ndc = (vec2(q * 2) + 0.5) / em_gbuffer_size() * 2.0 - 1.0;
         float facing = dot(normal_view, vec3(ndc, 1.0));
         float plane = texel.g == 0.0 ? FAR_OFF : abs(texel.g * facing - normal_offset);
         vec2 axis = mix(1.0 - second, second, vec2(corner));

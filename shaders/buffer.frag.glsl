@@ -4,8 +4,6 @@
 in vec2 v_uv;
 layout(location = 0) out vec4 out_value;
 
-layout(binding = EM_UNIT_POSITION) uniform sampler2D g_position;
-layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_normal_shininess;
 layout(binding = EM_UNIT_ALBEDO) uniform sampler2D g_albedo_specular;
 layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 layout(binding = EM_UNIT_AO_RAW) uniform sampler2D u_occlusion_raw;
@@ -16,7 +14,6 @@ layout(binding = EM_UNIT_MOTION) uniform sampler2D g_motion;
 uniform int u_buffer;
 uniform bool u_visualise;
 uniform bool u_srgb;
-uniform mat4 u_view;
 uniform vec4 u_bounds;      // scene bounding sphere: centre, radius
 uniform vec2 u_depth_range; // shown as 0..1
 uniform float u_far;        // raw depth of background pixels
@@ -36,6 +33,12 @@ vec4 at(sampler2D target)
     return u_ssaa <= 1 ? texture(target, v_uv) : texelFetch(target, g_sample, 0);
 }
 
+// The G-buffer texel read (gbuffer.glsl), by the same rule.
+ivec2 gbuffer_pixel()
+{
+    return u_ssaa <= 1 ? em_gbuffer_texel(v_uv) : g_sample;
+}
+
 bool averaged()
 {
     return u_buffer == EM_AOV_ALBEDO || u_buffer == EM_AOV_SPECULAR ||
@@ -43,21 +46,21 @@ bool averaged()
            u_buffer == EM_AOV_SSAO_RAW || u_buffer == EM_AOV_EMISSION;
 }
 
-vec4 raw_value(vec4 world)
+vec4 raw_value(EmGeometry g)
 {
-    bool covered = world.w != 0.0;
+    bool covered = g.covered;
     if (u_buffer == EM_AOV_POSITION)
-        return vec4(world.xyz, 1.0);
+        return vec4(g.position, 1.0);
     if (u_buffer == EM_AOV_NORMAL)
-        return vec4(at(g_normal_shininess).xyz, 1.0);
+        return vec4(g.normal, 1.0);
     if (u_buffer == EM_AOV_ALBEDO)
         return vec4(at(g_albedo_specular).rgb, 1.0);
     if (u_buffer == EM_AOV_SPECULAR)
         return vec4(vec3(at(g_albedo_specular).a), 1.0);
     if (u_buffer == EM_AOV_SHININESS)
-        return vec4(vec3(at(g_normal_shininess).w), 1.0);
+        return vec4(vec3(g.shininess), 1.0);
     if (u_buffer == EM_AOV_DEPTH)
-        return vec4(vec3(covered ? -(u_view * vec4(world.xyz, 1.0)).z : u_far), 1.0);
+        return vec4(vec3(covered ? g.view_depth : u_far), 1.0);
     if (u_buffer == EM_AOV_SSAO)
         return vec4(vec3(at(u_occlusion).r), 1.0);
     if (u_buffer == EM_AOV_SSAO_RAW)
@@ -65,7 +68,7 @@ vec4 raw_value(vec4 world)
     if (u_buffer == EM_AOV_EMISSION)
         return vec4(at(g_emission_occlusion).rgb, 1.0);
     // ids and motion are never averaged: with --ssaa, the pixel's sample (N/2, N/2)
-    ivec2 pixel = u_ssaa <= 1 ? ivec2(gl_FragCoord.xy) : g_sample;
+    ivec2 pixel = gbuffer_pixel();
     if (u_buffer == EM_AOV_MOTION)
         return vec4(covered ? texelFetch(g_motion, pixel, 0).xy : vec2(0.0), 0.0, 1.0);
     uvec3 ids = covered ? texelFetch(g_ids, pixel, 0).xyz : uvec3(0u);
@@ -118,25 +121,28 @@ vec3 visualised(vec3 raw, bool covered)
 
 void main()
 {
-    vec4 world, raw;
+    bool covered;
+    vec4 raw;
     if (u_ssaa <= 1) {
-        world = texture(g_position, v_uv);
-        raw = raw_value(world);
+        EmGeometry g = em_gbuffer_geometry(gbuffer_pixel());
+        covered = g.covered;
+        raw = raw_value(g);
     } else {
         ivec2 origin = ivec2(gl_FragCoord.xy) * u_ssaa;
         // (N/2, N/2) counted from the top left, as images are; GL's rows go up
         g_sample = origin + ivec2(u_ssaa / 2, u_ssaa - 1 - u_ssaa / 2);
-        world = texelFetch(g_position, g_sample, 0);
-        raw = raw_value(world);
+        EmGeometry g = em_gbuffer_geometry(g_sample);
+        covered = g.covered;
+        raw = raw_value(g);
         if (averaged()) {
             raw = vec4(0.0);
             for (int y = 0; y < u_ssaa; y++)
                 for (int x = 0; x < u_ssaa; x++) {
                     g_sample = origin + ivec2(x, y);
-                    raw += raw_value(texelFetch(g_position, g_sample, 0));
+                    raw += raw_value(em_gbuffer_geometry(g_sample));
                 }
             raw /= float(u_ssaa * u_ssaa);
         }
     }
-    out_value = u_visualise ? vec4(visualised(raw.rgb, world.w != 0.0), 1.0) : raw;
+    out_value = u_visualise ? vec4(visualised(raw.rgb, covered), 1.0) : raw;
 }

@@ -7,6 +7,8 @@
 #include "gl_util.h"
 #include "programs.h"
 
+static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
+
 static int create_target(em_ao_target *t, GLenum format, int width, int height,
                          const char *what, em_error *err)
 {
@@ -43,43 +45,25 @@ static int create_targets(em_ao_pass *pass, int width, int height, em_error *err
 static void locate_gtao(void *owner, GLuint program)
 {
     em_ao_pass *pass = owner;
-    pass->gtao_camera_position = glGetUniformLocation(program, "u_camera_position");
-    pass->gtao_camera_right = glGetUniformLocation(program, "u_camera_right");
-    pass->gtao_camera_up = glGetUniformLocation(program, "u_camera_up");
-    pass->gtao_camera_forward = glGetUniformLocation(program, "u_camera_forward");
     pass->gtao_radius = glGetUniformLocation(program, "u_radius");
     pass->gtao_pixel_scale = glGetUniformLocation(program, "u_pixel_scale");
-    pass->gtao_size = glGetUniformLocation(program, "u_size");
     pass->gtao_scale = glGetUniformLocation(program, "u_scale");
 }
 
 static void locate_denoise(void *owner, GLuint program)
 {
     em_ao_pass *pass = owner;
-    pass->denoise_camera_position = glGetUniformLocation(program, "u_camera_position");
-    pass->denoise_camera_forward = glGetUniformLocation(program, "u_camera_forward");
     pass->denoise_step = glGetUniformLocation(program, "u_step");
     pass->denoise_scale = glGetUniformLocation(program, "u_scale");
 }
 
-static void locate_upsample(void *owner, GLuint program)
-{
-    em_ao_pass *pass = owner;
-    pass->upsample_camera_position = glGetUniformLocation(program, "u_camera_position");
-    pass->upsample_camera_right = glGetUniformLocation(program, "u_camera_right");
-    pass->upsample_camera_up = glGetUniformLocation(program, "u_camera_up");
-    pass->upsample_camera_forward = glGetUniformLocation(program, "u_camera_forward");
-    pass->upsample_focal = glGetUniformLocation(program, "u_focal");
-    pass->upsample_size = glGetUniformLocation(program, "u_size");
-}
-
 /* Each built the first time a frame uses it (programs.h). */
 static const em_program_def GTAO = {offsetof(em_ao_pass, gtao), "fullscreen.vert.glsl",
-                                    "gtao.frag.glsl", NULL, locate_gtao};
+                                    "gtao.frag.glsl", GBUFFER_LIBRARY, locate_gtao};
 static const em_program_def DENOISE = {offsetof(em_ao_pass, denoise), "fullscreen.vert.glsl",
-                                       "ao_denoise.frag.glsl", NULL, locate_denoise};
+                                       "ao_denoise.frag.glsl", GBUFFER_LIBRARY, locate_denoise};
 static const em_program_def UPSAMPLE = {offsetof(em_ao_pass, upsample), "fullscreen.vert.glsl",
-                                        "ao_upsample.frag.glsl", NULL, locate_upsample};
+                                        "ao_upsample.frag.glsl", GBUFFER_LIBRARY, NULL};
 
 /* The program, built now if this is its first use (0 when it cannot be). */
 static GLuint use(em_ao_pass *pass, const em_program_def *def)
@@ -129,71 +113,40 @@ em_ao_target em_ao_pass_output(const em_ao_pass *pass, const em_ao_targets *t, b
     return half ? pass->low : (em_ao_target){t->raw_fbo, t->raw_texture, t->width, t->height};
 }
 
-/* The camera's axes in world space: the rows of the view matrix (cglm: [column][row]). */
-static void camera_axes(const em_camera *camera, float right[3], float up[3], float forward[3])
-{
-    for (int i = 0; i < 3; i++) {
-        right[i] = camera->view[i][0];
-        up[i] = camera->view[i][1];
-        forward[i] = -camera->view[i][2];
-    }
-}
-
 void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
                      float radius, bool half)
 {
-    float right[3], up[3], forward[3];
-    camera_axes(camera, right, up, forward);
     if (!use(pass, &GTAO))
         return;
-    glUniform3fv(pass->gtao_camera_position, 1, camera->position);
-    glUniform3fv(pass->gtao_camera_right, 1, right);
-    glUniform3fv(pass->gtao_camera_up, 1, up);
-    glUniform3fv(pass->gtao_camera_forward, 1, forward);
     glUniform1f(pass->gtao_radius, radius);
     /* pixels per world unit at view depth 1, in G-buffer pixels at either size */
     glUniform1f(pass->gtao_pixel_scale, camera->projection[1][1] * 0.5f * (float)t->height);
-    glUniform2f(pass->gtao_size, (float)t->width, (float)t->height);
     glUniform1i(pass->gtao_scale, half ? 2 : 1);
-    glBindTextureUnit(EM_UNIT_POSITION, t->position_texture);
+    glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
     draw_fullscreen(t, em_ao_pass_output(pass, t, half));
 }
 
 /* The 2x2 upsample of a low target into a full-size one. */
-static void upsample(em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
-                     GLuint from, GLuint into_fbo)
+static void upsample(em_ao_pass *pass, const em_ao_targets *t, GLuint from, GLuint into_fbo)
 {
-    float right[3], up[3], forward[3];
-    camera_axes(camera, right, up, forward);
     if (!use(pass, &UPSAMPLE))
         return;
-    glUniform3fv(pass->upsample_camera_position, 1, camera->position);
-    glUniform3fv(pass->upsample_camera_right, 1, right);
-    glUniform3fv(pass->upsample_camera_up, 1, up);
-    glUniform3fv(pass->upsample_camera_forward, 1, forward);
-    glUniform2f(pass->upsample_focal, camera->projection[0][0], camera->projection[1][1]);
-    glUniform2f(pass->upsample_size, (float)t->width, (float)t->height);
-    glBindTextureUnit(EM_UNIT_POSITION, t->position_texture);
+    glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
     glBindTextureUnit(EM_UNIT_AO, from);
     draw_fullscreen(t, full_size(t, into_fbo));
 }
 
-void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
-                        bool half)
+void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *t, bool half)
 {
-    float right[3], up[3], forward[3];
-    camera_axes(camera, right, up, forward);
     em_ao_target between = half ? pass->low_between : pass->between;
     em_ao_target into = half ? pass->low_denoised : full_size(t, t->denoised_fbo);
     if (!use(pass, &DENOISE))
         return;
-    glUniform3fv(pass->denoise_camera_position, 1, camera->position);
-    glUniform3fv(pass->denoise_camera_forward, 1, forward);
     glUniform1i(pass->denoise_scale, half ? 2 : 1);
     glUniform2i(pass->denoise_step, 1, 0);
-    glBindTextureUnit(EM_UNIT_POSITION, t->position_texture);
+    glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
     glBindTextureUnit(EM_UNIT_AO, half ? pass->low.texture : t->raw_texture);
     draw_fullscreen(t, between);
@@ -201,11 +154,10 @@ void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *t, const em_camer
     glBindTextureUnit(EM_UNIT_AO, between.texture);
     draw_fullscreen(t, into);
     if (half)
-        upsample(pass, t, camera, pass->low_denoised.texture, t->denoised_fbo);
+        upsample(pass, t, pass->low_denoised.texture, t->denoised_fbo);
 }
 
-void em_ao_pass_upsample_raw(em_ao_pass *pass, const em_ao_targets *t,
-                             const em_camera *camera)
+void em_ao_pass_upsample_raw(em_ao_pass *pass, const em_ao_targets *t)
 {
-    upsample(pass, t, camera, pass->low.texture, t->raw_fbo);
+    upsample(pass, t, pass->low.texture, t->raw_fbo);
 }

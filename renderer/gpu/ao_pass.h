@@ -38,13 +38,10 @@ typedef struct {
 
 typedef struct {
     GLuint gtao;
-    GLint gtao_camera_position, gtao_camera_right, gtao_camera_up, gtao_camera_forward,
-        gtao_radius, gtao_pixel_scale, gtao_size, gtao_scale;
+    GLint gtao_radius, gtao_pixel_scale, gtao_scale;
     GLuint denoise;
-    GLint denoise_camera_position, denoise_camera_forward, denoise_step, denoise_scale;
+    GLint denoise_step, denoise_scale;
     GLuint upsample;
-    GLint upsample_camera_position, upsample_camera_right, upsample_camera_up,
-        upsample_camera_forward, upsample_focal, upsample_size;
     em_ao_target between;     /* the full-size denoise along x, before the one along y */
     em_ao_target low;          /* the half-size AO term, RG32F: AO, view depth */
     em_ao_target low_between;  /* its denoise along x */
@@ -55,7 +52,7 @@ typedef struct {
 /* What the pass reads and writes; all at width x height. */
 typedef struct {
     int width, height;
-    GLuint position_texture, normal_texture; /* the G-buffer (pipeline.h) */
+    GLuint view_depth_texture, normal_texture; /* the G-buffer (pipeline.h, gbuffer.glsl) */
     GLuint raw_fbo, raw_texture;             /* AO before the denoise */
     GLuint denoised_fbo;                     /* AO after it */
     GLuint empty_vertex_array;
@@ -70,18 +67,18 @@ void em_ao_pass_destroy(em_ao_pass *pass);
 /* Where an AO pass draws: raw_fbo at full size, the low target at half size. */
 em_ao_target em_ao_pass_output(const em_ao_pass *pass, const em_ao_targets *targets, bool half);
 
-/* GTAO to `radius` world units into em_ao_pass_output (the SSAO pass's slot). */
+/* GTAO to `radius` world units into em_ao_pass_output (the SSAO pass's slot). All three
+ * passes take the camera's position and axes from the frame's camera block
+ * (gpu/gbuffer.h). */
 void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *targets,
                      const em_camera *camera, float radius, bool half);
 
 /* The denoise of raw_texture into denoised_fbo (the blur pass's slot), or at half size of
  * the low target, brought to full size into denoised_fbo. */
-void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *targets,
-                        const em_camera *camera, bool half);
+void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *targets, bool half);
 
 /* Half size: the low target, not denoised, brought to full size into raw_fbo (the blur
  * pass without blur; the ssao-raw AOV). */
-void em_ao_pass_upsample_raw(em_ao_pass *pass, const em_ao_targets *targets,
-                             const em_camera *camera);
+void em_ao_pass_upsample_raw(em_ao_pass *pass, const em_ao_targets *targets);
 
 #endif

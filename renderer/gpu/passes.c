@@ -166,7 +166,7 @@ static GLuint ao_result(const em_pipeline *p, const em_frame_params *params)
 
 static void bind_gbuffer(const em_pipeline *p, const em_frame_params *params)
 {
-    glBindTextureUnit(EM_UNIT_POSITION, p->position_texture);
+    glBindTextureUnit(EM_UNIT_VIEW_DEPTH, p->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, p->normal_texture);
     glBindTextureUnit(EM_UNIT_ALBEDO, p->albedo_texture);
     glBindTextureUnit(EM_UNIT_AO, ao_result(p, params));
@@ -219,7 +219,7 @@ static void floor_output_pass(em_pipeline *p, const em_pass_inputs *in)
 /* What the GTAO passes read and write (gpu/ao_pass.h). */
 static em_ao_targets ao_targets(const em_pipeline *p)
 {
-    return (em_ao_targets){p->width, p->height, p->position_texture, p->normal_texture,
+    return (em_ao_targets){p->width, p->height, p->view_depth_texture, p->normal_texture,
                            p->ao_fbo, p->ao_texture, p->blur_fbo, p->empty_vertex_array};
 }
 
@@ -245,11 +245,8 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     em_ao_targets targets = ao_targets(p);
     em_ao_target into = em_ao_pass_output(&p->ao_pass, &targets, ao_half(params));
     const em_programs *g = &p->programs;
-    const em_camera *camera = &in->state->camera;
     em_programs_need(&p->programs, EM_PROGRAM_SSAO);
     glUseProgram(g->ssao);
-    glUniformMatrix4fv(g->ssao_view, 1, GL_FALSE, (const float *)camera->view);
-    glUniform2f(g->ssao_focal, camera->projection[0][0], camera->projection[1][1]);
     glUniform3fv(g->ssao_kernel, p->kernel_samples, (const float *)p->kernel);
     glUniform1i(g->ssao_sample_count, p->kernel_samples);
     glUniform1f(g->ssao_radius, params->ssao_radius);
@@ -257,7 +254,7 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     glUniform2f(g->ssao_noise_scale, into.width / (float)EM_SSAO_NOISE_SIZE,
                 into.height / (float)EM_SSAO_NOISE_SIZE);
     glUniform1i(g->ssao_scale, ao_half(params) ? 2 : 1);
-    glBindTextureUnit(EM_UNIT_POSITION, p->position_texture);
+    glBindTextureUnit(EM_UNIT_VIEW_DEPTH, p->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, p->normal_texture);
     glBindTextureUnit(EM_UNIT_NOISE, p->noise_texture);
     fullscreen_pass_into(into.fbo, g->ssao, p, into.width, into.height);
@@ -269,9 +266,9 @@ static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
     em_ao_targets targets = ao_targets(p);
     if (ao_half(in->params)) {
         if (in->params->ssao_blur)
-            em_ao_pass_denoise(&p->ao_pass, &targets, &in->state->camera, true);
+            em_ao_pass_denoise(&p->ao_pass, &targets, true);
         else
-            em_ao_pass_upsample_raw(&p->ao_pass, &targets, &in->state->camera);
+            em_ao_pass_upsample_raw(&p->ao_pass, &targets);
         return;
     }
     if (!in->params->ssao_blur) {
@@ -279,7 +276,7 @@ static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
         return;
     }
     if (in->params->ao_method == EM_AO_GTAO) {
-        em_ao_pass_denoise(&p->ao_pass, &targets, &in->state->camera, false);
+        em_ao_pass_denoise(&p->ao_pass, &targets, false);
         return;
     }
     glBindTextureUnit(EM_UNIT_AO, p->ao_texture);
@@ -322,15 +319,11 @@ static void tiled_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     const em_programs *g = &p->programs;
     const em_frame_params *params = in->params;
-    const em_camera *camera = &in->state->camera;
     upload_lights(p, in->state);
     em_programs_need(&p->programs, EM_PROGRAM_LIGHTING);
     glUseProgram(g->lighting);
     set_shading(&g->lighting_shading, in->state, params);
     glUniform3fv(g->lighting_background, 1, background_of(params));
-    glUniformMatrix4fv(g->lighting_view, 1, GL_FALSE, (const float *)camera->view);
-    glUniform2f(g->lighting_focal, camera->projection[0][0], camera->projection[1][1]);
-    glUniform2i(g->lighting_size, p->width, p->height);
     glUniform1i(g->lighting_cull, params->cull);
     bind_gbuffer(p, params);
     glBindImageTexture(0, p->hdr_texture, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
@@ -438,26 +431,24 @@ static void resolve_pass(em_pipeline *p, const em_pass_inputs *in)
 }
 
 /* At half size with the blur on, the raw term is brought to full size only for its AOV. */
-static void upsample_raw_for(em_pipeline *p, em_aov aov, const em_frame_state *state,
-                             const em_frame_params *params)
+static void upsample_raw_for(em_pipeline *p, em_aov aov, const em_frame_params *params)
 {
     if (aov != EM_AOV_SSAO_RAW || !params->ssao || !ao_half(params) || !params->ssao_blur)
         return;
     em_ao_targets targets = ao_targets(p);
-    em_ao_pass_upsample_raw(&p->ao_pass, &targets, &state->camera);
+    em_ao_pass_upsample_raw(&p->ao_pass, &targets);
 }
 
 void em_pass_draw_aov(em_pipeline *p, em_aov aov, bool visualise, const em_frame_state *state,
                       const em_frame_params *params)
 {
     const em_programs *g = &p->programs;
-    upsample_raw_for(p, aov, state, params);
+    upsample_raw_for(p, aov, params);
     em_programs_need(&p->programs, EM_PROGRAM_BUFFER);
     glUseProgram(g->buffer);
     glUniform1i(g->buffer_which, (int)aov);
     glUniform1i(g->buffer_visualise, visualise);
     glUniform1i(g->buffer_srgb, params->srgb);
-    glUniformMatrix4fv(g->buffer_view, 1, GL_FALSE, (const float *)state->camera.view);
     glUniform4f(g->buffer_bounds, state->scene_center[0], state->scene_center[1],
                 state->scene_center[2], state->scene_radius);
     float low = params->has_depth_range ? params->depth_range[0] : params->near_plane;

@@ -6,10 +6,13 @@
 #include "gl_util.h"
 #include "timing.h"
 
-static const char *const MATERIAL_LIBRARY[] = {"material.glsl", NULL};
+static const char *const GEOMETRY_LIBRARIES[] = {"material.glsl", "gbuffer.glsl", NULL};
+static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
 /* shading.glsl with the lights in a storage buffer, or in a uniform block */
-static const char *const SHADING_LIBRARY[] = {"shading.glsl", "light_buffer.glsl", NULL};
-static const char *const BLOCK_SHADING_LIBRARY[] = {"shading.glsl", "light_block.glsl", NULL};
+static const char *const LIGHTING_LIBRARIES[] = {"shading.glsl", "light_buffer.glsl",
+                                                 "gbuffer.glsl", NULL};
+static const char *const BLOCK_LIGHTING_LIBRARIES[] = {"shading.glsl", "light_block.glsl",
+                                                       "gbuffer.glsl", NULL};
 static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl",
                                                 "light_buffer.glsl", NULL};
 
@@ -88,8 +91,6 @@ static void locate_flat(void *owner, GLuint program)
 static void locate_ssao(void *owner, GLuint program)
 {
     em_programs *p = owner;
-    p->ssao_view = uniform(program, "u_view");
-    p->ssao_focal = uniform(program, "u_focal");
     p->ssao_kernel = uniform(program, "u_kernel");
     p->ssao_sample_count = uniform(program, "u_sample_count");
     p->ssao_radius = uniform(program, "u_radius");
@@ -103,9 +104,6 @@ static void locate_lighting(void *owner, GLuint program)
     em_programs *p = owner;
     shading_uniforms(program, &p->lighting_shading);
     p->lighting_background = uniform(program, "u_background");
-    p->lighting_view = uniform(program, "u_view");
-    p->lighting_focal = uniform(program, "u_focal");
-    p->lighting_size = uniform(program, "u_size");
     p->lighting_cull = uniform(program, "u_cull");
 }
 
@@ -133,7 +131,6 @@ static void locate_buffer(void *owner, GLuint program)
     p->buffer_which = uniform(program, "u_buffer");
     p->buffer_visualise = uniform(program, "u_visualise");
     p->buffer_srgb = uniform(program, "u_srgb");
-    p->buffer_view = uniform(program, "u_view");
     p->buffer_bounds = uniform(program, "u_bounds");
     p->buffer_depth_range = uniform(program, "u_depth_range");
     p->buffer_far = uniform(program, "u_far");
@@ -149,19 +146,20 @@ static void locate_buffer(void *owner, GLuint program)
 
 static const em_program_def PROGRAMS[EM_PROGRAM_COUNT] = {
     [EM_PROGRAM_GEOMETRY] = {AT(geometry), "geometry.vert.glsl", "geometry.frag.glsl",
-                             MATERIAL_LIBRARY, locate_geometry},
+                             GEOMETRY_LIBRARIES, locate_geometry},
     [EM_PROGRAM_FORWARD] = {AT(forward), "geometry.vert.glsl", "forward.frag.glsl",
                             FORWARD_LIBRARIES, locate_forward},
     [EM_PROGRAM_FLAT] = {AT(flat), "flat.vert.glsl", "flat.frag.glsl", NULL, locate_flat},
-    [EM_PROGRAM_SSAO] = {AT(ssao), SCREEN, "ssao.frag.glsl", NULL, locate_ssao},
+    [EM_PROGRAM_SSAO] = {AT(ssao), SCREEN, "ssao.frag.glsl", GBUFFER_LIBRARY, locate_ssao},
     [EM_PROGRAM_BLUR] = {AT(blur), SCREEN, "blur.frag.glsl", NULL, NULL},
-    [EM_PROGRAM_LIGHTING] = {AT(lighting), NULL, "lighting.comp.glsl", SHADING_LIBRARY,
+    [EM_PROGRAM_LIGHTING] = {AT(lighting), NULL, "lighting.comp.glsl", LIGHTING_LIBRARIES,
                              locate_lighting},
     [EM_PROGRAM_LIGHTING_FRAGMENT] = {AT(lighting_fragment), SCREEN, "lighting.frag.glsl",
-                                      BLOCK_SHADING_LIBRARY, locate_lighting_fragment},
+                                      BLOCK_LIGHTING_LIBRARIES, locate_lighting_fragment},
     [EM_PROGRAM_RESOLVE] = {AT(resolve), SCREEN, "resolve.frag.glsl", NULL, locate_resolve},
-    [EM_PROGRAM_FLOOR] = {AT(floor), SCREEN, "floor.frag.glsl", NULL, NULL},
-    [EM_PROGRAM_BUFFER] = {AT(buffer), SCREEN, "buffer.frag.glsl", NULL, locate_buffer},
+    [EM_PROGRAM_FLOOR] = {AT(floor), SCREEN, "floor.frag.glsl", GBUFFER_LIBRARY, NULL},
+    [EM_PROGRAM_BUFFER] = {AT(buffer), SCREEN, "buffer.frag.glsl", GBUFFER_LIBRARY,
+                           locate_buffer},
 };
 
 /* ---------------------------------------------------------------- building */

@@ -69,14 +69,14 @@ typedef struct {
     em_shading_uniforms forward_shading;
 
     GLuint ssao;
-    GLint ssao_view, ssao_focal, ssao_kernel, ssao_sample_count, ssao_radius, ssao_bias,
-        ssao_noise_scale, ssao_scale;
+    GLint ssao_kernel, ssao_sample_count, ssao_radius, ssao_bias, ssao_noise_scale,
+        ssao_scale;
 
     GLuint blur;
 
     GLuint lighting; /* compute: tiled */
     em_shading_uniforms lighting_shading;
-    GLint lighting_background, lighting_view, lighting_focal, lighting_size, lighting_cull;
+    GLint lighting_background, lighting_cull;
 
     GLuint lighting_fragment; /* full screen: few lights, in a uniform block */
     em_shading_uniforms lighting_fragment_shading;
@@ -92,7 +92,7 @@ typedef struct {
     GLuint floor; /* --mode floor, the benchmark's reference */
 
     GLuint buffer;
-    GLint buffer_which, buffer_visualise, buffer_srgb, buffer_view, buffer_bounds,
+    GLint buffer_which, buffer_visualise, buffer_srgb, buffer_bounds,
         buffer_depth_range, buffer_far, buffer_shininess_range, buffer_motion_range, buffer_ssaa;
 } em_programs;
 

@@ -16,10 +16,12 @@
  * links on every driver (pipeline.c checks the limit anyway). */
 #define EM_LIGHT_BLOCK_BINDING 0
 #define EM_MAX_BLOCK_LIGHTS 512
+/* Uniform buffer binding of the per-frame camera block (gbuffer.glsl, gpu/gbuffer.c). */
+#define EM_CAMERA_BLOCK_BINDING 1 /* 0: the lighting pass's block of lights */
 
 /* Texture units. */
-#define EM_UNIT_POSITION 0
-#define EM_UNIT_NORMAL 1
+#define EM_UNIT_VIEW_DEPTH 0 /* G-buffer: view depth, shininess (gbuffer.glsl) */
+#define EM_UNIT_NORMAL 1     /* G-buffer: octahedral normal */
 #define EM_UNIT_ALBEDO 2
 #define EM_UNIT_AO 3
 #define EM_UNIT_NOISE 4
