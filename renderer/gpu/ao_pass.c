@@ -1,6 +1,7 @@
 /* ao_pass: GTAO, its denoise and the half-size path (ao_pass.h). */
 #include "ao_pass.h"
 
+#include <stddef.h>
 #include <string.h>
 
 #include "gl_util.h"
@@ -39,24 +40,45 @@ static int create_targets(em_ao_pass *pass, int width, int height, em_error *err
     return 0;
 }
 
-int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_error *err)
+/* ---------------------------------------------------------------- programs */
+
+static void locate_gtao(void *owner, GLuint program)
+{
+    em_ao_pass *pass = owner;
+    pass->gtao_radius = glGetUniformLocation(program, "u_radius");
+    pass->gtao_pixel_scale = glGetUniformLocation(program, "u_pixel_scale");
+    pass->gtao_scale = glGetUniformLocation(program, "u_scale");
+}
+
+static void locate_denoise(void *owner, GLuint program)
+{
+    em_ao_pass *pass = owner;
+    pass->denoise_step = glGetUniformLocation(program, "u_step");
+    pass->denoise_scale = glGetUniformLocation(program, "u_scale");
+}
+
+/* Each built the first time a frame uses it (programs.h). */
+static const em_program_def GTAO = {offsetof(em_ao_pass, gtao), "fullscreen.vert.glsl",
+                                    "gtao.frag.glsl", GBUFFER_LIBRARY, locate_gtao};
+static const em_program_def DENOISE = {offsetof(em_ao_pass, denoise), "fullscreen.vert.glsl",
+                                       "ao_denoise.frag.glsl", GBUFFER_LIBRARY, locate_denoise};
+static const em_program_def UPSAMPLE = {offsetof(em_ao_pass, upsample), "fullscreen.vert.glsl",
+                                        "ao_upsample.frag.glsl", GBUFFER_LIBRARY, NULL};
+
+/* The program, built now if this is its first use (0 when it cannot be). */
+static GLuint use(em_ao_pass *pass, const em_program_def *def)
+{
+    GLuint program = em_program_need(pass->book, pass, def);
+    glUseProgram(program);
+    return program;
+}
+
+int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_program_book *book,
+                      em_error *err)
 {
     memset(pass, 0, sizeof *pass);
-    if (create_targets(pass, width, height, err))
-        return -1;
-    const char *screen = "fullscreen.vert.glsl";
-    if (!(pass->gtao = em_gl_program(screen, "gtao.frag.glsl", GBUFFER_LIBRARY, err)))
-        return -1;
-    pass->gtao_radius = glGetUniformLocation(pass->gtao, "u_radius");
-    pass->gtao_pixel_scale = glGetUniformLocation(pass->gtao, "u_pixel_scale");
-    pass->gtao_scale = glGetUniformLocation(pass->gtao, "u_scale");
-    if (!(pass->denoise = em_gl_program(screen, "ao_denoise.frag.glsl", GBUFFER_LIBRARY, err)))
-        return -1;
-    pass->denoise_step = glGetUniformLocation(pass->denoise, "u_step");
-    pass->denoise_scale = glGetUniformLocation(pass->denoise, "u_scale");
-    if (!(pass->upsample = em_gl_program(screen, "ao_upsample.frag.glsl", GBUFFER_LIBRARY, err)))
-        return -1;
-    return 0;
+    pass->book = book;
+    return create_targets(pass, width, height, err);
 }
 
 void em_ao_pass_destroy(em_ao_pass *pass)
@@ -91,10 +113,11 @@ em_ao_target em_ao_pass_output(const em_ao_pass *pass, const em_ao_targets *t, b
     return half ? pass->low : (em_ao_target){t->raw_fbo, t->raw_texture, t->width, t->height};
 }
 
-void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
+void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
                      float radius, bool half)
 {
-    glUseProgram(pass->gtao);
+    if (!use(pass, &GTAO))
+        return;
     glUniform1f(pass->gtao_radius, radius);
     /* pixels per world unit at view depth 1, in G-buffer pixels at either size */
     glUniform1f(pass->gtao_pixel_scale, camera->projection[1][1] * 0.5f * (float)t->height);
@@ -105,20 +128,22 @@ void em_ao_pass_gtao(const em_ao_pass *pass, const em_ao_targets *t, const em_ca
 }
 
 /* The 2x2 upsample of a low target into a full-size one. */
-static void upsample(const em_ao_pass *pass, const em_ao_targets *t, GLuint from, GLuint into_fbo)
+static void upsample(em_ao_pass *pass, const em_ao_targets *t, GLuint from, GLuint into_fbo)
 {
-    glUseProgram(pass->upsample);
+    if (!use(pass, &UPSAMPLE))
+        return;
     glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
     glBindTextureUnit(EM_UNIT_AO, from);
     draw_fullscreen(t, full_size(t, into_fbo));
 }
 
-void em_ao_pass_denoise(const em_ao_pass *pass, const em_ao_targets *t, bool half)
+void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *t, bool half)
 {
     em_ao_target between = half ? pass->low_between : pass->between;
     em_ao_target into = half ? pass->low_denoised : full_size(t, t->denoised_fbo);
-    glUseProgram(pass->denoise);
+    if (!use(pass, &DENOISE))
+        return;
     glUniform1i(pass->denoise_scale, half ? 2 : 1);
     glUniform2i(pass->denoise_step, 1, 0);
     glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
@@ -132,7 +157,7 @@ void em_ao_pass_denoise(const em_ao_pass *pass, const em_ao_targets *t, bool hal
         upsample(pass, t, pass->low_denoised.texture, t->denoised_fbo);
 }
 
-void em_ao_pass_upsample_raw(const em_ao_pass *pass, const em_ao_targets *t)
+void em_ao_pass_upsample_raw(em_ao_pass *pass, const em_ao_targets *t)
 {
     upsample(pass, t, pass->low.texture, t->raw_fbo);
 }

@@ -119,8 +119,8 @@ static int create_light_block(em_pipeline *p, em_error *err)
     return 0;
 }
 
-int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given,
-                       const em_assets *assets, int max_lights, em_error *err)
+int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets *assets,
+                       int max_lights, em_error *err)
 {
     memset(p, 0, sizeof *p);
     em_renderer_desc desc = em_renderer_desc_resolve(given);
@@ -130,8 +130,9 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given,
     p->width = desc.width * p->ssaa;
     p->height = desc.height * p->ssaa;
     p->bit_depth = desc.bit_depth;
-    if (em_programs_build(&p->programs, err) ||
-        em_ao_pass_create(&p->ao_pass, p->width, p->height, err) || create_targets(p, err))
+    em_programs_init(&p->programs); /* each program is built when a frame first uses it */
+    if (em_ao_pass_create(&p->ao_pass, p->width, p->height, &p->programs.book, err) ||
+        create_targets(p, err))
         return -1;
     create_ssao_data(p, desc.ssao_samples);
     glCreateVertexArrays(1, &p->empty_vertex_array);
@@ -140,8 +141,12 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given,
     glCreateBuffers(1, &p->camera_buffer);
     glNamedBufferStorage(p->camera_buffer, sizeof(em_camera_block), NULL, GL_DYNAMIC_STORAGE_BIT);
     glNamedBufferStorage(p->light_buffer, p->light_buffer_capacity, NULL, GL_DYNAMIC_STORAGE_BIT);
-    if (create_light_block(p, err) || em_gpu_scene_upload(&p->gpu, assets, err))
+    if (create_light_block(p, err))
         return -1;
+    double start = em_wall_seconds();
+    if (em_gpu_scene_upload(&p->gpu, assets, !given->keep_cpu_data, err))
+        return -1;
+    em_stage_add(&p->stages, EM_STAGE_UPLOAD, start, em_wall_seconds());
     /* Writes to the sRGB albedo target are encoded, reads decoded; other targets are
      * linear formats and unaffected. */
     glEnable(GL_FRAMEBUFFER_SRGB);
