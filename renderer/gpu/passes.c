@@ -292,26 +292,53 @@ static const float *background_of(const em_frame_params *params)
     return params->transparent ? none : params->background;
 }
 
-/* The most lights in view that --lighting auto lights by the fragment pass; with more,
- * the tiled pass, whose per-tile culling then pays for its depth-range pass and
- * barriers. Measured (bench/README.md, "(g)"): lighting pass CPU ms of fragment / tiled
- * on bench/lights.txt at 1280x720, --light-cutoff 0.004 (small spheres: the tiles cull
- * well), by lights in view: 1: 0.41, 8: 0.71, 16: 0.85, 20: 0.98, 24: 1.13, 32: 1.10,
- * 64: 1.75, 512: 4.5. Where lights reach the whole view (the demo's default
- * attenuation) the fragment pass wins by more (0.50 at 18), so the crossover of the
- * small-sphere case is the safe one. */
+/* --lighting auto. The fragment pass shades every light in view at every pixel; the
+ * tiled pass only the lights reaching a tile, but pays for its depth-range pass and
+ * barriers, and on llvmpipe a light it shades costs about 3 times as much per pixel. So
+ * the fragment pass takes a frame with at most FRAGMENT_LIGHTING_MAX_LIGHTS lights in
+ * view, or with more when their spheres of influence cover on average at least
+ * FRAGMENT_LIGHTING_MIN_COVERAGE of the view each (the tiles would cull little).
+ * Measured (bench/README.md, "(g)"), lighting pass fragment / tiled at 1280x720:
+ * bench/lights.txt --light-cutoff 0.004 (small spheres), CPU ms, by lights in view:
+ * 1: 0.41, 8: 0.71, 16: 0.85, 20: 0.98, 24: 1.13, 32: 1.10, 64: 1.75 (mean coverage
+ * 0.36), 512: 4.5; lights covering the view (coverage 1), wall ms with --timings-sync:
+ * demo (18 lights) 0.35, bench/sponza.txt (33) 0.42, bench/lights.txt at its own
+ * cut-off with 64 lights 0.36 and 256 lights 0.28. */
 #define FRAGMENT_LIGHTING_MAX_LIGHTS 20
+#define FRAGMENT_LIGHTING_MIN_COVERAGE 0.5f
 _Static_assert(FRAGMENT_LIGHTING_MAX_LIGHTS <= EM_MAX_BLOCK_LIGHTS,
                "the fragment pass holds at most EM_MAX_BLOCK_LIGHTS lights");
 
-static em_lighting lighting_path(em_lighting setting, int lights_in_view)
+/* The fraction of the view a light's sphere of influence covers, from the ellipse it
+ * projects to (1 with the camera inside it or the sphere reaching behind the eye). */
+static float light_coverage(const em_light *light, const em_camera *camera)
 {
+    vec3 centre;
+    glm_mat4_mulv3((vec4 *)camera->view, (float *)light->position, 1.0f, centre);
+    float radius = light->position[3], distance = glm_vec3_norm(centre);
+    if (!isfinite(radius) || distance <= radius || -centre[2] <= radius)
+        return 1.0f;
+    float tangent = radius / sqrtf(distance * distance - radius * radius);
+    float area = (float)M_PI * camera->projection[0][0] * tangent *
+                 camera->projection[1][1] * tangent / 4.0f; /* of the 2 x 2 NDC square */
+    return area < 1.0f ? area : 1.0f;
+}
+
+static em_lighting lighting_path(em_lighting setting, const em_frame_state *state)
+{
+    int lights_in_view = state->light_count;
     if (lights_in_view > EM_MAX_BLOCK_LIGHTS) /* more than the uniform block holds */
         return EM_LIGHTING_TILED;
-    if (setting == EM_LIGHTING_AUTO)
-        return lights_in_view <= FRAGMENT_LIGHTING_MAX_LIGHTS ? EM_LIGHTING_FRAGMENT
-                                                              : EM_LIGHTING_TILED;
-    return setting;
+    if (setting != EM_LIGHTING_AUTO)
+        return setting;
+    if (lights_in_view <= FRAGMENT_LIGHTING_MAX_LIGHTS)
+        return EM_LIGHTING_FRAGMENT;
+    float coverage = 0.0f;
+    for (int i = 0; i < lights_in_view; i++)
+        coverage += light_coverage(&state->lights[i], &state->camera);
+    return coverage >= FRAGMENT_LIGHTING_MIN_COVERAGE * (float)lights_in_view
+               ? EM_LIGHTING_FRAGMENT
+               : EM_LIGHTING_TILED;
 }
 
 /* A compute pass over square tiles, writing the HDR target as an image. */
@@ -354,7 +381,7 @@ static void fragment_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 /* Both passes give the same bytes; one timer slot ("lighting") for either. */
 static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 {
-    if (lighting_path(in->params->lighting, in->state->light_count) == EM_LIGHTING_FRAGMENT)
+    if (lighting_path(in->params->lighting, in->state) == EM_LIGHTING_FRAGMENT)
         fragment_lighting_pass(p, in);
     else
         tiled_lighting_pass(p, in);
@@ -530,7 +557,7 @@ static const em_pass PASSES[] = {
 
 em_lighting em_pass_lighting(const em_pass_inputs *in)
 {
-    return lights_gbuffer(in) ? lighting_path(in->params->lighting, in->state->light_count)
+    return lights_gbuffer(in) ? lighting_path(in->params->lighting, in->state)
                               : EM_LIGHTING_AUTO;
 }
 

@@ -48,8 +48,15 @@ is "$(passes "$DEMO" -f 0-2)" "fragment in 3 frames, tiled in 0" "auto: the demo
 is "$(passes "$MANY" -f 0-1)" "fragment in 0 frames, tiled in 2" "auto: 1024 lights in view, tiled"
 is "$(passes "$MANY" -f 0 --lights 8)" "fragment in 1 frames, tiled in 0" "auto: 8 of them, fragment"
 # frames 0-1 of bench/lights.txt see each of its first 64 lights
-is "$(passes "$MANY" -f 0-1 --lights 20)" "fragment in 2 frames, tiled in 0" "auto: 20 lights in view, fragment"
-is "$(passes "$MANY" -f 0-1 --lights 21)" "fragment in 0 frames, tiled in 2" "auto: 21 lights in view, tiled"
+# with --light-cutoff 0.004 their spheres are small: the count decides
+SMALL="--light-cutoff 0.004"
+is "$(passes "$MANY" -f 0-1 --lights 20 $SMALL)" "fragment in 2 frames, tiled in 0" "auto: 20 small lights in view, fragment"
+is "$(passes "$MANY" -f 0-1 --lights 21 $SMALL)" "fragment in 0 frames, tiled in 2" "auto: 21 small lights in view, tiled"
+is "$(passes "$MANY" -f 0-1 --lights 64 $SMALL)" "fragment in 0 frames, tiled in 2" \
+    "auto: 64 small lights (a third of the view each), tiled"
+# at the default cut-off they reach the whole view, where the tiles cannot cull
+is "$(passes "$MANY" -f 0-1 --lights 300)" "fragment in 2 frames, tiled in 0" \
+    "auto: 300 lights that cover the view, fragment"
 is "$(passes "$DEMO" -f 0 --lighting tiled)" "fragment in 0 frames, tiled in 1" "--lighting tiled"
 is "$(passes "$MANY" -f 0 --lights 8 --lighting fragment)" "fragment in 1 frames, tiled in 0" \
     "--lighting fragment"
