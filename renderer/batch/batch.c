@@ -140,7 +140,7 @@ int em_batch_render(em_batch *b, em_world *world, long frame, em_frame_info *inf
                              b->need_gbuffer, b->need_ids};
     em_pipeline_render(&b->renderer->pipeline, &inputs, timer);
     if (info)
-        info->lighting = em_pass_lighting(&inputs);
+        info->lighting = b->renderer->pipeline.lit_by;
     if (em_frame_output_write(&b->output, &b->renderer->pipeline, &world->state, &world->scene,
                               &b->options, frame, err))
         return -1;

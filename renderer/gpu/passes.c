@@ -141,12 +141,21 @@ static void fullscreen_pass(GLuint fbo, GLuint program, const em_pipeline *p)
     fullscreen_pass_sized(fbo, program, p, false);
 }
 
-static void upload_lights(em_pipeline *p, const em_frame_state *state)
+/* The frame's lights into `buffer` (capacity bytes), bound at `binding` of `target`: the
+ * storage buffer of the tiled and forward passes, or the fragment pass's uniform block. */
+static void upload_lights_to(GLuint buffer, GLsizeiptr capacity, GLenum target, GLuint binding,
+                             const em_frame_state *state)
 {
     GLsizeiptr bytes = (GLsizeiptr)sizeof(em_light) * state->light_count;
-    if (bytes > 0 && bytes <= p->light_buffer_capacity)
-        glNamedBufferSubData(p->light_buffer, 0, bytes, state->lights);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, EM_LIGHT_BUFFER_BINDING, p->light_buffer);
+    if (bytes > 0 && bytes <= capacity)
+        glNamedBufferSubData(buffer, 0, bytes, state->lights);
+    glBindBufferBase(target, binding, buffer);
+}
+
+static void upload_lights(em_pipeline *p, const em_frame_state *state)
+{
+    upload_lights_to(p->light_buffer, p->light_buffer_capacity, GL_SHADER_STORAGE_BUFFER,
+                     EM_LIGHT_BUFFER_BINDING, state);
 }
 
 static void set_shading(const em_shading_uniforms *u, const em_frame_state *state,
@@ -191,8 +200,7 @@ static void geometry_pass(em_pipeline *p, const em_pass_inputs *in)
         glClearBufferuiv(GL_COLOR, 3, no_id);
         glClearBufferfv(GL_COLOR, 4, ZERO);
     }
-    em_programs_need(&p->programs, EM_PROGRAM_GEOMETRY); /* built on first use */
-    glUseProgram(p->programs.geometry);
+    em_programs_use(&p->programs, EM_PROGRAM_GEOMETRY); /* built on first use */
     draw_lit_meshes(p, &p->programs.geometry_material, in->assets, in->state);
 }
 
@@ -202,8 +210,7 @@ static void floor_pass(em_pipeline *p, const em_pass_inputs *in)
     (void)in;
     begin_surface_pass(p, p->gbuffer_fbo, 3, ZERO);
     glDepthFunc(GL_ALWAYS);
-    em_programs_need(&p->programs, EM_PROGRAM_FLOOR);
-    glUseProgram(p->programs.floor);
+    em_programs_use(&p->programs, EM_PROGRAM_FLOOR);
     glBindVertexArray(p->empty_vertex_array);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDepthFunc(GL_LESS);
@@ -245,8 +252,7 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     em_ao_targets targets = ao_targets(p);
     em_ao_target into = em_ao_pass_output(&p->ao_pass, &targets, ao_half(params));
     const em_programs *g = &p->programs;
-    em_programs_need(&p->programs, EM_PROGRAM_SSAO);
-    glUseProgram(g->ssao);
+    em_programs_use(&p->programs, EM_PROGRAM_SSAO);
     glUniform3fv(g->ssao_kernel, p->kernel_samples, (const float *)p->kernel);
     glUniform1i(g->ssao_sample_count, p->kernel_samples);
     glUniform1f(g->ssao_radius, params->ssao_radius);
@@ -347,8 +353,7 @@ static void tiled_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
     const em_programs *g = &p->programs;
     const em_frame_params *params = in->params;
     upload_lights(p, in->state);
-    em_programs_need(&p->programs, EM_PROGRAM_LIGHTING);
-    glUseProgram(g->lighting);
+    em_programs_use(&p->programs, EM_PROGRAM_LIGHTING);
     set_shading(&g->lighting_shading, in->state, params);
     glUniform3fv(g->lighting_background, 1, background_of(params));
     glUniform1i(g->lighting_cull, params->cull);
@@ -366,12 +371,9 @@ static void fragment_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     const em_programs *g = &p->programs;
     const em_frame_state *state = in->state;
-    GLsizeiptr bytes = (GLsizeiptr)sizeof(em_light) * state->light_count;
-    if (bytes > 0)
-        glNamedBufferSubData(p->light_block, 0, bytes, state->lights);
-    glBindBufferBase(GL_UNIFORM_BUFFER, EM_LIGHT_BLOCK_BINDING, p->light_block);
-    em_programs_need(&p->programs, EM_PROGRAM_LIGHTING_FRAGMENT);
-    glUseProgram(g->lighting_fragment);
+    upload_lights_to(p->light_block, (GLsizeiptr)sizeof(em_light) * EM_MAX_BLOCK_LIGHTS,
+                     GL_UNIFORM_BUFFER, EM_LIGHT_BLOCK_BINDING, state);
+    em_programs_use(&p->programs, EM_PROGRAM_LIGHTING_FRAGMENT);
     set_shading(&g->lighting_fragment_shading, state, in->params);
     glUniform3fv(g->lighting_fragment_background, 1, background_of(in->params));
     bind_gbuffer(p, in->params);
@@ -381,7 +383,8 @@ static void fragment_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 /* Both passes give the same bytes; one timer slot ("lighting") for either. */
 static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 {
-    if (lighting_path(in->params->lighting, in->state) == EM_LIGHTING_FRAGMENT)
+    p->lit_by = lighting_path(in->params->lighting, in->state);
+    if (p->lit_by == EM_LIGHTING_FRAGMENT)
         fragment_lighting_pass(p, in);
     else
         tiled_lighting_pass(p, in);
@@ -393,8 +396,7 @@ static void forward_pass(em_pipeline *p, const em_pass_inputs *in)
     const float background[4] = {b[0], b[1], b[2], 0.0f};
     begin_surface_pass(p, p->hdr_fbo, 1, background);
     upload_lights(p, in->state);
-    em_programs_need(&p->programs, EM_PROGRAM_FORWARD);
-    glUseProgram(p->programs.forward);
+    em_programs_use(&p->programs, EM_PROGRAM_FORWARD);
     set_shading(&p->programs.forward_shading, in->state, in->params);
     draw_lit_meshes(p, &p->programs.forward_material, in->assets, in->state);
 }
@@ -414,8 +416,7 @@ static void flat_pass(em_pipeline *p, const em_pass_inputs *in)
     glBindFramebuffer(GL_FRAMEBUFFER, p->hdr_fbo);
     glEnable(GL_DEPTH_TEST);
     glDepthMask(GL_TRUE);
-    em_programs_need(&p->programs, EM_PROGRAM_FLAT);
-    glUseProgram(p->programs.flat);
+    em_programs_use(&p->programs, EM_PROGRAM_FLAT);
     glUniformMatrix4fv(p->programs.flat_view_projection, 1, GL_FALSE,
                        (const float *)state->camera.view_projection);
     for (int d = 0; d < state->flat_draw_count; d++) {
@@ -432,8 +433,7 @@ static void flat_pass(em_pipeline *p, const em_pass_inputs *in)
 static void resolve_into(em_pipeline *p, const em_pass_inputs *in, bool raw)
 {
     const em_programs *g = &p->programs;
-    em_programs_need(&p->programs, EM_PROGRAM_RESOLVE);
-    glUseProgram(g->resolve);
+    em_programs_use(&p->programs, EM_PROGRAM_RESOLVE);
     glUniform1f(g->resolve_exposure_scale, exp2f(in->params->exposure));
     glUniform1i(g->resolve_tonemap, (int)in->params->tonemap);
     glUniform1i(g->resolve_srgb, in->params->srgb);
@@ -471,8 +471,7 @@ void em_pass_draw_aov(em_pipeline *p, em_aov aov, bool visualise, const em_frame
 {
     const em_programs *g = &p->programs;
     upsample_raw_for(p, aov, params);
-    em_programs_need(&p->programs, EM_PROGRAM_BUFFER);
-    glUseProgram(g->buffer);
+    em_programs_use(&p->programs, EM_PROGRAM_BUFFER);
     glUniform1i(g->buffer_which, (int)aov);
     glUniform1i(g->buffer_visualise, visualise);
     glUniform1i(g->buffer_srgb, params->srgb);
@@ -554,12 +553,6 @@ static const em_pass PASSES[] = {
     {"view", SLOT_RESOLVE, is_view, view_pass},
     {"floor-output", SLOT_RESOLVE, is_floor, floor_output_pass},
 };
-
-em_lighting em_pass_lighting(const em_pass_inputs *in)
-{
-    return lights_gbuffer(in) ? lighting_path(in->params->lighting, in->state)
-                              : EM_LIGHTING_AUTO;
-}
 
 const em_pass *em_passes(int *count)
 {

@@ -40,10 +40,6 @@ const em_pass *em_passes(int *count);
 int em_pass_slot_count(void);
 const char *em_pass_slot_name(int slot);
 
-/* The lighting pass a frame gets (fragment or tiled, by --lighting and the lights in
- * view), or EM_LIGHTING_AUTO where none runs (forward mode, floor). */
-em_lighting em_pass_lighting(const em_pass_inputs *in);
-
 /* Draws one G-buffer quantity of the frame just rendered: visualised into the output
  * target (for PNG files and --mode views), or raw into the AOV target (for EXR). */
 void em_pass_draw_aov(struct em_pipeline *p, em_aov aov, bool visualise,

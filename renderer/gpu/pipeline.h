@@ -69,6 +69,7 @@ typedef struct em_pipeline {
     GLuint light_buffer;
     GLsizeiptr light_buffer_capacity; /* bytes */
     GLuint light_block;               /* EM_MAX_BLOCK_LIGHTS lights, fragment lighting */
+    em_lighting lit_by; /* the last frame's lighting pass; AUTO where none ran (forward, floor) */
     GLuint empty_vertex_array;        /* full-screen passes take no attributes */
     em_programs programs;
     em_ao_pass ao_pass; /* --ao gtao */

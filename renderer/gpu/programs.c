@@ -199,6 +199,14 @@ bool em_programs_need(em_programs *programs, em_program_id id)
     return *(const GLuint *)((const char *)programs + PROGRAMS[id].field) != 0;
 }
 
+GLuint em_programs_use(em_programs *programs, em_program_id id)
+{
+    em_programs_need(programs, id);
+    GLuint program = *(const GLuint *)((const char *)programs + PROGRAMS[id].field);
+    glUseProgram(program);
+    return program;
+}
+
 void em_programs_destroy(em_programs *p)
 {
     for (int i = 0; i < EM_PROGRAM_COUNT; i++)

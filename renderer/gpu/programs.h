@@ -103,6 +103,8 @@ void em_programs_init(em_programs *programs);
  * Returns false when one fails (its id stays 0, so the pass draws nothing; the error is
  * in programs->book). */
 bool em_programs_need(em_programs *programs, em_program_id id);
+/* em_programs_need, then glUseProgram of it (0 when it failed: the pass draws nothing). */
+GLuint em_programs_use(em_programs *programs, em_program_id id);
 void em_programs_destroy(em_programs *programs);
 
 #endif
