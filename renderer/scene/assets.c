@@ -108,11 +108,8 @@ static void convert_texels(const char *model_path, const struct aiTexture *textu
                            const char *what, em_decoded_image *out)
 {
     if (!em_texture_size_allowed(texture->mWidth, texture->mHeight)) {
-        em_texture_set_problem(out, "%s: %s is %ldx%ld, over the limit of %d per side and %zu "
-                                    "MiB decoded; using the default",
-                               model_path, what, (long)texture->mWidth,
-                               (long)texture->mHeight, EM_MAX_TEXTURE_SIDE,
-                               EM_MAX_TEXTURE_BYTES >> 20);
+        em_texture_set_too_large(out, model_path, what, (long)texture->mWidth,
+                                 (long)texture->mHeight);
         return;
     }
     unsigned char *pixels = texels_to_rgba(texture);

@@ -42,8 +42,8 @@ bool em_texture_size_allowed(long width, long height)
            (size_t)width * (size_t)height * 4 <= EM_MAX_TEXTURE_BYTES;
 }
 
-static void too_large(em_decoded_image *out, const char *model_path, const char *what,
-                      long width, long height)
+void em_texture_set_too_large(em_decoded_image *out, const char *model_path, const char *what,
+                               long width, long height)
 {
     em_texture_set_problem(out, "%s: %s is %ldx%ld, over the limit of %d per side and %zu MiB "
                                 "decoded; using the default",
@@ -101,7 +101,7 @@ void em_texture_decode_bytes(const char *model_path, const char *what,
     }
     if (png_header_size(bytes, size, &png_width, &png_height) &&
         !em_texture_size_allowed(png_width, png_height)) {
-        too_large(out, model_path, what, png_width, png_height);
+        em_texture_set_too_large(out, model_path, what, png_width, png_height);
         return;
     }
     if (!stbi_info_from_memory(bytes, (int)size, &width, &height, &channels)) {
@@ -110,7 +110,7 @@ void em_texture_decode_bytes(const char *model_path, const char *what,
         return;
     }
     if (!em_texture_size_allowed(width, height)) {
-        too_large(out, model_path, what, width, height);
+        em_texture_set_too_large(out, model_path, what, width, height);
         return;
     }
     unsigned char *pixels = stbi_load_from_memory(bytes, (int)size, &width, &height, &channels, 4);

@@ -31,6 +31,9 @@ void em_texture_adopt_pixels(unsigned char *pixels, int width, int height,
 /* The problem as a warning of its own, for failures found outside the decoder. */
 void em_texture_set_problem(em_decoded_image *out, const char *format, ...)
     __attribute__((format(printf, 2, 3)));
+/* The problem of an image over the size limits: one wording for every kind of source. */
+void em_texture_set_too_large(em_decoded_image *out, const char *model_path, const char *what,
+                              long width, long height);
 void em_decoded_image_free(em_decoded_image *image);
 
 /* Checked on the header's size before decoding (EM_MAX_TEXTURE_SIDE, _BYTES). */
