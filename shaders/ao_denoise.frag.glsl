@@ -13,9 +13,6 @@ layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 uniform ivec2 u_step;
 uniform int u_scale; // 1, or 2 at half size
 
-// Tangent-plane distance allowed, as a fraction of the view depth.
-#define DENOISE_PLANE 0.02
-
 void main()
 {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -26,7 +23,7 @@ void main()
     }
     vec3 world = em_gbuffer_position(pixel * u_scale, view_depth);
     vec3 normal = em_gbuffer_normal(pixel * u_scale);
-    float tolerance = DENOISE_PLANE * view_depth;
+    float tolerance = EM_GBUFFER_SAME_SURFACE * view_depth;
     ivec2 last = textureSize(u_occlusion, 0) - 1;
     float sum = texelFetch(u_occlusion, pixel, 0).r, weights = 1.0; // the pixel itself
     for (int k = 0; k < 3; k++) {

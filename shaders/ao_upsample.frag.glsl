@@ -13,8 +13,6 @@ layout(location = 0) out float out_occlusion;
 
 layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion; // half size: AO, view depth
 
-// Tangent-plane distance allowed, as a fraction of the view depth (as ao_denoise.frag).
-#define UPSAMPLE_PLANE 0.02
 #define FAR_OFF 1e30
 
 void main()
@@ -27,7 +25,7 @@ void main()
     }
     vec3 normal = em_gbuffer_normal(pixel);
     vec3 offset = em_gbuffer_position(pixel, view_depth) - em_camera.position.xyz;
-    float tolerance = UPSAMPLE_PLANE * view_depth;
+    float tolerance = EM_GBUFFER_SAME_SURFACE * view_depth;
     // a point at view depth d on the ray through window position w is camera + ray(w) d,
     // ray(w) = forward + right ndc.x / focal.x + up ndc.y / focal.y; its distance to the
     // plane is d dot(normal, ray(w)) - dot(normal, offset), linear in ndc

@@ -153,3 +153,8 @@ float em_gbuffer_view_depth(vec2 uv)
 {
     return texture(g_view_depth_shininess, uv).r;
 }
+
+// A neighbour's point counts as the pixel's own surface within this distance of the
+// pixel's tangent plane, as a fraction of the view depth (the AO denoise and upsample,
+// so that neither carries AO across a silhouette).
+#define EM_GBUFFER_SAME_SURFACE 0.02
