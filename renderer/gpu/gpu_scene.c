@@ -66,8 +66,7 @@ static void image_roles(const em_assets *assets, bool *srgb, bool *linear)
 
 static void free_pixels(em_texture *image, size_t *freed)
 {
-    free(image->pixels); /* stb_image's, allocated by malloc */
-    image->pixels = NULL;
+    em_texture_release(image);
     *freed += (size_t)image->width * (size_t)image->height * 4;
     if (*freed >= TRIM_BYTES) {
         malloc_trim(0);
@@ -152,10 +151,7 @@ static int upload_model(em_gpu_model *gpu_model, em_model *model, bool release)
         vertex_at += mesh->vertex_count;
         index_at += mesh->index_count;
         if (release) {
-            free(model->meshes[i].vertices);
-            free(model->meshes[i].indices);
-            model->meshes[i].vertices = NULL;
-            model->meshes[i].indices = NULL;
+            em_mesh_release(&model->meshes[i]);
         }
     }
     glCreateVertexArrays(1, &gpu_model->vertex_array);
@@ -186,7 +182,7 @@ int em_gpu_scene_upload(em_gpu_scene *gpu, em_assets *assets, bool release, em_e
     if (upload_textures(gpu, assets, release))
         return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "out of memory uploading the scene");
     if (release)
-        em_assets_release(assets); /* what no material uses */
+        em_assets_release(assets); /* the world marked released (each item is freed already) */
     glFinish(); /* the mipmaps are made by then: the upload stage's time is theirs too */
     return em_gl_check_errors("scene upload", err);
 }

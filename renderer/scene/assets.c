@@ -861,17 +861,25 @@ void em_assets_free(em_assets *assets)
     memset(assets, 0, sizeof *assets);
 }
 
+void em_mesh_release(em_mesh *mesh)
+{
+    free_mesh(mesh);
+    mesh->vertices = NULL;
+    mesh->indices = NULL;
+}
+
+void em_texture_release(em_texture *image)
+{
+    stbi_image_free(image->pixels);
+    image->pixels = NULL;
+}
+
 void em_assets_release(em_assets *assets)
 {
     for (int i = 0; i < assets->model_count; i++)
-        for (int m = 0; m < assets->models[i].mesh_count; m++) {
-            free_mesh(&assets->models[i].meshes[m]);
-            assets->models[i].meshes[m].vertices = NULL;
-            assets->models[i].meshes[m].indices = NULL;
-        }
-    for (int i = 0; i < assets->image_count; i++) {
-        stbi_image_free(assets->images[i].pixels);
-        assets->images[i].pixels = NULL;
-    }
+        for (int m = 0; m < assets->models[i].mesh_count; m++)
+            em_mesh_release(&assets->models[i].meshes[m]);
+    for (int i = 0; i < assets->image_count; i++)
+        em_texture_release(&assets->images[i]);
     assets->released = true;
 }

@@ -136,5 +136,9 @@ void em_assets_free(em_assets *assets);
  * texture's pixels (NULL from then on). Counts, names, sizes, materials and bounding
  * spheres stay. */
 void em_assets_release(em_assets *assets);
+/* One mesh's vertices and indices, one texture's pixels, freed (NULL after; NULL is
+ * fine): the upload frees each as soon as the GL has it, em_assets_release the rest. */
+void em_mesh_release(em_mesh *mesh);
+void em_texture_release(em_texture *image);
 
 #endif

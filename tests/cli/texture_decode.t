@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Textures decoded on worker threads (one per core): the warnings of the ones that cannot
 # be used come in the material order, once per use, as on one thread; a texture shared
-# by materials is decoded once; the frames are the same bytes run after run.
+# by materials is one image; the frames are the same bytes run after run.
 source "$(dirname "$0")/tap.sh"
 
 good="$REPO_ROOT/../shared/models/box-textured/CesiumLogoFlat.png"
@@ -35,7 +35,9 @@ MTL
 echo garbage >"$M/bad.png"
 echo junk >"$M/alsobad.tga"
 cp "$good" "$M/good.png"
-cp "$good" "$M/other.png"
+# another picture (stb_image reads by content, not by name): a worker handing one
+# material the other's pixels would show in the frames
+cp "$REPO_ROOT/../shared/models/spider/SpiderTex.jpg" "$M/other.png"
 
 is_exit 0 "a model whose textures partly fail" -- "$EMERALD" render "$M/t.obj" -s 32x18 -o "$tmp/a.png"
 cat >"$tmp/expected.txt" <<EXPECTED
@@ -49,7 +51,7 @@ EXPECTED
 diff "$tmp/expected.txt" "$ERR" >"$tmp/diff.txt"
 ok $? "the warnings in material order, one per use" || diag "$(cat "$tmp/diff.txt")"
 is_exit 0 "emerald info on it" -- "$EMERALD" info "$M/t.obj"
-like "$OUT" '^textures: 2 images, 3 missing$' "info: good.png and other.png decoded once each, 3 missing"
+like "$OUT" '^textures: 2 images, 3 missing$' "info: good.png (shared by three uses) and other.png are one image each, 3 missing"
 for run in 1 2 3; do
     "$EMERALD" render "$M/t.obj" -q -s 32x18 -o "$tmp/r$run.png" || echo "run $run failed"
 done
