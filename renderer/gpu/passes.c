@@ -196,6 +196,7 @@ static void geometry_pass(em_pipeline *p, const em_pass_inputs *in)
     glClearBufferfv(GL_COLOR, EM_GBUFFER_EMISSION, ZERO); /* in both G-buffers */
     if (in->need_ids) { /* the same G-buffer with the id and motion targets attached */
         static const GLuint no_id[4] = {0, 0, 0, 0};
+        em_pipeline_need_id_targets(p);
         glBindFramebuffer(GL_FRAMEBUFFER, p->gbuffer_ids_fbo);
         glClearBufferuiv(GL_COLOR, 3, no_id);
         glClearBufferfv(GL_COLOR, 4, ZERO);
@@ -470,6 +471,10 @@ void em_pass_draw_aov(em_pipeline *p, em_aov aov, bool visualise, const em_frame
                       const em_frame_params *params)
 {
     const em_programs *g = &p->programs;
+    if (em_aov_describe(aov)->needs_ids)
+        em_pipeline_need_id_targets(p); /* zeros where no frame filled them */
+    if (!visualise)
+        em_pipeline_need_aov_target(p);
     upsample_raw_for(p, aov, params);
     em_programs_use(&p->programs, EM_PROGRAM_BUFFER);
     glUniform1i(g->buffer_which, (int)aov);

@@ -60,29 +60,45 @@ static int create_targets(em_pipeline *p, em_error *err)
     p->emission_texture = em_gl_texture(GL_RGBA16F, w, h);
     int ow = p->out_width, oh = p->out_height;
     p->output_texture = em_gl_texture(p->bit_depth == 16 ? GL_RGBA16 : GL_RGBA8, ow, oh);
-    p->aov_texture = em_gl_texture(GL_RGBA32F, ow, oh);
-    p->filtered_texture = em_gl_texture(GL_RGBA32F, ow, oh);
-    p->ids_texture = em_gl_texture(GL_RGBA32UI, w, h);
-    p->motion_texture = em_gl_texture(GL_RG32F, w, h);
+    if (p->ssaa > 1) {
+        p->filtered_texture = em_gl_texture(GL_RGBA32F, ow, oh);
+        p->filtered_fbo = framebuffer_with(&p->filtered_texture, 1, 0);
+    }
 
     p->gbuffer_fbo = gbuffer_framebuffer(p, false);
-    p->gbuffer_ids_fbo = gbuffer_framebuffer(p, true);
-    p->filtered_fbo = framebuffer_with(&p->filtered_texture, 1, 0);
     p->ao_fbo = framebuffer_with(&p->ao_texture, 1, 0);
     p->blur_fbo = framebuffer_with(&p->ao_blurred_texture, 1, 0);
     p->hdr_fbo = framebuffer_with(&p->hdr_texture, 1, p->depth_texture);
     p->output_fbo = framebuffer_with(&p->output_texture, 1, 0);
-    p->aov_fbo = framebuffer_with(&p->aov_texture, 1, 0);
     if (em_gl_check_framebuffer(p->gbuffer_fbo, "G-buffer", err) ||
-        em_gl_check_framebuffer(p->gbuffer_ids_fbo, "G-buffer with ids", err) ||
         em_gl_check_framebuffer(p->ao_fbo, "SSAO", err) ||
         em_gl_check_framebuffer(p->blur_fbo, "SSAO blur", err) ||
         em_gl_check_framebuffer(p->hdr_fbo, "HDR", err) ||
         em_gl_check_framebuffer(p->output_fbo, "output", err) ||
-        em_gl_check_framebuffer(p->aov_fbo, "AOV", err) ||
-        em_gl_check_framebuffer(p->filtered_fbo, "filtered HDR", err))
+        (p->filtered_fbo && em_gl_check_framebuffer(p->filtered_fbo, "filtered HDR", err)))
         return -1;
     return 0;
+}
+
+/* The id, motion and AOV targets are made when a frame first needs them: at 1280x720
+ * they are 40 MB that llvmpipe zeroes when it makes them (and this VM faults in, about
+ * 0.1 s of a one-image run) and that would stay resident in every other render. Their
+ * formats are ones GL 4.5 requires to be renderable, so the framebuffers are complete. */
+void em_pipeline_need_id_targets(em_pipeline *p)
+{
+    if (p->gbuffer_ids_fbo)
+        return;
+    p->ids_texture = em_gl_texture(GL_RGBA32UI, p->width, p->height);
+    p->motion_texture = em_gl_texture(GL_RG32F, p->width, p->height);
+    p->gbuffer_ids_fbo = gbuffer_framebuffer(p, true);
+}
+
+void em_pipeline_need_aov_target(em_pipeline *p)
+{
+    if (p->aov_fbo)
+        return;
+    p->aov_texture = em_gl_texture(GL_RGBA32F, p->out_width, p->out_height);
+    p->aov_fbo = framebuffer_with(&p->aov_texture, 1, 0);
 }
 
 static void create_ssao_data(em_pipeline *p, int samples)
@@ -206,6 +222,8 @@ static GLuint hdr_source(const em_pipeline *p)
 
 void em_pipeline_read_float(em_pipeline *p, bool hdr, float *rgba)
 {
+    if (!hdr)
+        em_pipeline_need_aov_target(p); /* an AOV never drawn reads as zeros */
     read_target(p, hdr ? hdr_source(p) : p->aov_fbo, GL_FLOAT, sizeof(float), rgba);
 }
 

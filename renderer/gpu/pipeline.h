@@ -12,10 +12,12 @@
  *   ao, ao_blurred R16F  SSAO before and after the 4x4 blur
  *   hdr       RGBA16F  linear lit image, alpha = coverage
  *   output    RGBA8 or RGBA16 (--bit-depth): the image a PNG file gets
- *   aov       RGBA32F  raw values of one G-buffer quantity, for EXR files
- *   ids       RGBA32UI instance, mesh, material ids (0: background), when asked for
- *   motion    RG32F    screen-space motion to the next frame in pixels, when asked for
- *   filtered  RGBA32F  the HDR image box-filtered to the file size (--ssaa > 1)
+ *   aov       RGBA32F  raw values of one G-buffer quantity, for EXR files (made when
+ *                      first drawn)
+ *   ids       RGBA32UI instance, mesh, material ids (0: background), made when a frame
+ *                      first asks for them
+ *   motion    RG32F    screen-space motion to the next frame in pixels, with ids
+ *   filtered  RGBA32F  the HDR image box-filtered to the file size (--ssaa > 1 only)
  * With --ssaa N the targets up to hdr are N times the file size per axis, and output,
  * aov and filtered are the file size: every read-back is the file size.
  * Shaders read view depth, position, normal and shininess through shaders/gbuffer.glsl
@@ -84,6 +86,11 @@ typedef struct em_pipeline {
  * desc->keep_cpu_data. */
 int em_pipeline_create(em_pipeline *pipeline, const em_renderer_desc *desc, em_assets *assets,
                        int max_lights, em_error *err);
+
+/* Make the id and motion targets (and their G-buffer), and the AOV target, if they are
+ * not made yet. */
+void em_pipeline_need_id_targets(em_pipeline *pipeline);
+void em_pipeline_need_aov_target(em_pipeline *pipeline);
 
 /* Renders one frame by the pass table (passes.h): the beauty image in the HDR target
  * and, resolved, in the output target (or, in EM_MODE_VIEW, the chosen buffer's
