@@ -8,7 +8,6 @@
 layout(local_size_x = EM_LIGHT_TILE_SIZE, local_size_y = EM_LIGHT_TILE_SIZE) in;
 
 layout(binding = EM_UNIT_ALBEDO) uniform sampler2D g_albedo_specular;
-layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 layout(binding = EM_UNIT_EMISSION) uniform sampler2D g_emission_occlusion;
 layout(rgba16f, binding = 0) uniform writeonly image2D u_output;
 
@@ -76,7 +75,7 @@ void main()
 
     vec4 albedo_specular = covered ? texelFetch(g_albedo_specular, pixel, 0) : vec4(0.0);
     vec4 emission_occlusion = covered ? texelFetch(g_emission_occlusion, pixel, 0) : vec4(0.0, 0.0, 0.0, 1.0);
-    float occlusion = covered ? texelFetch(u_occlusion, pixel, 0).r * emission_occlusion.a : 1.0;
+    float occlusion = covered ? em_ao_term(pixel, g) * emission_occlusion.a : 1.0;
     vec3 view_direction = normalize(u_camera_position - g.position);
     vec3 color = covered ? em_ambient(albedo_specular.rgb, occlusion) : u_background;
 

@@ -8,7 +8,6 @@
 layout(location = 0) out vec4 out_color;
 
 layout(binding = EM_UNIT_ALBEDO) uniform sampler2D g_albedo_specular;
-layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 layout(binding = EM_UNIT_EMISSION) uniform sampler2D g_emission_occlusion;
 
 uniform vec3 u_background;
@@ -20,7 +19,7 @@ void main()
     bool covered = g.covered;
     vec4 albedo_specular = covered ? texelFetch(g_albedo_specular, pixel, 0) : vec4(0.0);
     vec4 emission_occlusion = covered ? texelFetch(g_emission_occlusion, pixel, 0) : vec4(0.0, 0.0, 0.0, 1.0);
-    float occlusion = covered ? texelFetch(u_occlusion, pixel, 0).r * emission_occlusion.a : 1.0;
+    float occlusion = covered ? em_ao_term(pixel, g) * emission_occlusion.a : 1.0;
     vec3 view_direction = normalize(u_camera_position - g.position);
     vec3 color = covered ? em_ambient(albedo_specular.rgb, occlusion) : u_background;
     for (int i = 0; covered && i < u_light_count; i++)

@@ -8,6 +8,7 @@
 #include "programs.h"
 
 static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
+static const char *const UPSAMPLE_LIBRARIES[] = {"gbuffer.glsl", "ao_term.glsl", NULL};
 
 static int create_target(em_ao_target *t, GLenum format, int width, int height,
                          const char *what, em_error *err)
@@ -63,7 +64,7 @@ static const em_program_def GTAO = {offsetof(em_ao_pass, gtao), "fullscreen.vert
 static const em_program_def DENOISE = {offsetof(em_ao_pass, denoise), "fullscreen.vert.glsl",
                                        "ao_denoise.frag.glsl", GBUFFER_LIBRARY, locate_denoise};
 static const em_program_def UPSAMPLE = {offsetof(em_ao_pass, upsample), "fullscreen.vert.glsl",
-                                        "ao_upsample.frag.glsl", GBUFFER_LIBRARY, NULL};
+                                        "ao_upsample.frag.glsl", UPSAMPLE_LIBRARIES, NULL};
 
 /* The program, built now if this is its first use (0 when it cannot be). */
 static GLuint use(em_ao_pass *pass, const em_program_def *def)
@@ -153,8 +154,16 @@ void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *t, bool half)
     glUniform2i(pass->denoise_step, 0, 1);
     glBindTextureUnit(EM_UNIT_AO, between.texture);
     draw_fullscreen(t, into);
-    if (half)
-        upsample(pass, t, pass->low_denoised.texture, t->denoised_fbo);
+}
+
+GLuint em_ao_pass_half_term(const em_ao_pass *pass, bool denoised)
+{
+    return denoised ? pass->low_denoised.texture : pass->low.texture;
+}
+
+void em_ao_pass_upsample_denoised(em_ao_pass *pass, const em_ao_targets *t)
+{
+    upsample(pass, t, pass->low_denoised.texture, t->denoised_fbo);
 }
 
 void em_ao_pass_upsample_raw(em_ao_pass *pass, const em_ao_targets *t)

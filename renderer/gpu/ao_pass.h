@@ -9,12 +9,14 @@
  *
  * At half size the AO pass (GTAO or the hemisphere's) runs at ceil(w/2) x ceil(h/2)
  * into this module's low targets, each texel q from the G-buffer's texel 2q; the
- * depth-aware denoise runs there too (a quarter of the pixels), and one full-size pass
- * (shaders/ao_upsample.frag.glsl) brings the term back with the 2x2 nearest texels that
- * lie on the pixel's surface. A 4x4 upsample that also blurred was measured at twice
- * the cost of denoise + 2x2 upsample (bench/README.md), hence the split. The low
- * targets carry each texel's view depth beside its AO, so that the upsample reads no
- * position but its own pixel's.
+ * depth-aware denoise runs there too (a quarter of the pixels), and the lighting pass
+ * brings the term back to full size as it reads it, with the 2x2 nearest texels that
+ * lie on the pixel's surface (shaders/ao_term.glsl); a full-size pass
+ * (ao_upsample.frag.glsl) does the same into the full-size targets only for the ssao
+ * and ssao-raw AOVs. A 4x4 upsample that also blurred was measured at twice the cost of
+ * denoise + 2x2 upsample (bench/README.md), hence the split. The low targets carry each
+ * texel's view depth beside its AO, so that the upsample reads no position but its own
+ * pixel's.
  *
  * Owns its programs (gtao, ao_denoise, ao_upsample), the denoise's intermediate targets
  * and the low targets. It writes the same targets as the full-size hemisphere SSAO (raw
@@ -74,11 +76,17 @@ void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *targets,
                      const em_camera *camera, float radius, bool half);
 
 /* The denoise of raw_texture into denoised_fbo (the blur pass's slot), or at half size of
- * the low target, brought to full size into denoised_fbo. */
+ * the low target into the half-size denoised one. */
 void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *targets, bool half);
 
-/* Half size: the low target, not denoised, brought to full size into raw_fbo (the blur
- * pass without blur; the ssao-raw AOV). */
+/* Half size: the term the lighting passes read (RG32F: AO, view depth), denoised or raw. */
+GLuint em_ao_pass_half_term(const em_ao_pass *pass, bool denoised);
+
+/* Half size: the denoised term brought to full size into denoised_fbo (the ssao AOV). */
+void em_ao_pass_upsample_denoised(em_ao_pass *pass, const em_ao_targets *targets);
+
+/* Half size: the low target, not denoised, brought to full size into raw_fbo (the
+ * ssao-raw AOV, and the ssao one without blur). */
 void em_ao_pass_upsample_raw(em_ao_pass *pass, const em_ao_targets *targets);
 
 #endif

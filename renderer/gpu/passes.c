@@ -267,15 +267,14 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     fullscreen_pass_into(into.fbo, g->ssao, p, into.width, into.height);
 }
 
-/* At half size the term comes back to full size here: denoised, or (blur off) raw. */
+/* At half size the term stays at half size: the lighting pass upsamples it as it reads
+ * it (lighting_ao). */
 static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     em_ao_targets targets = ao_targets(p);
     if (ao_half(in->params)) {
         if (in->params->ssao_blur)
             em_ao_pass_denoise(&p->ao_pass, &targets, true);
-        else
-            em_ao_pass_upsample_raw(&p->ao_pass, &targets);
         return;
     }
     if (!in->params->ssao_blur) {
@@ -348,6 +347,16 @@ static em_lighting lighting_path(em_lighting setting, const em_frame_state *stat
                : EM_LIGHTING_TILED;
 }
 
+/* The AO the lighting passes read (shaders/ao_term.glsl): the full-size term bound by
+ * bind_gbuffer, or at half size the half-size one, which they upsample themselves. */
+static void lighting_ao(const em_pipeline *p, const em_frame_params *params, GLint ao_half_uniform)
+{
+    bool upsampled = params->ssao && ao_half(params);
+    glUniform1i(ao_half_uniform, upsampled);
+    if (upsampled)
+        glBindTextureUnit(EM_UNIT_AO, em_ao_pass_half_term(&p->ao_pass, params->ssao_blur));
+}
+
 /* A compute pass over square tiles, writing the HDR target as an image. */
 static void tiled_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 {
@@ -359,6 +368,7 @@ static void tiled_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
     glUniform3fv(g->lighting_background, 1, background_of(params));
     glUniform1i(g->lighting_cull, params->cull);
     bind_gbuffer(p, params);
+    lighting_ao(p, params, g->lighting_ao_half);
     glBindImageTexture(0, p->hdr_texture, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     glDispatchCompute((GLuint)(p->width + EM_LIGHT_TILE_SIZE - 1) / EM_LIGHT_TILE_SIZE,
                       (GLuint)(p->height + EM_LIGHT_TILE_SIZE - 1) / EM_LIGHT_TILE_SIZE, 1);
@@ -378,6 +388,7 @@ static void fragment_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
     set_shading(&g->lighting_fragment_shading, state, in->params);
     glUniform3fv(g->lighting_fragment_background, 1, background_of(in->params));
     bind_gbuffer(p, in->params);
+    lighting_ao(p, in->params, g->lighting_fragment_ao_half);
     fullscreen_pass(p->hdr_fbo, g->lighting_fragment, p);
 }
 
@@ -458,13 +469,17 @@ static void resolve_pass(em_pipeline *p, const em_pass_inputs *in)
     resolve_into(p, in, false);
 }
 
-/* At half size with the blur on, the raw term is brought to full size only for its AOV. */
-static void upsample_raw_for(em_pipeline *p, em_aov aov, const em_frame_params *params)
+/* At half size the full-size AO targets are filled only for the AO AOVs: the raw term,
+ * and the denoised one (the raw one again when the blur is off). */
+static void upsample_ao_for(em_pipeline *p, em_aov aov, const em_frame_params *params)
 {
-    if (aov != EM_AOV_SSAO_RAW || !params->ssao || !ao_half(params) || !params->ssao_blur)
+    if ((aov != EM_AOV_SSAO && aov != EM_AOV_SSAO_RAW) || !params->ssao || !ao_half(params))
         return;
     em_ao_targets targets = ao_targets(p);
-    em_ao_pass_upsample_raw(&p->ao_pass, &targets);
+    if (aov == EM_AOV_SSAO && params->ssao_blur)
+        em_ao_pass_upsample_denoised(&p->ao_pass, &targets);
+    else
+        em_ao_pass_upsample_raw(&p->ao_pass, &targets);
 }
 
 void em_pass_draw_aov(em_pipeline *p, em_aov aov, bool visualise, const em_frame_state *state,
@@ -475,7 +490,7 @@ void em_pass_draw_aov(em_pipeline *p, em_aov aov, bool visualise, const em_frame
         em_pipeline_need_id_targets(p); /* zeros where no frame filled them */
     if (!visualise)
         em_pipeline_need_aov_target(p);
-    upsample_raw_for(p, aov, params);
+    upsample_ao_for(p, aov, params);
     em_programs_use(&p->programs, EM_PROGRAM_BUFFER);
     glUniform1i(g->buffer_which, (int)aov);
     glUniform1i(g->buffer_visualise, visualise);

@@ -10,9 +10,9 @@ static const char *const GEOMETRY_LIBRARIES[] = {"material.glsl", "gbuffer.glsl"
 static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
 /* shading.glsl with the lights in a storage buffer, or in a uniform block */
 static const char *const LIGHTING_LIBRARIES[] = {"shading.glsl", "light_buffer.glsl",
-                                                 "gbuffer.glsl", NULL};
+                                                 "gbuffer.glsl", "ao_term.glsl", NULL};
 static const char *const BLOCK_LIGHTING_LIBRARIES[] = {"shading.glsl", "light_block.glsl",
-                                                       "gbuffer.glsl", NULL};
+                                                       "gbuffer.glsl", "ao_term.glsl", NULL};
 static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl",
                                                 "light_buffer.glsl", NULL};
 
@@ -105,6 +105,7 @@ static void locate_lighting(void *owner, GLuint program)
     shading_uniforms(program, &p->lighting_shading);
     p->lighting_background = uniform(program, "u_background");
     p->lighting_cull = uniform(program, "u_cull");
+    p->lighting_ao_half = uniform(program, "u_ao_half");
 }
 
 static void locate_lighting_fragment(void *owner, GLuint program)
@@ -112,6 +113,7 @@ static void locate_lighting_fragment(void *owner, GLuint program)
     em_programs *p = owner;
     shading_uniforms(program, &p->lighting_fragment_shading);
     p->lighting_fragment_background = uniform(program, "u_background");
+    p->lighting_fragment_ao_half = uniform(program, "u_ao_half");
 }
 
 static void locate_resolve(void *owner, GLuint program)

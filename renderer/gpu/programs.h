@@ -76,11 +76,11 @@ typedef struct {
 
     GLuint lighting; /* compute: tiled */
     em_shading_uniforms lighting_shading;
-    GLint lighting_background, lighting_cull;
+    GLint lighting_background, lighting_cull, lighting_ao_half;
 
     GLuint lighting_fragment; /* full screen: few lights, in a uniform block */
     em_shading_uniforms lighting_fragment_shading;
-    GLint lighting_fragment_background;
+    GLint lighting_fragment_background, lighting_fragment_ao_half;
 
     GLuint flat;
     GLint flat_model, flat_view_projection, flat_color;
