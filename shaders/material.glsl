@@ -55,7 +55,10 @@ vec3 em_mapped_normal(vec3 normal)
     tangent = normalize(tangent);
     // w = -1 where the texture is mirrored (glTF TANGENT.w, Assimp's bitangent)
     vec3 bitangent = (v_handedness < 0.0 ? -1.0 : 1.0) * cross(normal, tangent);
-    vec3 texel = texture(u_normal_map, v_uv).rgb * 2.0 - 1.0;
+    // x and y only (normal maps are stored as RG8, gpu_scene.c); z >= 0 rebuilt as the
+    // unit vector's, as engines reading BC5 normal maps do
+    vec2 xy = texture(u_normal_map, v_uv).rg * 2.0 - 1.0;
+    vec3 texel = vec3(xy, sqrt(max(1.0 - dot(xy, xy), 0.0)));
     vec3 mapped = mat3(tangent, bitangent, normal) * texel;
     return dot(mapped, mapped) > 1e-12 ? normalize(mapped) : normal;
 }

@@ -18,15 +18,17 @@ static int mip_levels(int width, int height)
     return levels;
 }
 
-static GLuint upload_image(const em_texture *image, GLenum internal_format)
+/* pixels: width x height texels of `format` (GL_RGBA, GL_RG or GL_RED) bytes */
+static GLuint upload_pixels(const em_texture *image, const unsigned char *pixels,
+                            GLenum internal_format, GLenum format)
 {
     GLuint texture;
     glCreateTextures(GL_TEXTURE_2D, 1, &texture);
     glTextureStorage2D(texture, mip_levels(image->width, image->height), internal_format,
                        image->width, image->height);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage2D(texture, 0, 0, 0, image->width, image->height, GL_RGBA,
-                        GL_UNSIGNED_BYTE, image->pixels);
+    glTextureSubImage2D(texture, 0, 0, 0, image->width, image->height, format,
+                        GL_UNSIGNED_BYTE, pixels);
     glGenerateTextureMipmap(texture);
     glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -35,26 +37,69 @@ static GLuint upload_image(const em_texture *image, GLenum internal_format)
     return texture;
 }
 
-/* The colour spaces each image is used in: diffuse and emissive maps are sRGB, the
- * other maps linear data (an image may be both). */
-static void image_roles(const em_assets *assets, bool *srgb, bool *linear)
+enum { RED = 1, GREEN = 2, BLUE = 4, ALPHA = 8 };
+
+/* How each image is used: diffuse and emissive maps are sRGB colour; the other maps are
+ * linear data, of which shaders/material.glsl reads only some channels (an image may
+ * be both, and data of several roles). */
+static void image_roles(const em_assets *assets, bool *srgb, unsigned *data_channels)
 {
     for (int m = 0; m < assets->model_count; m++) {
         const em_model *model = &assets->models[m];
         for (int i = 0; i < model->material_count; i++) {
             const em_material *material = &model->materials[i];
             int srgb_images[] = {material->diffuse_image, material->emissive_image};
-            int data_images[] = {material->specular_image, material->normal_image,
-                                 material->occlusion_image, material->metallic_roughness_image,
-                                 material->opacity_image};
+            int opacity = material->opacity_image;
+            struct {
+                int image;
+                unsigned channels;
+            } data[] = {
+                {material->specular_image, RED},
+                {material->normal_image, RED | GREEN}, /* blue is rebuilt from them */
+                {material->occlusion_image, RED},
+                {material->metallic_roughness_image, GREEN | BLUE},
+                {opacity, opacity != EM_NO_IMAGE && assets->images[opacity].has_alpha ? ALPHA
+                                                                                      : RED},
+            };
             for (size_t k = 0; k < sizeof srgb_images / sizeof srgb_images[0]; k++)
                 if (srgb_images[k] != EM_NO_IMAGE)
                     srgb[srgb_images[k]] = true;
-            for (size_t k = 0; k < sizeof data_images / sizeof data_images[0]; k++)
-                if (data_images[k] != EM_NO_IMAGE)
-                    linear[data_images[k]] = true;
+            for (size_t k = 0; k < sizeof data / sizeof data[0]; k++)
+                if (data[k].image != EM_NO_IMAGE)
+                    data_channels[data[k].image] |= data[k].channels;
         }
     }
+}
+
+/* A data map with one or two channels read is stored as R8 or RG8 holding just those,
+ * and a swizzle puts each back where the shader reads it: the same texel values (and
+ * mipmaps, which GL makes per channel) in a quarter or half of RGBA8's memory (Sponza's
+ * 44 normal and metallic-roughness maps: about 120 MB of llvmpipe's texture memory). */
+static GLuint upload_data_map(const em_texture *image, unsigned channels)
+{
+    int count = 0, packed_at[4] = {0};
+    for (int c = 0; c < 4; c++)
+        if (channels & (1u << c))
+            packed_at[c] = count++;
+    if (count > 2)
+        return upload_pixels(image, image->pixels, GL_RGBA8, GL_RGBA);
+    size_t texels = (size_t)image->width * (size_t)image->height;
+    unsigned char *packed = malloc(texels * (size_t)count);
+    if (!packed)
+        return 0;
+    for (size_t t = 0; t < texels; t++)
+        for (int c = 0; c < 4; c++)
+            if (channels & (1u << c))
+                packed[t * (size_t)count + (size_t)packed_at[c]] = image->pixels[t * 4 + (size_t)c];
+    GLuint texture = upload_pixels(image, packed, count == 1 ? GL_R8 : GL_RG8,
+                                   count == 1 ? GL_RED : GL_RG);
+    free(packed);
+    GLint swizzle[4] = {GL_ZERO, GL_ZERO, GL_ZERO, GL_ONE};
+    for (int c = 0; c < 4; c++)
+        if (channels & (1u << c))
+            swizzle[c] = packed_at[c] == 0 ? GL_RED : GL_GREEN;
+    glTextureParameteriv(texture, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+    return texture;
 }
 
 /* Decoded pixels come from the decoders' per-thread malloc arenas, whose freed pages
@@ -80,29 +125,26 @@ static int upload_textures(em_gpu_scene *gpu, em_assets *assets, bool release)
 {
     int images = assets->image_count ? assets->image_count : 1;
     bool *srgb = calloc((size_t)images, sizeof *srgb);
-    bool *linear = calloc((size_t)images, sizeof *linear);
-    if (!srgb || !linear) {
-        free(srgb);
-        free(linear);
-        return -1;
-    }
-    image_roles(assets, srgb, linear);
+    unsigned *data_channels = calloc((size_t)images, sizeof *data_channels);
+    int status = srgb && data_channels ? 0 : -1;
+    if (status == 0)
+        image_roles(assets, srgb, data_channels);
     size_t freed = 0;
-    for (int i = 0; i < assets->image_count; i++) {
+    for (int i = 0; i < assets->image_count && status == 0; i++) {
         em_texture *image = &assets->images[i];
         gpu->opacity_has_alpha[i] = image->has_alpha;
         if (srgb[i])
-            gpu->srgb_textures[i] = upload_image(image, GL_SRGB8_ALPHA8);
-        if (linear[i])
-            gpu->linear_textures[i] = upload_image(image, GL_RGBA8);
+            gpu->srgb_textures[i] = upload_pixels(image, image->pixels, GL_SRGB8_ALPHA8, GL_RGBA);
+        if (data_channels[i] && !(gpu->linear_textures[i] = upload_data_map(image, data_channels[i])))
+            status = -1;
         if (release)
             free_pixels(image, &freed);
     }
     if (release)
         malloc_trim(0);
     free(srgb);
-    free(linear);
-    return 0;
+    free(data_channels);
+    return status;
 }
 
 static void describe_vertex_layout(GLuint vertex_array)

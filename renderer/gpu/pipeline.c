@@ -147,6 +147,7 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets 
     p->height = desc.height * p->ssaa;
     p->bit_depth = desc.bit_depth;
     em_programs_init(&p->programs); /* each program is built when a frame first uses it */
+    double start = em_wall_seconds(); /* the upload stage: targets and the scene */
     if (em_ao_pass_create(&p->ao_pass, p->width, p->height, &p->programs.book, err) ||
         create_targets(p, err))
         return -1;
@@ -159,7 +160,6 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets 
     glNamedBufferStorage(p->light_buffer, p->light_buffer_capacity, NULL, GL_DYNAMIC_STORAGE_BIT);
     if (create_light_block(p, err))
         return -1;
-    double start = em_wall_seconds();
     if (em_gpu_scene_upload(&p->gpu, assets, !given->keep_cpu_data, err))
         return -1;
     em_stage_add(&p->stages, EM_STAGE_UPLOAD, start, em_wall_seconds());

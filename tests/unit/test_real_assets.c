@@ -201,7 +201,7 @@ static void test_obj_masks(void)
 
 /* The quad of HALF_OBJ as glTF 2.0, buffer in half.bin: positions, normals, uvs (v up in
  * OBJ is v down in glTF: the texture's top row is v = 0), indices. */
-static void write_half_gltf(const char *material_json)
+static void write_half_gltf_with(const char *material_json, const char *textures_json)
 {
     float positions[12] = {-2, -1, 0, 2, -1, 0, 2, 1, 0, -2, 1, 0};
     float normals[12] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
@@ -224,7 +224,7 @@ static void write_half_gltf(const char *material_json)
              "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0,\"NORMAL\":1,"
              "\"TEXCOORD_0\":2},\"indices\":3,\"material\":0}]}],"
              "\"materials\":[%s],"
-             "\"textures\":[{\"source\":0}],\"images\":[{\"uri\":\"mask.png\"}],"
+             "%s,"
              "\"buffers\":[{\"uri\":\"half.bin\",\"byteLength\":140}],"
              "\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":48},"
              "{\"buffer\":0,\"byteOffset\":48,\"byteLength\":48},"
@@ -236,8 +236,15 @@ static void write_half_gltf(const char *material_json)
              "{\"bufferView\":1,\"componentType\":5126,\"count\":4,\"type\":\"VEC3\"},"
              "{\"bufferView\":2,\"componentType\":5126,\"count\":4,\"type\":\"VEC2\"},"
              "{\"bufferView\":3,\"componentType\":5123,\"count\":6,\"type\":\"SCALAR\"}]}",
-             material_json);
+             material_json, textures_json);
     write_text_file(folder, "half.gltf", json);
+}
+
+/* ... with one texture, mask.png */
+static void write_half_gltf(const char *material_json)
+{
+    write_half_gltf_with(material_json,
+                         "\"textures\":[{\"source\":0}],\"images\":[{\"uri\":\"mask.png\"}]");
 }
 
 /* alphaMode MASK with alphaCutoff 0.6: the left half's alpha 0.55 is cut (the default
@@ -267,6 +274,44 @@ static void test_gltf_material(void)
     TAP_NEAR(em_image_value(&image, "emission.R", x, y), 0.25, 0.002, "emission AOV: R factor");
     TAP_NEAR(em_image_value(&image, "emission.G", x, y), 0.5, 0.002, "emission AOV: G factor");
     em_image_free(&image);
+}
+
+/* Data maps are stored with just the channels read (gpu/gpu_scene.c); they must read
+ * back what the file holds: a metallic-roughness map alone (green and blue kept), and
+ * the same image as the occlusion map too (red, green and blue kept). Its texels: red
+ * 30, green 128 (roughness), blue 64 (metallic), over a base colour of white x 0.5. */
+static void test_gltf_data_maps(void)
+{
+    write_uniform_png("white.png", 255, 255, 255);
+    write_uniform_png("mr.png", 30, 128, 64);
+    double roughness = 128 / 255.0, metallic = 64 / 255.0;
+    double a = roughness * roughness > 0.03 ? roughness * roughness : 0.03;
+    double shininess = 2 / (a * a) - 2, specular = 0.04 + (0.5 - 0.04) * metallic;
+    static const char *const materials[2][2] = {
+        {"", "a metallic-roughness map (2 channels kept)"},
+        {",\"occlusionTexture\":{\"index\":1}", "an ORM map, also the occlusion map (3 kept)"}};
+    int x, y;
+    project((const float[]){1, 0, 0}, &x, &y);
+    for (int m = 0; m < 2; m++) {
+        char material[512];
+        snprintf(material, sizeof material,
+                 "{\"pbrMetallicRoughness\":{\"baseColorFactor\":[0.5,0.5,0.5,1],"
+                 "\"baseColorTexture\":{\"index\":0},"
+                 "\"metallicRoughnessTexture\":{\"index\":1}}%s}", materials[m][0]);
+        write_half_gltf_with(material, "\"textures\":[{\"source\":0},{\"source\":1}],"
+                                       "\"images\":[{\"uri\":\"white.png\"},{\"uri\":\"mr.png\"}]");
+        write_scene("maps.txt", "half.gltf");
+        em_image image;
+        char exr[32];
+        snprintf(exr, sizeof exr, "maps%d.exr", m);
+        TAP_OK(render_exr("maps.txt", "--aov specular,shininess", exr, &image) == 0,
+               "the quad with %s renders", materials[m][1]);
+        TAP_NEAR(em_image_value(&image, "shininess.Y", x, y), shininess, 0.05,
+                 "%s: roughness from green, shininess %.2f", materials[m][1], shininess);
+        TAP_NEAR(em_image_value(&image, "specular.Y", x, y), specular, 0.004,
+                 "%s: metallic from blue, specular %.4f", materials[m][1], specular);
+        em_image_free(&image);
+    }
 }
 
 /* ---------------------------------------------------------------- OBJ Ks and Ke */
@@ -348,6 +393,7 @@ int main(void)
     test_mirrored_normal_map();
     test_obj_masks();
     test_gltf_material();
+    test_gltf_data_maps();
     test_obj_factors();
     test_model_tonemap();
     remove_temp_folder(folder);
