@@ -104,10 +104,12 @@ static GLuint upload_data_map(const em_texture *image, unsigned channels)
 
 /* Decoded pixels come from the decoders' per-thread malloc arenas, whose freed pages
  * glibc keeps resident (no later allocation of this thread reuses them); malloc_trim
- * hands them back. Once per TRIM_BYTES freed keeps its cost (a walk of the free lists)
- * small. A fixed mmap threshold would do it too, but re-maps (and faults in) stb_image's
- * big temporaries at every decode: measured 64k more page faults on Sponza. */
-#define TRIM_BYTES ((size_t)64 << 20)
+ * hands them back. Once per TRIM_BYTES freed: on Sponza every 16 MB peaks 25 MB lower
+ * than every 64 MB for the same upload time (436 / 461 MB at 64x36), every 4 MB costs
+ * 0.35 s more (the trimmed main arena's pages fault in again). A fixed mmap threshold
+ * would do it too, but re-maps (and faults in) stb_image's big temporaries at every
+ * decode: measured 64k more page faults on Sponza. */
+#define TRIM_BYTES ((size_t)16 << 20)
 
 static void free_pixels(em_texture *image, size_t *freed)
 {

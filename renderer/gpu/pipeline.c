@@ -147,8 +147,12 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets 
     p->height = desc.height * p->ssaa;
     p->bit_depth = desc.bit_depth;
     em_programs_init(&p->programs); /* each program is built when a frame first uses it */
-    double start = em_wall_seconds(); /* the upload stage: targets and the scene */
-    if (em_ao_pass_create(&p->ao_pass, p->width, p->height, &p->programs.book, err) ||
+    /* The upload stage: the scene, then the targets. In that order the decoded images,
+     * freed as they are uploaded, never coexist with the targets: on Sponza at 1280x720
+     * the peak is then that of the finished upload. */
+    double start = em_wall_seconds();
+    if (em_gpu_scene_upload(&p->gpu, assets, !given->keep_cpu_data, err) ||
+        em_ao_pass_create(&p->ao_pass, p->width, p->height, &p->programs.book, err) ||
         create_targets(p, err))
         return -1;
     create_ssao_data(p, desc.ssao_samples);
@@ -159,8 +163,6 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets 
     glNamedBufferStorage(p->camera_buffer, sizeof(em_camera_block), NULL, GL_DYNAMIC_STORAGE_BIT);
     glNamedBufferStorage(p->light_buffer, p->light_buffer_capacity, NULL, GL_DYNAMIC_STORAGE_BIT);
     if (create_light_block(p, err))
-        return -1;
-    if (em_gpu_scene_upload(&p->gpu, assets, !given->keep_cpu_data, err))
         return -1;
     em_stage_add(&p->stages, EM_STAGE_UPLOAD, start, em_wall_seconds());
     /* Writes to the sRGB albedo target are encoded, reads decoded; other targets are
