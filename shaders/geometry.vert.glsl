@@ -1,7 +1,7 @@
 // geometry.vert: transforms a mesh into the G-buffer pass; world-space position and a
-// world-space tangent frame for normal mapping (tangent.w: the frame's handedness); the
-// clip positions of this frame and of the next (the next frame's model matrix and
-// view-projection) for motion vectors.
+// world-space tangent frame for normal mapping (tangent.w: the frame's handedness); with
+// EM_GEOMETRY_IDS (programs.c) the clip positions of this frame and of the next (the next
+// frame's model matrix and view-projection) for motion vectors.
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec2 in_uv;
@@ -18,8 +18,10 @@ out vec3 v_normal;
 out vec3 v_tangent;
 out float v_handedness;
 out vec2 v_uv;
+#ifdef EM_GEOMETRY_IDS
 out vec4 v_clip_now;
 out vec4 v_clip_next;
+#endif
 
 void main()
 {
@@ -30,6 +32,8 @@ void main()
     v_handedness = in_tangent.w;
     v_uv = in_uv;
     gl_Position = u_view_projection * world;
+#ifdef EM_GEOMETRY_IDS
     v_clip_now = gl_Position;
     v_clip_next = u_next_view_projection * (u_next_model * vec4(in_position, 1.0));
+#endif
 }

@@ -58,10 +58,22 @@ static GLuint checked_link(GLuint program, const char *what, em_error *err)
     return 0;
 }
 
+/* The entries of libraries that are lines of text (#define ...), which both stages get. */
+static void defines_of(const char *const *libraries, const char **defines)
+{
+    int count = 0;
+    for (int i = 0; libraries && libraries[i] && i < EM_MAX_SHADER_LIBRARIES; i++)
+        if (libraries[i][0] == '#')
+            defines[count++] = libraries[i];
+    defines[count] = NULL;
+}
+
 GLuint em_gl_program(const char *vertex_name, const char *fragment_name,
                      const char *const *fragment_libraries, em_error *err)
 {
-    GLuint vertex = compile_shader(GL_VERTEX_SHADER, vertex_name, NULL, err);
+    const char *defines[EM_MAX_SHADER_LIBRARIES + 1];
+    defines_of(fragment_libraries, defines);
+    GLuint vertex = compile_shader(GL_VERTEX_SHADER, vertex_name, defines, err);
     if (!vertex)
         return 0;
     GLuint fragment = compile_shader(GL_FRAGMENT_SHADER, fragment_name, fragment_libraries, err);

@@ -9,8 +9,9 @@
 
 /* Compiles "#version 430 core" + common.glsl + each named shader file and links them;
  * the fragment shader gets the shared files of fragment_libraries (NULL-terminated, may
- * be NULL) between common.glsl and its own text. A failure is a driver that cannot run
- * emerald: exit EM_EXIT_CONTEXT with the log. */
+ * be NULL) between common.glsl and its own text. An entry that starts with '#' is a line
+ * of text, not a file (a #define choosing a variant), and the vertex shader gets it too.
+ * A failure is a driver that cannot run emerald: exit EM_EXIT_CONTEXT with the log. */
 GLuint em_gl_program(const char *vertex_name, const char *fragment_name,
                      const char *const *fragment_libraries, em_error *err);
 

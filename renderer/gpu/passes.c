@@ -201,8 +201,10 @@ static void geometry_pass(em_pipeline *p, const em_pass_inputs *in)
         glClearBufferuiv(GL_COLOR, 3, no_id);
         glClearBufferfv(GL_COLOR, 4, ZERO);
     }
-    em_programs_use(&p->programs, EM_PROGRAM_GEOMETRY); /* built on first use */
-    draw_lit_meshes(p, &p->programs.geometry_material, in->assets, in->state);
+    em_programs_use(&p->programs, in->need_ids ? EM_PROGRAM_GEOMETRY_IDS : EM_PROGRAM_GEOMETRY);
+    draw_lit_meshes(p, in->need_ids ? &p->programs.geometry_ids_material
+                                    : &p->programs.geometry_material,
+                    in->assets, in->state);
 }
 
 /* The benchmark's floor: a full-screen pass into the G-buffer targets. */

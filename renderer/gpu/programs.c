@@ -7,6 +7,11 @@
 #include "timing.h"
 
 static const char *const GEOMETRY_LIBRARIES[] = {"material.glsl", "gbuffer.glsl", NULL};
+/* ... writing the id and motion targets too: without them the vertex shader's two clip
+ * positions are not interpolated, which on Sponza at 1280x720 keeps llvmpipe's binned
+ * triangles 21-25 MB smaller */
+static const char *const GEOMETRY_IDS_LIBRARIES[] = {"#define EM_GEOMETRY_IDS\n", "material.glsl",
+                                                     "gbuffer.glsl", NULL};
 static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
 /* shading.glsl with the lights in a storage buffer, or in a uniform block */
 static const char *const LIGHTING_LIBRARIES[] = {"shading.glsl", "light_buffer.glsl",
@@ -71,6 +76,11 @@ static void shading_uniforms(GLuint program, em_shading_uniforms *u)
 static void locate_geometry(void *owner, GLuint program)
 {
     material_uniforms(program, &((em_programs *)owner)->geometry_material);
+}
+
+static void locate_geometry_ids(void *owner, GLuint program)
+{
+    material_uniforms(program, &((em_programs *)owner)->geometry_ids_material);
 }
 
 static void locate_forward(void *owner, GLuint program)
@@ -149,6 +159,8 @@ static void locate_buffer(void *owner, GLuint program)
 static const em_program_def PROGRAMS[EM_PROGRAM_COUNT] = {
     [EM_PROGRAM_GEOMETRY] = {AT(geometry), "geometry.vert.glsl", "geometry.frag.glsl",
                              GEOMETRY_LIBRARIES, locate_geometry},
+    [EM_PROGRAM_GEOMETRY_IDS] = {AT(geometry_ids), "geometry.vert.glsl", "geometry.frag.glsl",
+                                 GEOMETRY_IDS_LIBRARIES, locate_geometry_ids},
     [EM_PROGRAM_FORWARD] = {AT(forward), "geometry.vert.glsl", "forward.frag.glsl",
                             FORWARD_LIBRARIES, locate_forward},
     [EM_PROGRAM_FLAT] = {AT(flat), "flat.vert.glsl", "flat.frag.glsl", NULL, locate_flat},
