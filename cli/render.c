@@ -150,16 +150,25 @@ static int render_frames(frame_loop *loop)
     return stop_status(done);
 }
 
-/* Makes the device, renderer and batch, runs the frames, and frees what it made. */
-static int render_on_gpu(frame_loop *loop)
+/* The device, made on a thread of its own while the world loads when a thread can be
+ * made (NULL start: here). */
+static int finish_device(const em_request *r, em_device_start *start, em_device **device,
+                         em_error *err)
+{
+    em_device_desc device_desc = {.choose_gpu = r->choose_gpu, .gpu_index = r->gpu_index};
+    return start ? em_device_finish(start, device, err)
+                 : em_device_create(&device_desc, device, err);
+}
+
+/* Makes the renderer and batch on the device, runs the frames, and frees what it made. */
+static int render_on_gpu(frame_loop *loop, em_device_start *start)
 {
     const em_request *r = loop->request;
     em_error err = {0};
     em_device *device = NULL;
     em_renderer *renderer = NULL;
-    em_device_desc device_desc = {.choose_gpu = r->choose_gpu, .gpu_index = r->gpu_index};
     int status = 0;
-    if (em_device_create(&device_desc, &device, &err) == 0) {
+    if (finish_device(r, start, &device, &err) == 0) {
         em_frame_counts counts; /* -v says what this process renders, not the whole list */
         em_frame_count(r, loop->frames, &counts);
         print_settings(loop, device, counts.selected);
@@ -184,6 +193,15 @@ static int render_on_gpu(frame_loop *loop)
     return status;
 }
 
+/* A device started for a render that stops before it (a bad scene): made, then freed. */
+static void abandon_device(em_device_start *start)
+{
+    em_device *device = NULL;
+    em_error ignored = {0};
+    if (start && em_device_finish(start, &device, &ignored) == 0)
+        em_device_destroy(device);
+}
+
 int em_command_render(int argc, char **argv)
 {
     em_request request;
@@ -193,16 +211,23 @@ int em_command_render(int argc, char **argv)
     em_frame_spec frames;
     em_world *world;
     em_render_options options;
-    if ((status = em_request_load(&request, &frames, &world, &options)))
+    /* the context is made beside the loading (emerald.h, em_device_start_create) */
+    em_device_start *start = NULL;
+    em_device_desc device_desc = {.choose_gpu = request.choose_gpu, .gpu_index = request.gpu_index};
+    em_device_start_create(&device_desc, &start);
+    if ((status = em_request_load(&request, &frames, &world, &options))) {
+        abandon_device(start);
         return status;
+    }
     em_frame_warn_repeats(&request, &frames);
     if ((status = em_limits_check_memory(&options, &request.batch))) {
+        abandon_device(start);
         em_world_destroy(world);
         em_frame_spec_free(&frames);
         return status;
     }
     frame_loop loop = {&request, &frames, &options, world, NULL};
-    status = render_on_gpu(&loop);
+    status = render_on_gpu(&loop, start);
     em_world_destroy(world);
     em_frame_spec_free(&frames);
     return status;

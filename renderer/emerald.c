@@ -2,9 +2,11 @@
  * batch/job.c, the batch runtime batch/batch.c). */
 #include "emerald.h"
 
+#include <pthread.h>
 #include <stdlib.h>
 
 #include "batch.h"
+#include "gpu_scene.h"
 #include "job.h"
 #include "target_limits.h"
 
@@ -25,6 +27,57 @@ int em_device_create(const em_device_desc *desc, em_device **out, em_error *err)
     em_stage_add(&device->stages, EM_STAGE_CONTEXT, start, em_wall_seconds());
     *out = device;
     return 0;
+}
+
+struct em_device_start {
+    pthread_t thread;
+    em_device_desc desc;
+    em_device *device;
+    em_error err;
+    int status;
+};
+
+static void *create_device(void *argument)
+{
+    em_device_start *start = argument;
+    start->status = em_device_create(&start->desc, &start->device, &start->err);
+    if (start->status == 0) {
+        double warm_up = em_wall_seconds(); /* counted as making the context */
+        em_gpu_scene_warm_up();
+        em_stage_add(&start->device->stages, EM_STAGE_CONTEXT, warm_up, em_wall_seconds());
+        em_context_release(&start->device->context);
+    }
+    return NULL;
+}
+
+int em_device_start_create(const em_device_desc *desc, em_device_start **out)
+{
+    em_device_start *start = calloc(1, sizeof *start);
+    *out = NULL;
+    if (!start)
+        return -1;
+    start->desc = *desc;
+    if (pthread_create(&start->thread, NULL, create_device, start)) {
+        free(start);
+        return -1;
+    }
+    *out = start;
+    return 0;
+}
+
+int em_device_finish(em_device_start *start, em_device **device, em_error *err)
+{
+    pthread_join(start->thread, NULL);
+    *device = start->device;
+    int status = start->status;
+    if (status)
+        *err = start->err;
+    else if ((status = em_context_acquire(&start->device->context, err))) {
+        em_device_destroy(start->device);
+        *device = NULL;
+    }
+    free(start);
+    return status;
 }
 
 em_device_info em_device_describe(const em_device *device)

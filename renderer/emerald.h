@@ -238,6 +238,15 @@ typedef struct {
 
 /* Errors: EM_EXIT_CONTEXT with what was tried. */
 int em_device_create(const em_device_desc *desc, em_device **device, em_error *err);
+
+/* The same on a thread of its own, so that making the context (and the driver's first
+ * compiles, em_device_finish's) overlaps the caller's em_world_prepare: start, load, then
+ * finish, which waits for it and makes the context current on the calling thread, the
+ * one that renders. finish gives em_device_create's errors; a start it is given once is
+ * freed by it. start fails only when no thread can be made (then call em_device_create). */
+typedef struct em_device_start em_device_start;
+int em_device_start_create(const em_device_desc *desc, em_device_start **start);
+int em_device_finish(em_device_start *start, em_device **device, em_error *err);
 em_device_info em_device_describe(const em_device *device);
 void em_device_destroy(em_device *device);
 

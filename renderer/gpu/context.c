@@ -189,6 +189,21 @@ int em_context_create(const em_context_options *options, em_context *context, em
     return 0;
 }
 
+void em_context_release(const em_context *context)
+{
+    eglMakeCurrent(context->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglReleaseThread();
+}
+
+int em_context_acquire(const em_context *context, em_error *err)
+{
+    if (eglMakeCurrent(context->display, EGL_NO_SURFACE, EGL_NO_SURFACE, context->context))
+        return 0;
+    return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0,
+                        "cannot make the OpenGL context current on the rendering thread: %s",
+                        egl_error_name());
+}
+
 void em_context_destroy(em_context *context)
 {
     if (!context->display)

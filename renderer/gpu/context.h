@@ -2,7 +2,8 @@
  *
  * Owns: choosing the EGL platform (the EGL device platform, EGL_EXT_platform_device, when a
  * hardware device is present or asked for; Mesa's surfaceless platform otherwise),
- * creating an OpenGL 4.5 core context, making it current, and tearing it down. */
+ * creating an OpenGL 4.5 core context, making it current (on the thread that made it, or
+ * handed to another), and tearing it down. */
 #ifndef EM_CONTEXT_H
 #define EM_CONTEXT_H
 
@@ -25,5 +26,9 @@ typedef struct {
  * EM_EXIT_CONTEXT and a message listing what was tried. */
 int em_context_create(const em_context_options *options, em_context *context, em_error *err);
 void em_context_destroy(em_context *context);
+/* Hands the context over: release on the thread it is current on, then acquire on the
+ * one that goes on with it (EM_EXIT_CONTEXT when EGL refuses). */
+void em_context_release(const em_context *context);
+int em_context_acquire(const em_context *context, em_error *err);
 
 #endif

@@ -74,8 +74,11 @@ static void image_roles(const em_assets *assets, bool *srgb, unsigned *data_chan
 /* A data map with one or two channels read is stored as R8 or RG8 holding just those,
  * and a swizzle puts each back where the shader reads it: the same texel values (and
  * mipmaps, which GL makes per channel) in a quarter or half of RGBA8's memory (Sponza's
- * 44 normal and metallic-roughness maps: about 120 MB of llvmpipe's texture memory). */
-static GLuint upload_data_map(const em_texture *image, unsigned channels)
+ * 44 normal and metallic-roughness maps: about 120 MB of llvmpipe's texture memory).
+ * in_place: the decoded pixels are freed after this, so they are packed where they are
+ * (each texel moves down, never over one not yet read), which spares touching a buffer
+ * of its own: on this VM fresh memory costs about 3.6 ms a megabyte in page faults. */
+static GLuint upload_data_map(const em_texture *image, unsigned channels, bool in_place)
 {
     int count = 0, packed_at[4] = {0};
     for (int c = 0; c < 4; c++)
@@ -84,7 +87,7 @@ static GLuint upload_data_map(const em_texture *image, unsigned channels)
     if (count > 2)
         return upload_pixels(image, image->pixels, GL_RGBA8, GL_RGBA);
     size_t texels = (size_t)image->width * (size_t)image->height;
-    unsigned char *packed = malloc(texels * (size_t)count);
+    unsigned char *packed = in_place ? image->pixels : malloc(texels * (size_t)count);
     if (!packed)
         return 0;
     for (size_t t = 0; t < texels; t++)
@@ -93,7 +96,8 @@ static GLuint upload_data_map(const em_texture *image, unsigned channels)
                 packed[t * (size_t)count + (size_t)packed_at[c]] = image->pixels[t * 4 + (size_t)c];
     GLuint texture = upload_pixels(image, packed, count == 1 ? GL_R8 : GL_RG8,
                                    count == 1 ? GL_RED : GL_RG);
-    free(packed);
+    if (!in_place)
+        free(packed);
     GLint swizzle[4] = {GL_ZERO, GL_ZERO, GL_ZERO, GL_ONE};
     for (int c = 0; c < 4; c++)
         if (channels & (1u << c))
@@ -137,7 +141,7 @@ static int upload_textures(em_gpu_scene *gpu, em_assets *assets, bool release)
         gpu->opacity_has_alpha[i] = image->has_alpha;
         if (srgb[i])
             gpu->srgb_textures[i] = upload_pixels(image, image->pixels, GL_SRGB8_ALPHA8, GL_RGBA);
-        if (data_channels[i] && !(gpu->linear_textures[i] = upload_data_map(image, data_channels[i])))
+        if (data_channels[i] && !(gpu->linear_textures[i] = upload_data_map(image, data_channels[i], release)))
             status = -1;
         if (release)
             free_pixels(image, &freed);
@@ -229,6 +233,22 @@ int em_gpu_scene_upload(em_gpu_scene *gpu, em_assets *assets, bool release, em_e
         em_assets_release(assets); /* the world marked released (each item is freed already) */
     glFinish(); /* the mipmaps are made by then: the upload stage's time is theirs too */
     return em_gl_check_errors("scene upload", err);
+}
+
+void em_gpu_scene_warm_up(void)
+{
+    /* sRGB colour maps and two-channel data maps (normal, metallic-roughness): glTF's */
+    static const struct {
+        GLenum internal_format, format;
+    } formats[] = {{GL_SRGB8_ALPHA8, GL_RGBA}, {GL_RG8, GL_RG}};
+    static const unsigned char texels[4 * 4 * 4] = {0};
+    for (size_t f = 0; f < sizeof formats / sizeof formats[0]; f++) {
+        em_texture image = {.width = 4, .height = 4};
+        GLuint texture = upload_pixels(&image, texels, formats[f].internal_format,
+                                       formats[f].format);
+        glDeleteTextures(1, &texture);
+    }
+    glFinish();
 }
 
 void em_gpu_scene_free(em_gpu_scene *gpu)

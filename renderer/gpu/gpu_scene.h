@@ -37,4 +37,10 @@ typedef struct {
 int em_gpu_scene_upload(em_gpu_scene *gpu, em_assets *assets, bool release, em_error *err);
 void em_gpu_scene_free(em_gpu_scene *gpu);
 
+/* Makes the mipmaps of a small texture in each of the formats most scenes upload, so
+ * that the driver's first-use work for them is done now; on llvmpipe that is compiling
+ * a mipmap-blit shader per format (0.07-0.12 s each), which a device made on a thread of
+ * its own (em_device_start) does while the world loads. */
+void em_gpu_scene_warm_up(void);
+
 #endif
