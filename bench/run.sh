@@ -19,8 +19,9 @@
 #       ../shared/peers/bl_anim.py: the median of the frame times it logs, frame 1 and its
 #       shader compilation left out) / emerald (--orbit, the -v loop time over N), on a
 #       model orbit and a Sponza turntable
-#   (j) peak resident memory rendering bench/sponza.txt (5 frames with PNG files), and
-#       Blender's on its Sponza turntable (4 frames) for reference
+#   (j) peak resident memory rendering ../shared/models/sponza: emerald's turntable of it
+#       (--orbit 5, PNG files), the work of Blender's Sponza turntable (4 frames), whose
+#       peak is printed beside it; and bench/sponza.txt (5 frames) for reference
 #   (g) the lighting pass (--timings-sync) of --lighting fragment / tiled on the demo, and
 #       of auto / tiled on bench/lights.txt with 1024 lights (issue 12, item 1)
 # at 1280x720 on the demo, bench/spider.txt and bench/sponza.txt (../shared/models) and,
@@ -311,12 +312,15 @@ per_frame() {
     echo "$2 (i) per frame Blender EEVEE / emerald ($6): $i ($blender s / $emerald s; Blender's median of frames 2-$3, emerald's loop of $4 frames; $(verdict_at_least "$i" "$5") >= $5)"
 }
 
-# (j): peak memory of emerald on bench/sponza.txt; Blender's on its Sponza turntable
+# (j): peak memory of emerald on a Sponza turntable and Blender's on its own, the same
+# work; bench/sponza.txt (Sponza and 12 Lanterns) for reference
 peak_memory() {
     mkdir -p "$work/j"
-    run_peak "$work/j.rss" "$EMERALD" render bench/sponza.txt -q -s $SIZE -f 0-4 -o "$work/j/f_#.png"
+    run_peak "$work/j.rss" "$EMERALD" render "$SPONZA" -q -s $SIZE --orbit 5 -o "$work/j/f_#.png"
+    run_peak "$work/j2.rss" "$EMERALD" render bench/sponza.txt -q -s $SIZE -f 0-4 -o "$work/j/s_#.png"
     kb=$(cat "$work/j.rss")
     mb=$(megabytes "$kb")
+    scene_mb=$(megabytes "$(cat "$work/j2.rss")")
     peer="Blender not measured (blender, xvfb-run or /usr/bin/time missing)"
     if blender_usable "Blender's peak memory" >/dev/null; then
         blender_run "$SPONZA" 4 sponza-4
@@ -324,7 +328,7 @@ peak_memory() {
             peer="Blender EEVEE, Sponza turntable of 4 frames at $SIZE: $(megabytes "$(cat "$work/bl-sponza-4.rss")") MB"
         fi
     fi
-    echo "sponza (j) peak memory, bench/sponza.txt 5 frames at $SIZE with PNG files: $mb MB ($kb kB; $(verdict "$mb" 450) <= 450); $peer"
+    echo "sponza (j) peak memory, Sponza turntable 5 frames at $SIZE with PNG files: $mb MB ($kb kB; $(verdict "$mb" 450) <= 450); $peer; bench/sponza.txt 5 frames: $scene_mb MB (reference)"
 }
 
 {
