@@ -150,12 +150,17 @@ static int render_frames(frame_loop *loop)
     return stop_status(done);
 }
 
+static em_device_desc device_desc_of(const em_request *r)
+{
+    return (em_device_desc){.choose_gpu = r->choose_gpu, .gpu_index = r->gpu_index};
+}
+
 /* The device, made on a thread of its own while the world loads when a thread can be
  * made (NULL start: here). */
 static int finish_device(const em_request *r, em_device_start *start, em_device **device,
                          em_error *err)
 {
-    em_device_desc device_desc = {.choose_gpu = r->choose_gpu, .gpu_index = r->gpu_index};
+    em_device_desc device_desc = device_desc_of(r);
     return start ? em_device_finish(start, device, err)
                  : em_device_create(&device_desc, device, err);
 }
@@ -213,7 +218,7 @@ int em_command_render(int argc, char **argv)
     em_render_options options;
     /* the context is made beside the loading (emerald.h, em_device_start_create) */
     em_device_start *start = NULL;
-    em_device_desc device_desc = {.choose_gpu = request.choose_gpu, .gpu_index = request.gpu_index};
+    em_device_desc device_desc = device_desc_of(&request);
     em_device_start_create(&device_desc, &start);
     if ((status = em_request_load(&request, &frames, &world, &options))) {
         abandon_device(start);
