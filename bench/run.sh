@@ -7,7 +7,8 @@
 #   (b) frame time writing PNG files / render-only (wall time of 20 frames each)
 #   (c) 1024 lights / 1 light (bench/lights.txt, --light-cutoff 0.004)
 #   (d) resident memory after 1000 frames / after 10
-#   (e) the AO passes (AO + blur or denoise, --timings-sync) of --ao gtao / of the
+#   (e) the AO passes (AO + blur or denoise, and the lighting pass's time over its time
+#       with --ssao off: the upsample at half size; --timings-sync) of --ao gtao / of the
 #       16-sample --ao hemisphere, on the demo, at full resolution; and
 #       (e2) gtao at --ssao-resolution half / the 16-sample hemisphere at full (issue 13's
 #       cost target), (e3) hemisphere half / hemisphere full (issue 12)
@@ -166,15 +167,21 @@ line_d() {
     echo "$name (d) memory after $MEMORY_FRAMES / after 10 frames ($MEMORY_SIZE): $d ($early kB -> $late kB; $(verdict "$d" 1.05) <= 1.05)"
 }
 
-# ms of the AO passes (median AO pass + median blur pass) of 9 demo frames, --ao $1
-# --ssao-resolution $2 (default full)
+# ms of the AO of 9 demo frames, --ao $1 --ssao-resolution $2 (default full): the median
+# AO pass + the median blur pass + what the lighting pass takes over its median with
+# --ssao off (at half size the lighting pass upsamples the term as it reads it)
 ao_ms() {
     csv="$work/ao-$1-${2:-full}.csv"
     "$EMERALD" render scenes/demo.txt -q -s $SIZE -f 0-8 --no-write --timings-sync \
         --ao "$1" --ssao-resolution "${2:-full}" --ssao-samples 16 --timings "$csv" \
         -o "$work/ao/f_#.png"
+    if [ ! -s "$work/ao-off.csv" ]; then
+        "$EMERALD" render scenes/demo.txt -q -s $SIZE -f 0-8 --no-write --timings-sync \
+            --ssao off --timings "$work/ao-off.csv" -o "$work/ao/f_#.png"
+    fi
     awk -v a="$(median "$csv" ssao_ms)" -v b="$(median "$csv" blur_ms)" \
-        'BEGIN { printf "%.1f", a + b }'
+        -v c="$(median "$csv" lighting_ms)" -v d="$(median "$work/ao-off.csv" lighting_ms)" \
+        'BEGIN { printf "%.1f", a + b + c - d }'
 }
 
 # (g): the median lighting_ms of a scene's frames for each of two --lighting paths, the

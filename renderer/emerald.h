@@ -15,6 +15,8 @@
  * A render: em_world_load -> em_world_default_options (then the caller's overrides) ->
  * em_world_prepare -> em_device_create -> em_renderer_create -> em_batch_create ->
  * em_batch_render for each frame -> em_batch_finish -> destroy in reverse order.
+ * (em_device_start_create before em_world_load and em_device_finish in place of
+ * em_device_create make the device on a thread of its own while the world loads.)
  * Errors come back as -1 with an em_error (message and exit code, error.h). */
 #ifndef EM_EMERALD_H
 #define EM_EMERALD_H
