@@ -258,6 +258,13 @@ like "$ERR" '^emerald: error: no usable OpenGL context: tried .*EGL device 9' \
     "EMERALD_GPU=9: the message says what was tried"
 [ ! -e "$tmp/gpu" ]
 ok $? "no GL context: no output file or folder"
+# the context is made on a thread while the scene loads: a bad scene is still the error
+# a user hears of first
+is_exit 3 "render of a missing scene with --gpu 9: the scene's error, not the context's" \
+    -- "$EMERALD" render "$tmp/no-such-scene.txt" -q -s 32x24 --gpu 9 -o "$tmp/gpu/x.png"
+like "$ERR" "^emerald: error: $tmp/no-such-scene\\.txt: cannot read" \
+    "missing scene with --gpu 9: the message names the scene"
+unlike "$ERR" 'OpenGL context' "missing scene with --gpu 9: no word of the context"
 
 # ------------------------------------------------------------------ bad input never crashes
 # Damaged models and textures, made here: a model is refused with exit 3 naming it, or
