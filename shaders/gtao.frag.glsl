@@ -14,6 +14,8 @@ in vec2 v_uv;
 layout(location = 0) out vec2 out_occlusion;
 
 uniform float u_radius;
+layout(binding = EM_UNIT_BACK_DEPTH) uniform sampler2D u_back_depth; // back_depth.frag
+uniform bool u_back_faces; // u_back_depth drawn: at full size; at half, thickness assumed
 uniform float u_pixel_scale; // pixels per world unit at view depth 1
 uniform int u_scale;  // 1, or 2 at half size: a fragment stands for G-buffer texel 2 x its own
 
@@ -23,13 +25,22 @@ uniform int u_scale;  // 1, or 2 at half size: a fragment stands for G-buffer te
 #define HALF_PI 1.57079633
 // Samples fade out over the last part of the radius, the reference's hard limit.
 #define GTAO_FALLOFF 0.1
-// Thickness heuristic: a surface seen in front of the pixel is taken to be this
-// thick (times the radius) along its camera ray. A depth buffer is a height field, as
-// if everything were infinitely thick, which darkens open surfaces behind a silhouette
-// (a halo); a sample counts as an occluder where the slab behind it comes within the
-// radius, so an overhang whose underside is hidden from the camera still occludes.
+// Thickness: a surface seen in front of the pixel spans, along its camera ray, from its
+// depth to the nearest back face behind it (back_depth.frag), or where it has none (an
+// open mesh, or at half size, where the back faces are not drawn) this thick times the
+// radius. A depth buffer alone is a height field, as if
+// everything were infinitely thick, which darkens open surfaces behind a silhouette (a
+// halo); a sample counts as an occluder where its span comes within the radius, so an
+// overhang whose underside is hidden from the camera still occludes. Measured against
+// the assumed 0.5 R (make ao-check): the sphere's crease bias +0.265 -> +0.074, the
+// demo's +0.100 -> +0.069.
 #define GTAO_THICKNESS 0.5
 #define GTAO_SLAB_FRONT 1.0
+// A sample far in front facing away counts where its back faces reach to within this
+// times the radius of the pixel's depth (an overhang, not a halo). Measured on the
+// tests/ao cases: 0.5 keeps the sphere's crease bias at +0.079 against the +-0.08 target,
+// 0.8 lets the demo's halo reach -0.019 against -0.02; 0.65 is between.
+#define GTAO_BACK_REACH 0.65
 // The nearest sample, in pixels: closer ones see the pixel's own surface.
 #define GTAO_MIN_PIXELS 1.5
 
@@ -74,12 +85,17 @@ float horizon_cos(vec2 at, vec3 ray, float facing, Pixel px, float low)
         vec3 r = ray * inversesqrt(dot(ray, ray));
         float b = dot(delta, r), c = dist_squared - radius_squared;
         float entry = -b - sqrt(max(b * b - c, 0.0));
-        if (b >= 0.0 || b * b < c || entry > GTAO_THICKNESS * u_radius)
+        float back = u_back_faces ? texelFetch(u_back_depth, texel_at, 0).r : 0.0;
+        bool measured = back > texel_depth;
+        float thickness = measured ? (back - texel_depth) * length(ray) : GTAO_THICKNESS * u_radius;
+        if (b >= 0.0 || b * b < c || entry > thickness)
             return low;
         // Far in front, only a surface that faces the pixel hides an underside near it (an
-        // overhang); one facing away is the front of something standing between the
-        // pixel and the camera, and its slab would be a halo.
-        if (dot(delta, px.v) > GTAO_SLAB_FRONT * u_radius &&
+        // overhang), or one whose back faces reach back to about the pixel's depth; any
+        // other facing away is the front of something standing between the pixel and the
+        // camera, and its slab would be a halo (the demo's: -0.041 without this test).
+        bool reaches_pixel = measured && back > px.view_depth - GTAO_BACK_REACH * u_radius;
+        if (!reaches_pixel && dot(delta, px.v) > GTAO_SLAB_FRONT * u_radius &&
             dot(em_gbuffer_normal(texel_at), delta) > 0.0)
             return low;
         return max(low, dot(delta + r * entry, px.v) / u_radius);

@@ -49,6 +49,7 @@ static void locate_gtao(void *owner, GLuint program)
     pass->gtao_radius = glGetUniformLocation(program, "u_radius");
     pass->gtao_pixel_scale = glGetUniformLocation(program, "u_pixel_scale");
     pass->gtao_scale = glGetUniformLocation(program, "u_scale");
+    pass->gtao_back_faces = glGetUniformLocation(program, "u_back_faces");
 }
 
 static void locate_denoise(void *owner, GLuint program)
@@ -91,6 +92,8 @@ void em_ao_pass_destroy(em_ao_pass *pass)
     destroy_target(&pass->low);
     destroy_target(&pass->low_between);
     destroy_target(&pass->low_denoised);
+    destroy_target(&pass->back);
+    glDeleteTextures(1, &pass->back_depth_buffer);
     memset(pass, 0, sizeof *pass);
 }
 
@@ -114,6 +117,21 @@ em_ao_target em_ao_pass_output(const em_ao_pass *pass, const em_ao_targets *t, b
     return half ? pass->low : (em_ao_target){t->raw_fbo, t->raw_texture, t->width, t->height};
 }
 
+em_ao_target em_ao_pass_back_target(em_ao_pass *pass)
+{
+    em_ao_target *back = &pass->back;
+    if (back->fbo)
+        return *back;
+    back->width = pass->between.width; /* full size */
+    back->height = pass->between.height;
+    back->texture = em_gl_texture(GL_R32F, back->width, back->height);
+    pass->back_depth_buffer = em_gl_texture(GL_DEPTH_COMPONENT32F, back->width, back->height);
+    glCreateFramebuffers(1, &back->fbo);
+    glNamedFramebufferTexture(back->fbo, GL_COLOR_ATTACHMENT0, back->texture, 0);
+    glNamedFramebufferTexture(back->fbo, GL_DEPTH_ATTACHMENT, pass->back_depth_buffer, 0);
+    return *back;
+}
+
 void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
                      float radius, bool half)
 {
@@ -125,6 +143,9 @@ void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *t, const em_camera *
     glUniform1i(pass->gtao_scale, half ? 2 : 1);
     glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
+    glUniform1i(pass->gtao_back_faces, !half);
+    if (!half)
+        glBindTextureUnit(EM_UNIT_BACK_DEPTH, em_ao_pass_back_target(pass).texture);
     draw_fullscreen(t, em_ao_pass_output(pass, t, half));
 }
 

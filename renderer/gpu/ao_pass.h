@@ -48,6 +48,10 @@ typedef struct {
     em_ao_target low;          /* the half-size AO term, RG32F: AO, view depth */
     em_ao_target low_between;  /* its denoise along x */
     em_ao_target low_denoised; /* RG32F as low */
+    em_ao_target back;         /* R32F back-face view depth at full size (made on first
+                                  use, with its depth buffer) */
+    GLuint back_depth_buffer;
+    GLint gtao_back_faces;
     em_program_book *book;     /* where building its programs is accounted */
 } em_ao_pass;
 
@@ -69,9 +73,14 @@ void em_ao_pass_destroy(em_ao_pass *pass);
 /* Where an AO pass draws: raw_fbo at full size, the low target at half size. */
 em_ao_target em_ao_pass_output(const em_ao_pass *pass, const em_ao_targets *targets, bool half);
 
-/* GTAO to `radius` world units into em_ao_pass_output (the SSAO pass's slot). All three
- * passes take the camera's position and axes from the frame's camera block
- * (gpu/gbuffer.h). */
+/* Where GTAO at full size has its back faces drawn (shaders/back_depth.frag.glsl), cleared
+ * to 0 (none) by the caller; made the first time. */
+em_ao_target em_ao_pass_back_target(em_ao_pass *pass);
+
+/* GTAO to `radius` world units into em_ao_pass_output (the SSAO pass's slot). At full
+ * size its surfaces' thickness comes from the back target, drawn first; at half size
+ * (the fast path) it is assumed (shaders/gtao.frag.glsl). All three passes take the
+ * camera's position and axes from the frame's camera block (gpu/gbuffer.h). */
 void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *targets,
                      const em_camera *camera, float radius, bool half);
 

@@ -238,6 +238,30 @@ static bool ao_half(const em_frame_params *params)
     return params->ao_resolution == EM_AO_HALF;
 }
 
+/* GTAO's back faces: the meshes with their front faces culled, nearest first, into the
+ * AO pass's back target (shaders/back_depth.frag.glsl). Closed meshes get the span they
+ * occupy along each ray; open ones (planes, walls) draw nothing there. A second draw of
+ * every mesh: on Sponza it costs about what the geometry pass does, so only GTAO at full
+ * size has it. */
+static void back_depth_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    static const float far_depth = 1.0f;
+    em_ao_target back = em_ao_pass_back_target(&p->ao_pass);
+    glBindFramebuffer(GL_FRAMEBUFFER, back.fbo);
+    glViewport(0, 0, back.width, back.height);
+    glDepthMask(GL_TRUE);
+    glClearBufferfv(GL_COLOR, 0, ZERO);
+    glClearBufferfv(GL_DEPTH, 0, &far_depth);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_FRONT);
+    em_programs_use(&p->programs, EM_PROGRAM_BACK_DEPTH);
+    draw_lit_meshes(p, &p->programs.back_depth_material, in->assets, in->state);
+    glCullFace(GL_BACK);
+    glDisable(GL_CULL_FACE);
+}
+
 static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     const em_frame_params *params = in->params;
@@ -247,6 +271,8 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
         return;
     }
     if (params->ao_method == EM_AO_GTAO) {
+        if (!ao_half(params)) /* at half size, the fast path, thickness is assumed */
+            back_depth_pass(p, in);
         em_ao_targets targets = ao_targets(p);
         em_ao_pass_gtao(&p->ao_pass, &targets, &in->state->camera, params->ssao_radius,
                         ao_half(params));

@@ -78,6 +78,11 @@ static void locate_geometry(void *owner, GLuint program)
     material_uniforms(program, &((em_programs *)owner)->geometry_material);
 }
 
+static void locate_back_depth(void *owner, GLuint program)
+{
+    material_uniforms(program, &((em_programs *)owner)->back_depth_material);
+}
+
 static void locate_geometry_ids(void *owner, GLuint program)
 {
     material_uniforms(program, &((em_programs *)owner)->geometry_ids_material);
@@ -161,6 +166,8 @@ static const em_program_def PROGRAMS[EM_PROGRAM_COUNT] = {
                              GEOMETRY_LIBRARIES, locate_geometry},
     [EM_PROGRAM_GEOMETRY_IDS] = {AT(geometry_ids), "geometry.vert.glsl", "geometry.frag.glsl",
                                  GEOMETRY_IDS_LIBRARIES, locate_geometry_ids},
+    [EM_PROGRAM_BACK_DEPTH] = {AT(back_depth), "geometry.vert.glsl", "back_depth.frag.glsl",
+                               GEOMETRY_LIBRARIES, locate_back_depth},
     [EM_PROGRAM_FORWARD] = {AT(forward), "geometry.vert.glsl", "forward.frag.glsl",
                             FORWARD_LIBRARIES, locate_forward},
     [EM_PROGRAM_FLAT] = {AT(flat), "flat.vert.glsl", "flat.frag.glsl", NULL, locate_flat},

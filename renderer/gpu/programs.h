@@ -52,7 +52,7 @@ typedef struct {
 GLuint em_program_need(em_program_book *book, void *owner, const em_program_def *def);
 
 typedef enum {
-    EM_PROGRAM_GEOMETRY, EM_PROGRAM_GEOMETRY_IDS, EM_PROGRAM_FORWARD, EM_PROGRAM_FLAT, EM_PROGRAM_SSAO, EM_PROGRAM_BLUR,
+    EM_PROGRAM_GEOMETRY, EM_PROGRAM_GEOMETRY_IDS, EM_PROGRAM_BACK_DEPTH, EM_PROGRAM_FORWARD, EM_PROGRAM_FLAT, EM_PROGRAM_SSAO, EM_PROGRAM_BLUR,
     EM_PROGRAM_LIGHTING, EM_PROGRAM_LIGHTING_FRAGMENT, EM_PROGRAM_RESOLVE, EM_PROGRAM_FLOOR,
     EM_PROGRAM_BUFFER, EM_PROGRAM_COUNT
 } em_program_id;
@@ -65,6 +65,8 @@ typedef struct {
     em_material_uniforms geometry_material;
     GLuint geometry_ids; /* the same, writing the id and motion targets too */
     em_material_uniforms geometry_ids_material;
+    GLuint back_depth; /* GTAO's back faces (shaders/back_depth.frag.glsl) */
+    em_material_uniforms back_depth_material;
 
     GLuint forward;
     em_material_uniforms forward_material;

@@ -23,6 +23,7 @@
 #define EM_UNIT_VIEW_DEPTH 0 /* G-buffer: view depth, shininess (gbuffer.glsl) */
 #define EM_UNIT_NORMAL 1     /* G-buffer: octahedral normal */
 #define EM_UNIT_ALBEDO 2
+#define EM_UNIT_BACK_DEPTH 2 /* the GTAO pass's: the back faces' view depth */
 #define EM_UNIT_AO 3
 #define EM_UNIT_NOISE 4
 #define EM_UNIT_DIFFUSE_MAP 5

@@ -41,8 +41,7 @@ static void closed_form_matches_reference(void)
 static bool known_miss(const char *case_name, const char *metric)
 {
     static const char *const misses[][2] = {
-        {"sphere on a floor", "crease"}, {"demo frame 0", "MAE"},
-        {"demo frame 0", "crease"},      {"demo frame 0", "r"}, /* r: 0.900, at the edge */
+        {"demo frame 0", "MAE"}, /* 0.033 */
     };
     for (size_t i = 0; i < sizeof misses / sizeof misses[0]; i++)
         if (strcmp(misses[i][0], case_name) == 0 && strcmp(misses[i][1], metric) == 0)
