@@ -51,15 +51,17 @@ float em_ao_upsample(sampler2D half_term, ivec2 pixel, float view_depth, vec3 po
     return weights > 0.0 ? sum / weights : nearest;
 }
 
-layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion; // full size, or half (u_ao_half)
-uniform bool u_ao_half;
+// full size, or with EM_AO_HALF (the lighting programs' half-size variants) half size
+layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 
 // A covered pixel's AO term (the material's occlusion not included)
 float em_ao_term(ivec2 pixel, EmGeometry g)
 {
-    if (!u_ao_half)
-        return texelFetch(u_occlusion, pixel, 0).r;
-    // rounded as the full-size R16F target rounded it: the same bytes as a separate pass
+#ifdef EM_AO_HALF
+    // rounded as a full-size R16F target would round it
     float ao = em_ao_upsample(u_occlusion, pixel, g.view_depth, g.position, g.normal);
     return unpackHalf2x16(packHalf2x16(vec2(ao, 0.0))).x;
+#else
+    return texelFetch(u_occlusion, pixel, 0).r;
+#endif
 }

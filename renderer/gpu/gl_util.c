@@ -6,7 +6,7 @@
 
 #include "shader_sources.h"
 
-#define EM_MAX_SHADER_LIBRARIES 4
+#define EM_MAX_SHADER_LIBRARIES 5
 
 static GLuint compile_shader(GLenum type, const char *name, const char *const *libraries,
                              em_error *err)

@@ -376,12 +376,15 @@ static em_lighting lighting_path(em_lighting setting, const em_frame_state *stat
 }
 
 /* The AO the lighting passes read (shaders/ao_term.glsl): the full-size term bound by
- * bind_gbuffer, or at half size the half-size one, which they upsample themselves. */
-static void lighting_ao(const em_pipeline *p, const em_frame_params *params, GLint ao_half_uniform)
+ * bind_gbuffer, or at half size the half-size one, which their variant 1 upsamples. */
+static int lighting_variant(const em_frame_params *params)
 {
-    bool upsampled = params->ssao && ao_half(params);
-    glUniform1i(ao_half_uniform, upsampled);
-    if (upsampled)
+    return params->ssao && ao_half(params);
+}
+
+static void bind_lighting_ao(const em_pipeline *p, const em_frame_params *params)
+{
+    if (lighting_variant(params))
         glBindTextureUnit(EM_UNIT_AO, em_ao_pass_half_term(&p->ao_pass, params->ssao_blur));
 }
 
@@ -390,13 +393,14 @@ static void tiled_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     const em_programs *g = &p->programs;
     const em_frame_params *params = in->params;
+    int v = lighting_variant(params);
     upload_lights(p, in->state);
-    em_programs_use(&p->programs, EM_PROGRAM_LIGHTING);
-    set_shading(&g->lighting_shading, in->state, params);
-    glUniform3fv(g->lighting_background, 1, background_of(params));
-    glUniform1i(g->lighting_cull, params->cull);
+    em_programs_use(&p->programs, v ? EM_PROGRAM_LIGHTING_HALF_AO : EM_PROGRAM_LIGHTING);
+    set_shading(&g->lighting_shading[v], in->state, params);
+    glUniform3fv(g->lighting_background[v], 1, background_of(params));
+    glUniform1i(g->lighting_cull[v], params->cull);
     bind_gbuffer(p, params);
-    lighting_ao(p, params, g->lighting_ao_half);
+    bind_lighting_ao(p, params);
     glBindImageTexture(0, p->hdr_texture, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     glDispatchCompute((GLuint)(p->width + EM_LIGHT_TILE_SIZE - 1) / EM_LIGHT_TILE_SIZE,
                       (GLuint)(p->height + EM_LIGHT_TILE_SIZE - 1) / EM_LIGHT_TILE_SIZE, 1);
@@ -412,12 +416,14 @@ static void fragment_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
     const em_frame_state *state = in->state;
     upload_lights_to(p->light_block, (GLsizeiptr)sizeof(em_light) * EM_MAX_BLOCK_LIGHTS,
                      GL_UNIFORM_BUFFER, EM_LIGHT_BLOCK_BINDING, state);
-    em_programs_use(&p->programs, EM_PROGRAM_LIGHTING_FRAGMENT);
-    set_shading(&g->lighting_fragment_shading, state, in->params);
-    glUniform3fv(g->lighting_fragment_background, 1, background_of(in->params));
+    int v = lighting_variant(in->params);
+    em_programs_use(&p->programs,
+                    v ? EM_PROGRAM_LIGHTING_FRAGMENT_HALF_AO : EM_PROGRAM_LIGHTING_FRAGMENT);
+    set_shading(&g->lighting_fragment_shading[v], state, in->params);
+    glUniform3fv(g->lighting_fragment_background[v], 1, background_of(in->params));
     bind_gbuffer(p, in->params);
-    lighting_ao(p, in->params, g->lighting_fragment_ao_half);
-    fullscreen_pass(p->hdr_fbo, g->lighting_fragment, p);
+    bind_lighting_ao(p, in->params);
+    fullscreen_pass(p->hdr_fbo, g->lighting_fragment[v], p);
 }
 
 /* Both passes give the same bytes; one timer slot ("lighting") for either. */

@@ -18,6 +18,14 @@ static const char *const LIGHTING_LIBRARIES[] = {"shading.glsl", "light_buffer.g
                                                  "gbuffer.glsl", "ao_term.glsl", NULL};
 static const char *const BLOCK_LIGHTING_LIBRARIES[] = {"shading.glsl", "light_block.glsl",
                                                        "gbuffer.glsl", "ao_term.glsl", NULL};
+/* ... upsampling the half-size AO term (programs.h) */
+#define HALF_AO "#define EM_AO_HALF\n"
+static const char *const LIGHTING_HALF_AO_LIBRARIES[] = {HALF_AO, "shading.glsl",
+                                                         "light_buffer.glsl", "gbuffer.glsl",
+                                                         "ao_term.glsl", NULL};
+static const char *const BLOCK_LIGHTING_HALF_AO_LIBRARIES[] = {HALF_AO, "shading.glsl",
+                                                               "light_block.glsl", "gbuffer.glsl",
+                                                               "ao_term.glsl", NULL};
 static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl",
                                                 "light_buffer.glsl", NULL};
 
@@ -114,21 +122,37 @@ static void locate_ssao(void *owner, GLuint program)
     p->ssao_scale = uniform(program, "u_scale");
 }
 
+static void lighting_variant(em_programs *p, GLuint program, int variant)
+{
+    shading_uniforms(program, &p->lighting_shading[variant]);
+    p->lighting_background[variant] = uniform(program, "u_background");
+    p->lighting_cull[variant] = uniform(program, "u_cull");
+}
+
 static void locate_lighting(void *owner, GLuint program)
 {
-    em_programs *p = owner;
-    shading_uniforms(program, &p->lighting_shading);
-    p->lighting_background = uniform(program, "u_background");
-    p->lighting_cull = uniform(program, "u_cull");
-    p->lighting_ao_half = uniform(program, "u_ao_half");
+    lighting_variant(owner, program, 0);
+}
+
+static void locate_lighting_half_ao(void *owner, GLuint program)
+{
+    lighting_variant(owner, program, 1);
+}
+
+static void lighting_fragment_variant(em_programs *p, GLuint program, int variant)
+{
+    shading_uniforms(program, &p->lighting_fragment_shading[variant]);
+    p->lighting_fragment_background[variant] = uniform(program, "u_background");
 }
 
 static void locate_lighting_fragment(void *owner, GLuint program)
 {
-    em_programs *p = owner;
-    shading_uniforms(program, &p->lighting_fragment_shading);
-    p->lighting_fragment_background = uniform(program, "u_background");
-    p->lighting_fragment_ao_half = uniform(program, "u_ao_half");
+    lighting_fragment_variant(owner, program, 0);
+}
+
+static void locate_lighting_fragment_half_ao(void *owner, GLuint program)
+{
+    lighting_fragment_variant(owner, program, 1);
 }
 
 static void locate_resolve(void *owner, GLuint program)
@@ -173,10 +197,16 @@ static const em_program_def PROGRAMS[EM_PROGRAM_COUNT] = {
     [EM_PROGRAM_FLAT] = {AT(flat), "flat.vert.glsl", "flat.frag.glsl", NULL, locate_flat},
     [EM_PROGRAM_SSAO] = {AT(ssao), SCREEN, "ssao.frag.glsl", GBUFFER_LIBRARY, locate_ssao},
     [EM_PROGRAM_BLUR] = {AT(blur), SCREEN, "blur.frag.glsl", NULL, NULL},
-    [EM_PROGRAM_LIGHTING] = {AT(lighting), NULL, "lighting.comp.glsl", LIGHTING_LIBRARIES,
+    [EM_PROGRAM_LIGHTING] = {AT(lighting[0]), NULL, "lighting.comp.glsl", LIGHTING_LIBRARIES,
                              locate_lighting},
-    [EM_PROGRAM_LIGHTING_FRAGMENT] = {AT(lighting_fragment), SCREEN, "lighting.frag.glsl",
+    [EM_PROGRAM_LIGHTING_HALF_AO] = {AT(lighting[1]), NULL, "lighting.comp.glsl",
+                                     LIGHTING_HALF_AO_LIBRARIES, locate_lighting_half_ao},
+    [EM_PROGRAM_LIGHTING_FRAGMENT] = {AT(lighting_fragment[0]), SCREEN, "lighting.frag.glsl",
                                       BLOCK_LIGHTING_LIBRARIES, locate_lighting_fragment},
+    [EM_PROGRAM_LIGHTING_FRAGMENT_HALF_AO] = {AT(lighting_fragment[1]), SCREEN,
+                                              "lighting.frag.glsl",
+                                              BLOCK_LIGHTING_HALF_AO_LIBRARIES,
+                                              locate_lighting_fragment_half_ao},
     [EM_PROGRAM_RESOLVE] = {AT(resolve), SCREEN, "resolve.frag.glsl", NULL, locate_resolve},
     [EM_PROGRAM_FLOOR] = {AT(floor), SCREEN, "floor.frag.glsl", GBUFFER_LIBRARY, NULL},
     [EM_PROGRAM_BUFFER] = {AT(buffer), SCREEN, "buffer.frag.glsl", GBUFFER_LIBRARY,

@@ -53,7 +53,8 @@ GLuint em_program_need(em_program_book *book, void *owner, const em_program_def 
 
 typedef enum {
     EM_PROGRAM_GEOMETRY, EM_PROGRAM_GEOMETRY_IDS, EM_PROGRAM_BACK_DEPTH, EM_PROGRAM_FORWARD, EM_PROGRAM_FLAT, EM_PROGRAM_SSAO, EM_PROGRAM_BLUR,
-    EM_PROGRAM_LIGHTING, EM_PROGRAM_LIGHTING_FRAGMENT, EM_PROGRAM_RESOLVE, EM_PROGRAM_FLOOR,
+    EM_PROGRAM_LIGHTING, EM_PROGRAM_LIGHTING_HALF_AO, EM_PROGRAM_LIGHTING_FRAGMENT,
+    EM_PROGRAM_LIGHTING_FRAGMENT_HALF_AO, EM_PROGRAM_RESOLVE, EM_PROGRAM_FLOOR,
     EM_PROGRAM_BUFFER, EM_PROGRAM_COUNT
 } em_program_id;
 
@@ -78,13 +79,16 @@ typedef struct {
 
     GLuint blur;
 
-    GLuint lighting; /* compute: tiled */
-    em_shading_uniforms lighting_shading;
-    GLint lighting_background, lighting_cull, lighting_ao_half;
+    /* Each lighting program in two variants: [0] reads the full-size AO term, [1]
+     * upsamples the half-size one (shaders/ao_term.glsl, EM_AO_HALF): a uniform branch
+     * would cost the full-size frames the upsample too (demo lighting 49 -> 57 ms). */
+    GLuint lighting[2]; /* compute: tiled */
+    em_shading_uniforms lighting_shading[2];
+    GLint lighting_background[2], lighting_cull[2];
 
-    GLuint lighting_fragment; /* full screen: few lights, in a uniform block */
-    em_shading_uniforms lighting_fragment_shading;
-    GLint lighting_fragment_background, lighting_fragment_ao_half;
+    GLuint lighting_fragment[2]; /* full screen: few lights, in a uniform block */
+    em_shading_uniforms lighting_fragment_shading[2];
+    GLint lighting_fragment_background[2];
 
     GLuint flat;
     GLint flat_model, flat_view_projection, flat_color;
