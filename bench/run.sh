@@ -7,8 +7,8 @@
 #   (b) frame time writing PNG files / render-only (wall time of 20 frames each)
 #   (c) 1024 lights / 1 light (bench/lights.txt, --light-cutoff 0.004)
 #   (d) resident memory after 1000 frames / after 10
-#   (e) the AO passes (AO + blur or denoise, and the lighting pass's time over its time
-#       with --ssao off: the upsample at half size; --timings-sync) of --ao gtao / of the
+#   (e) the AO's cost (the frame's time over its time with --ssao off, --timings-sync)
+#       of --ao gtao / of the
 #       16-sample --ao hemisphere, on the demo, at full resolution; and
 #       (e2) gtao at --ssao-resolution half / the 16-sample hemisphere at full (issue 13's
 #       cost target), (e3) hemisphere half / hemisphere full (issue 12)
@@ -168,8 +168,10 @@ line_d() {
 }
 
 # ms of the AO of 9 demo frames, --ao $1 --ssao-resolution $2 (default full): the median
-# AO pass + the median blur pass + what the lighting pass takes over its median with
-# --ssao off (at half size the lighting pass upsamples the term as it reads it)
+# frame over the median frame with --ssao off (the AO passes, and at half size the
+# upsample the lighting pass does as it reads the term; the lighting pass alone was not
+# a fair baseline: it reads the AO target, and took 14 ms more with AO on at full size
+# though its program was the same)
 ao_ms() {
     csv="$work/ao-$1-${2:-full}.csv"
     "$EMERALD" render scenes/demo.txt -q -s $SIZE -f 0-8 --no-write --timings-sync \
@@ -179,9 +181,8 @@ ao_ms() {
         "$EMERALD" render scenes/demo.txt -q -s $SIZE -f 0-8 --no-write --timings-sync \
             --ssao off --timings "$work/ao-off.csv" -o "$work/ao/f_#.png"
     fi
-    awk -v a="$(median "$csv" ssao_ms)" -v b="$(median "$csv" blur_ms)" \
-        -v c="$(median "$csv" lighting_ms)" -v d="$(median "$work/ao-off.csv" lighting_ms)" \
-        'BEGIN { printf "%.1f", a + b + c - d }'
+    awk -v a="$(median "$csv" total_ms)" -v b="$(median "$work/ao-off.csv" total_ms)" \
+        'BEGIN { printf "%.1f", a - b }'
 }
 
 # (g): the median lighting_ms of a scene's frames for each of two --lighting paths, the

@@ -14,8 +14,9 @@ in vec2 v_uv;
 layout(location = 0) out vec2 out_occlusion;
 
 uniform float u_radius;
+#ifdef GTAO_BACK_FACES // at full size (ao_pass.c); at half the thickness is assumed
 layout(binding = EM_UNIT_BACK_DEPTH) uniform sampler2D u_back_depth; // back_depth.frag
-uniform bool u_back_faces; // u_back_depth drawn: at full size; at half, thickness assumed
+#endif
 uniform float u_pixel_scale; // pixels per world unit at view depth 1
 uniform int u_scale;  // 1, or 2 at half size: a fragment stands for G-buffer texel 2 x its own
 
@@ -85,7 +86,11 @@ float horizon_cos(vec2 at, vec3 ray, float facing, Pixel px, float low)
         vec3 r = ray * inversesqrt(dot(ray, ray));
         float b = dot(delta, r), c = dist_squared - radius_squared;
         float entry = -b - sqrt(max(b * b - c, 0.0));
-        float back = u_back_faces ? texelFetch(u_back_depth, texel_at, 0).r : 0.0;
+#ifdef GTAO_BACK_FACES
+        float back = texelFetch(u_back_depth, texel_at, 0).r;
+#else
+        float back = 0.0; // none drawn
+#endif
         bool measured = back > texel_depth;
         float thickness = measured ? (back - texel_depth) * length(ray) : GTAO_THICKNESS * u_radius;
         if (b >= 0.0 || b * b < c || entry > thickness)

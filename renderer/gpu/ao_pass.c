@@ -43,13 +43,21 @@ static int create_targets(em_ao_pass *pass, int width, int height, em_error *err
 
 /* ---------------------------------------------------------------- programs */
 
+static void locate_gtao_variant(em_ao_pass *pass, GLuint program, int variant)
+{
+    pass->gtao_radius[variant] = glGetUniformLocation(program, "u_radius");
+    pass->gtao_pixel_scale[variant] = glGetUniformLocation(program, "u_pixel_scale");
+    pass->gtao_scale[variant] = glGetUniformLocation(program, "u_scale");
+}
+
 static void locate_gtao(void *owner, GLuint program)
 {
-    em_ao_pass *pass = owner;
-    pass->gtao_radius = glGetUniformLocation(program, "u_radius");
-    pass->gtao_pixel_scale = glGetUniformLocation(program, "u_pixel_scale");
-    pass->gtao_scale = glGetUniformLocation(program, "u_scale");
-    pass->gtao_back_faces = glGetUniformLocation(program, "u_back_faces");
+    locate_gtao_variant(owner, program, 0);
+}
+
+static void locate_gtao_back_faces(void *owner, GLuint program)
+{
+    locate_gtao_variant(owner, program, 1);
 }
 
 static void locate_denoise(void *owner, GLuint program)
@@ -60,8 +68,14 @@ static void locate_denoise(void *owner, GLuint program)
 }
 
 /* Each built the first time a frame uses it (programs.h). */
-static const em_program_def GTAO = {offsetof(em_ao_pass, gtao), "fullscreen.vert.glsl",
-                                    "gtao.frag.glsl", GBUFFER_LIBRARY, locate_gtao};
+static const char *const BACK_FACES_LIBRARIES[] = {"#define GTAO_BACK_FACES\n", "gbuffer.glsl",
+                                                   NULL};
+static const em_program_def GTAO[2] = {
+    {offsetof(em_ao_pass, gtao[0]), "fullscreen.vert.glsl", "gtao.frag.glsl", GBUFFER_LIBRARY,
+     locate_gtao},
+    {offsetof(em_ao_pass, gtao[1]), "fullscreen.vert.glsl", "gtao.frag.glsl",
+     BACK_FACES_LIBRARIES, locate_gtao_back_faces},
+};
 static const em_program_def DENOISE = {offsetof(em_ao_pass, denoise), "fullscreen.vert.glsl",
                                        "ao_denoise.frag.glsl", GBUFFER_LIBRARY, locate_denoise};
 static const em_program_def UPSAMPLE = {offsetof(em_ao_pass, upsample), "fullscreen.vert.glsl",
@@ -85,7 +99,8 @@ int em_ao_pass_create(em_ao_pass *pass, int width, int height, em_program_book *
 
 void em_ao_pass_destroy(em_ao_pass *pass)
 {
-    glDeleteProgram(pass->gtao);
+    glDeleteProgram(pass->gtao[0]);
+    glDeleteProgram(pass->gtao[1]);
     glDeleteProgram(pass->denoise);
     glDeleteProgram(pass->upsample);
     destroy_target(&pass->between);
@@ -135,16 +150,16 @@ em_ao_target em_ao_pass_back_target(em_ao_pass *pass)
 void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
                      float radius, bool half)
 {
-    if (!use(pass, &GTAO))
+    int v = !half; /* the back faces at full size */
+    if (!use(pass, &GTAO[v]))
         return;
-    glUniform1f(pass->gtao_radius, radius);
+    glUniform1f(pass->gtao_radius[v], radius);
     /* pixels per world unit at view depth 1, in G-buffer pixels at either size */
-    glUniform1f(pass->gtao_pixel_scale, camera->projection[1][1] * 0.5f * (float)t->height);
-    glUniform1i(pass->gtao_scale, half ? 2 : 1);
+    glUniform1f(pass->gtao_pixel_scale[v], camera->projection[1][1] * 0.5f * (float)t->height);
+    glUniform1i(pass->gtao_scale[v], half ? 2 : 1);
     glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
-    glUniform1i(pass->gtao_back_faces, !half);
-    if (!half)
+    if (v)
         glBindTextureUnit(EM_UNIT_BACK_DEPTH, em_ao_pass_back_target(pass).texture);
     draw_fullscreen(t, em_ao_pass_output(pass, t, half));
 }

@@ -39,8 +39,11 @@ typedef struct {
 } em_ao_target;
 
 typedef struct {
-    GLuint gtao;
-    GLint gtao_radius, gtao_pixel_scale, gtao_scale;
+    /* [0] half size, thickness assumed; [1] full size, thickness from the back faces
+     * (GTAO_BACK_FACES): a uniform branch would cost the half-size pass the back faces'
+     * fetches too */
+    GLuint gtao[2];
+    GLint gtao_radius[2], gtao_pixel_scale[2], gtao_scale[2];
     GLuint denoise;
     GLint denoise_step, denoise_scale;
     GLuint upsample;
@@ -51,7 +54,6 @@ typedef struct {
     em_ao_target back;         /* R32F back-face view depth at full size (made on first
                                   use, with its depth buffer) */
     GLuint back_depth_buffer;
-    GLint gtao_back_faces;
     em_program_book *book;     /* where building its programs is accounted */
 } em_ao_pass;
 
