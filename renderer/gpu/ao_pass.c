@@ -43,21 +43,13 @@ static int create_targets(em_ao_pass *pass, int width, int height, em_error *err
 
 /* ---------------------------------------------------------------- programs */
 
-static void locate_gtao_variant(em_ao_pass *pass, GLuint program, int variant)
-{
-    pass->gtao_radius[variant] = glGetUniformLocation(program, "u_radius");
-    pass->gtao_pixel_scale[variant] = glGetUniformLocation(program, "u_pixel_scale");
-    pass->gtao_scale[variant] = glGetUniformLocation(program, "u_scale");
-}
-
 static void locate_gtao(void *owner, GLuint program)
 {
-    locate_gtao_variant(owner, program, 0);
-}
-
-static void locate_gtao_back_faces(void *owner, GLuint program)
-{
-    locate_gtao_variant(owner, program, 1);
+    em_ao_pass *pass = owner;
+    int v = em_program_variant(pass->gtao, program);
+    pass->gtao_radius[v] = glGetUniformLocation(program, "u_radius");
+    pass->gtao_pixel_scale[v] = glGetUniformLocation(program, "u_pixel_scale");
+    pass->gtao_scale[v] = glGetUniformLocation(program, "u_scale");
 }
 
 static void locate_denoise(void *owner, GLuint program)
@@ -74,7 +66,7 @@ static const em_program_def GTAO[2] = {
     {offsetof(em_ao_pass, gtao[0]), "fullscreen.vert.glsl", "gtao.frag.glsl", GBUFFER_LIBRARY,
      locate_gtao},
     {offsetof(em_ao_pass, gtao[1]), "fullscreen.vert.glsl", "gtao.frag.glsl",
-     BACK_FACES_LIBRARIES, locate_gtao_back_faces},
+     BACK_FACES_LIBRARIES, locate_gtao},
 };
 static const em_program_def DENOISE = {offsetof(em_ao_pass, denoise), "fullscreen.vert.glsl",
                                        "ao_denoise.frag.glsl", GBUFFER_LIBRARY, locate_denoise};

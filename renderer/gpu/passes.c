@@ -202,9 +202,7 @@ static void geometry_pass(em_pipeline *p, const em_pass_inputs *in)
         glClearBufferfv(GL_COLOR, 4, ZERO);
     }
     em_programs_use(&p->programs, in->need_ids ? EM_PROGRAM_GEOMETRY_IDS : EM_PROGRAM_GEOMETRY);
-    draw_lit_meshes(p, in->need_ids ? &p->programs.geometry_ids_material
-                                    : &p->programs.geometry_material,
-                    in->assets, in->state);
+    draw_lit_meshes(p, &p->programs.geometry_material[in->need_ids], in->assets, in->state);
 }
 
 /* The benchmark's floor: a full-screen pass into the G-buffer targets. */
@@ -245,15 +243,7 @@ static bool ao_half(const em_frame_params *params)
  * size has it. */
 static void back_depth_pass(em_pipeline *p, const em_pass_inputs *in)
 {
-    static const float far_depth = 1.0f;
-    em_ao_target back = em_ao_pass_back_target(&p->ao_pass);
-    glBindFramebuffer(GL_FRAMEBUFFER, back.fbo);
-    glViewport(0, 0, back.width, back.height);
-    glDepthMask(GL_TRUE);
-    glClearBufferfv(GL_COLOR, 0, ZERO);
-    glClearBufferfv(GL_DEPTH, 0, &far_depth);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
+    begin_surface_pass(p, em_ao_pass_back_target(&p->ao_pass).fbo, 1, ZERO); /* full size */
     glEnable(GL_CULL_FACE);
     glCullFace(GL_FRONT);
     em_programs_use(&p->programs, EM_PROGRAM_BACK_DEPTH);

@@ -81,9 +81,15 @@ static void shading_uniforms(GLuint program, em_shading_uniforms *u)
 
 /* ---------------------------------------------------------------- look-ups */
 
+int em_program_variant(const GLuint slots[2], GLuint program)
+{
+    return program == slots[1];
+}
+
 static void locate_geometry(void *owner, GLuint program)
 {
-    material_uniforms(program, &((em_programs *)owner)->geometry_material);
+    em_programs *p = owner;
+    material_uniforms(program, &p->geometry_material[em_program_variant(p->geometry, program)]);
 }
 
 static void locate_back_depth(void *owner, GLuint program)
@@ -91,10 +97,6 @@ static void locate_back_depth(void *owner, GLuint program)
     material_uniforms(program, &((em_programs *)owner)->back_depth_material);
 }
 
-static void locate_geometry_ids(void *owner, GLuint program)
-{
-    material_uniforms(program, &((em_programs *)owner)->geometry_ids_material);
-}
 
 static void locate_forward(void *owner, GLuint program)
 {
@@ -122,37 +124,21 @@ static void locate_ssao(void *owner, GLuint program)
     p->ssao_scale = uniform(program, "u_scale");
 }
 
-static void lighting_variant(em_programs *p, GLuint program, int variant)
-{
-    shading_uniforms(program, &p->lighting_shading[variant]);
-    p->lighting_background[variant] = uniform(program, "u_background");
-    p->lighting_cull[variant] = uniform(program, "u_cull");
-}
-
 static void locate_lighting(void *owner, GLuint program)
 {
-    lighting_variant(owner, program, 0);
-}
-
-static void locate_lighting_half_ao(void *owner, GLuint program)
-{
-    lighting_variant(owner, program, 1);
-}
-
-static void lighting_fragment_variant(em_programs *p, GLuint program, int variant)
-{
-    shading_uniforms(program, &p->lighting_fragment_shading[variant]);
-    p->lighting_fragment_background[variant] = uniform(program, "u_background");
+    em_programs *p = owner;
+    int v = em_program_variant(p->lighting, program);
+    shading_uniforms(program, &p->lighting_shading[v]);
+    p->lighting_background[v] = uniform(program, "u_background");
+    p->lighting_cull[v] = uniform(program, "u_cull");
 }
 
 static void locate_lighting_fragment(void *owner, GLuint program)
 {
-    lighting_fragment_variant(owner, program, 0);
-}
-
-static void locate_lighting_fragment_half_ao(void *owner, GLuint program)
-{
-    lighting_fragment_variant(owner, program, 1);
+    em_programs *p = owner;
+    int v = em_program_variant(p->lighting_fragment, program);
+    shading_uniforms(program, &p->lighting_fragment_shading[v]);
+    p->lighting_fragment_background[v] = uniform(program, "u_background");
 }
 
 static void locate_resolve(void *owner, GLuint program)
@@ -186,10 +172,10 @@ static void locate_buffer(void *owner, GLuint program)
 #define AT(field) offsetof(em_programs, field)
 
 static const em_program_def PROGRAMS[EM_PROGRAM_COUNT] = {
-    [EM_PROGRAM_GEOMETRY] = {AT(geometry), "geometry.vert.glsl", "geometry.frag.glsl",
+    [EM_PROGRAM_GEOMETRY] = {AT(geometry[0]), "geometry.vert.glsl", "geometry.frag.glsl",
                              GEOMETRY_LIBRARIES, locate_geometry},
-    [EM_PROGRAM_GEOMETRY_IDS] = {AT(geometry_ids), "geometry.vert.glsl", "geometry.frag.glsl",
-                                 GEOMETRY_IDS_LIBRARIES, locate_geometry_ids},
+    [EM_PROGRAM_GEOMETRY_IDS] = {AT(geometry[1]), "geometry.vert.glsl", "geometry.frag.glsl",
+                                 GEOMETRY_IDS_LIBRARIES, locate_geometry},
     [EM_PROGRAM_BACK_DEPTH] = {AT(back_depth), "geometry.vert.glsl", "back_depth.frag.glsl",
                                GEOMETRY_LIBRARIES, locate_back_depth},
     [EM_PROGRAM_FORWARD] = {AT(forward), "geometry.vert.glsl", "forward.frag.glsl",
@@ -200,13 +186,13 @@ static const em_program_def PROGRAMS[EM_PROGRAM_COUNT] = {
     [EM_PROGRAM_LIGHTING] = {AT(lighting[0]), NULL, "lighting.comp.glsl", LIGHTING_LIBRARIES,
                              locate_lighting},
     [EM_PROGRAM_LIGHTING_HALF_AO] = {AT(lighting[1]), NULL, "lighting.comp.glsl",
-                                     LIGHTING_HALF_AO_LIBRARIES, locate_lighting_half_ao},
+                                     LIGHTING_HALF_AO_LIBRARIES, locate_lighting},
     [EM_PROGRAM_LIGHTING_FRAGMENT] = {AT(lighting_fragment[0]), SCREEN, "lighting.frag.glsl",
                                       BLOCK_LIGHTING_LIBRARIES, locate_lighting_fragment},
     [EM_PROGRAM_LIGHTING_FRAGMENT_HALF_AO] = {AT(lighting_fragment[1]), SCREEN,
                                               "lighting.frag.glsl",
                                               BLOCK_LIGHTING_HALF_AO_LIBRARIES,
-                                              locate_lighting_fragment_half_ao},
+                                              locate_lighting_fragment},
     [EM_PROGRAM_RESOLVE] = {AT(resolve), SCREEN, "resolve.frag.glsl", NULL, locate_resolve},
     [EM_PROGRAM_FLOOR] = {AT(floor), SCREEN, "floor.frag.glsl", GBUFFER_LIBRARY, NULL},
     [EM_PROGRAM_BUFFER] = {AT(buffer), SCREEN, "buffer.frag.glsl", GBUFFER_LIBRARY,
@@ -224,7 +210,7 @@ GLuint em_program_need(em_program_book *book, void *owner, const em_program_def 
     em_error err = {0};
     *program = def->vertex ? em_gl_program(def->vertex, def->fragment, def->libraries, &err)
                            : em_gl_compute_program(def->fragment, def->libraries, &err);
-    if (*program && def->locate)
+    if (*program && def->locate) /* after the slot is set: em_program_variant reads it */
         def->locate(owner, *program);
     if (book->built++ == 0)
         book->first_start = start;

@@ -50,6 +50,9 @@ typedef struct {
 /* Builds def's program into owner unless it is there (or failed before); the time and
  * a failure go to book. Returns the program, 0 on a failure. */
 GLuint em_program_need(em_program_book *book, void *owner, const em_program_def *def);
+/* For a look-up shared by a program's two variants, held in slots[0] and slots[1]: which
+ * one `program` is (em_program_need puts it in its slot before the look-up). */
+int em_program_variant(const GLuint slots[2], GLuint program);
 
 typedef enum {
     EM_PROGRAM_GEOMETRY, EM_PROGRAM_GEOMETRY_IDS, EM_PROGRAM_BACK_DEPTH, EM_PROGRAM_FORWARD, EM_PROGRAM_FLAT, EM_PROGRAM_SSAO, EM_PROGRAM_BLUR,
@@ -62,10 +65,9 @@ typedef struct {
     em_program_book book;
     bool tried[EM_PROGRAM_COUNT];
 
-    GLuint geometry;
-    em_material_uniforms geometry_material;
-    GLuint geometry_ids; /* the same, writing the id and motion targets too */
-    em_material_uniforms geometry_ids_material;
+    /* [1]: the same, writing the id and motion targets too (EM_GEOMETRY_IDS) */
+    GLuint geometry[2];
+    em_material_uniforms geometry_material[2];
     GLuint back_depth; /* GTAO's back faces (shaders/back_depth.frag.glsl) */
     em_material_uniforms back_depth_material;
 
