@@ -93,7 +93,7 @@ static void print_material(FILE *out, const em_assets *assets, int index, const 
     fprintf(out, ", %s", alpha[m->alpha_source]);
     if (m->alpha_source != EM_ALPHA_NONE)
         fprintf(out, " under %g", m->alpha_cutoff);
-    fprintf(out, "\n");
+    fprintf(out, ", %s\n", m->double_sided ? "double-sided" : "single-sided");
     print_map(out, assets, "diffuse", m->diffuse_image);
     print_map(out, assets, "specular", m->specular_image);
     print_map(out, assets, "normal", m->normal_image);

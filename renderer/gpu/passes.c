@@ -38,12 +38,18 @@ static void set_file_material(const em_pipeline *p, const em_material_uniforms *
     }
 }
 
+/* A mesh's material, or the defaults for a mesh without one. */
+static const em_material *material_of(const em_model *model, int material_index,
+                                      const em_material *default_material)
+{
+    return material_index >= 0 ? &model->materials[material_index] : default_material;
+}
+
 static void set_material(const em_pipeline *p, const em_material_uniforms *u,
                          const em_model *model, int material_index)
 {
     const em_material default_material = em_material_default();
-    const em_material *m =
-        material_index >= 0 ? &model->materials[material_index] : &default_material;
+    const em_material *m = material_of(model, material_index, &default_material);
     glUniform1i(u->has_diffuse_map, m->diffuse_image != EM_NO_IMAGE);
     glUniform1i(u->has_specular_map, m->specular_image != EM_NO_IMAGE);
     glUniform1i(u->has_normal_map, m->normal_image != EM_NO_IMAGE);
@@ -68,10 +74,38 @@ static void draw_mesh(const em_pipeline *p, int model_index, int mesh_index)
                              mesh->base_vertex);
 }
 
-/* Draws every visible lit mesh with the bound program (geometry or forward). */
-static void draw_lit_meshes(const em_pipeline *p, const em_material_uniforms *u,
-                            const em_assets *assets, const em_frame_state *state)
+/* Which faces of a mesh are drawn: those its material has (a single-sided glTF material
+ * loses its back faces), or the back faces only (GTAO's back-face pass, whose caller
+ * culls the front faces). */
+typedef enum { FACES_OF_MATERIAL, FACES_AS_SET } face_rule;
+
+/* Turns back-face culling on or off for the next mesh; *culling remembers the state
+ * (-1 before the first mesh) so that a run of like meshes changes nothing. */
+static void cull_back_faces(int *culling, bool cull)
 {
+    if (*culling == (int)cull)
+        return;
+    if (cull)
+        glEnable(GL_CULL_FACE);
+    else
+        glDisable(GL_CULL_FACE);
+    *culling = cull;
+}
+
+static void set_faces(face_rule faces, const em_model *model, int material_index,
+                      int *culling)
+{
+    const em_material default_material = em_material_default();
+    if (faces == FACES_OF_MATERIAL)
+        cull_back_faces(culling, !material_of(model, material_index, &default_material)->double_sided);
+}
+
+/* Draws every visible lit mesh with the bound program (geometry, forward or back faces). */
+static void draw_lit_meshes(const em_pipeline *p, const em_material_uniforms *u,
+                            const em_assets *assets, const em_frame_state *state,
+                            face_rule faces)
+{
+    int culling = -1;
     glUniformMatrix4fv(u->view_projection, 1, GL_FALSE, (const float *)state->camera.view_projection);
     glUniformMatrix4fv(u->next_view_projection, 1, GL_FALSE,
                        (const float *)state->next_view_projection);
@@ -94,8 +128,11 @@ static void draw_lit_meshes(const em_pipeline *p, const em_material_uniforms *u,
                      em_id_mesh(&state->ids, assets, item.instance, item.mesh),
                      em_id_material(&state->ids, assets, item.instance, item.mesh));
         set_material(p, u, model, model->meshes[item.mesh].material);
+        set_faces(faces, model, model->meshes[item.mesh].material, &culling);
         draw_mesh(p, model_index, item.mesh);
     }
+    if (faces == FACES_OF_MATERIAL)
+        cull_back_faces(&culling, false);
 }
 
 static void begin_surface_pass(const em_pipeline *p, GLuint fbo, int color_count,
@@ -111,6 +148,7 @@ static void begin_surface_pass(const em_pipeline *p, GLuint fbo, int color_count
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE); /* open meshes (planes, walls) are seen from both sides */
+    glCullFace(GL_BACK);
 }
 
 /* A full-screen pass over a target of width x height. */
@@ -202,7 +240,8 @@ static void geometry_pass(em_pipeline *p, const em_pass_inputs *in)
         glClearBufferfv(GL_COLOR, 4, ZERO);
     }
     em_programs_use(&p->programs, in->need_ids ? EM_PROGRAM_GEOMETRY_IDS : EM_PROGRAM_GEOMETRY);
-    draw_lit_meshes(p, &p->programs.geometry_material[in->need_ids], in->assets, in->state);
+    draw_lit_meshes(p, &p->programs.geometry_material[in->need_ids], in->assets, in->state,
+                    FACES_OF_MATERIAL);
 }
 
 /* The benchmark's floor: a full-screen pass into the G-buffer targets. */
@@ -247,8 +286,7 @@ static void back_depth_pass(em_pipeline *p, const em_pass_inputs *in)
     glEnable(GL_CULL_FACE);
     glCullFace(GL_FRONT);
     em_programs_use(&p->programs, EM_PROGRAM_BACK_DEPTH);
-    draw_lit_meshes(p, &p->programs.back_depth_material, in->assets, in->state);
-    glCullFace(GL_BACK);
+    draw_lit_meshes(p, &p->programs.back_depth_material, in->assets, in->state, FACES_AS_SET);
     glDisable(GL_CULL_FACE);
 }
 
@@ -434,7 +472,7 @@ static void forward_pass(em_pipeline *p, const em_pass_inputs *in)
     upload_lights(p, in->state);
     em_programs_use(&p->programs, EM_PROGRAM_FORWARD);
     set_shading(&p->programs.forward_shading, in->state, in->params);
-    draw_lit_meshes(p, &p->programs.forward_material, in->assets, in->state);
+    draw_lit_meshes(p, &p->programs.forward_material, in->assets, in->state, FACES_OF_MATERIAL);
 }
 
 /* A [flat] instance shows the colour of its first attached light, or white. */

@@ -487,10 +487,14 @@ static bool vertex_is_valid(const em_vertex *v)
 }
 
 /* Copies the triangles whose three corners are valid; returns the number of indices and
- * counts the triangles left out in *skipped. */
+ * counts the triangles left out in *skipped. mirrored: the node transform has a negative
+ * determinant, which turns the file's counter-clockwise front faces clockwise (glTF says
+ * so), so each triangle's corners are taken in the other order to keep them front. */
 static int copy_triangles(const struct aiMesh *source, const em_vertex *vertices,
-                          unsigned *indices, long *skipped)
+                          bool mirrored, unsigned *indices, long *skipped)
 {
+    static const int file_order[3] = {0, 1, 2}, reversed[3] = {0, 2, 1};
+    const int *corner = mirrored ? reversed : file_order;
     int count = 0;
     for (unsigned f = 0; f < source->mNumFaces; f++) {
         const struct aiFace *face = &source->mFaces[f];
@@ -505,7 +509,7 @@ static int copy_triangles(const struct aiMesh *source, const em_vertex *vertices
             continue;
         }
         for (int c = 0; c < 3; c++)
-            indices[count++] = face->mIndices[c];
+            indices[count++] = face->mIndices[corner[c]];
     }
     return count;
 }
@@ -529,7 +533,8 @@ static int convert_mesh(const struct aiMesh *source, const struct aiMatrix4x4 *t
     for (unsigned i = 0; i < source->mNumVertices; i++)
         fill_vertex(source, i, transform, &normal_matrix, &mesh->vertices[i]);
     mesh->vertex_count = (int)source->mNumVertices;
-    mesh->index_count = copy_triangles(source, mesh->vertices, mesh->indices, skipped);
+    bool mirrored = aiMatrix3Determinant(&normal_matrix) < 0;
+    mesh->index_count = copy_triangles(source, mesh->vertices, mirrored, mesh->indices, skipped);
     mesh->material = (int)source->mMaterialIndex;
     bounding_sphere(mesh, 1, mesh->bounds_center, &mesh->bounds_radius);
     return 0;

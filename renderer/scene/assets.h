@@ -76,6 +76,7 @@ typedef struct {
     int opacity_image;
     float opacity;            /* glTF base colour alpha factor */
     float alpha_cutoff;       /* surfaces with alpha under it are not drawn */
+    bool double_sided;        /* false: back faces are culled (glTF doubleSided false) */
     char name[64];            /* the file's, for emerald info */
 } em_material;
 

@@ -1,5 +1,5 @@
 /* material_rules: the numbers of a material read from the file (no textures): Ks, alpha
- * mode and cut-off, the glTF base colour factor, metallic and roughness factors and the
+ * mode and cut-off, glTF's doubleSided, the glTF base colour factor, metallic and roughness factors and the
  * emissive factor, with the defaults where a file says nothing. The rules, and where
  * they differ from the original, are in man/emerald.1 (MATERIALS). */
 #include "material_rules.h"
@@ -27,6 +27,7 @@ em_material em_material_default(void)
         .opacity_image = EM_NO_IMAGE,
         .opacity = 1.0f,
         .alpha_cutoff = 0.5f,
+        .double_sided = true,
     };
 }
 
@@ -88,6 +89,21 @@ static void read_alpha_mode(const struct aiMaterial *source, em_material *materi
     }
 }
 
+/* glTF's doubleSided: false (its default) culls back faces, as the glTF specification
+ * says. Only glTF materials (those with an alpha mode) are read: Assimp reports other
+ * formats' flag (Collada's, 3DS's) as false for models drawn with both sides where they
+ * were made, so those stay double-sided, as everything was in the original. */
+static void read_sidedness(const struct aiMaterial *source, em_material *material)
+{
+    struct aiString mode;
+    int two_sided = 1;
+    unsigned count = 1;
+    if (aiGetMaterialString(source, AI_MATKEY_GLTF_ALPHAMODE, &mode) == AI_SUCCESS &&
+        aiGetMaterialIntegerArray(source, AI_MATKEY_TWOSIDED, &two_sided, &count) == AI_SUCCESS &&
+        count == 1)
+        material->double_sided = two_sided != 0;
+}
+
 /* A material with a metallic factor is a metallic-roughness (glTF) one: the base colour
  * factor tints its texture, and the Phong terms come from metallic and roughness. */
 static void read_metallic_roughness(const struct aiMaterial *source, em_material *material)
@@ -132,6 +148,7 @@ void em_material_read_factors(const struct aiMaterial *source, em_material *mate
     read_shininess(source, material);
     read_specular(source, material);
     read_alpha_mode(source, material);
+    read_sidedness(source, material);
     read_metallic_roughness(source, material);
     read_emissive(source, material);
 }

@@ -12,8 +12,8 @@ is_exit 0 "info on a glTF model" -- "$EMERALD" info "$MODELS/lantern/Lantern.glt
 like "$OUT" '^meshes: 3$' "info MODEL: the lantern's 3 meshes"
 like "$OUT" '^triangles: 5394$' "info MODEL: the lantern's 5394 triangles"
 like "$OUT" '^materials: 2$' "info MODEL: its materials"
-like "$OUT" 'LanternPost_Mat: base colour .*metallic 1, roughness 1, emissive \(1, 1, 1\), opaque' \
-    "info MODEL: a material's factors"
+like "$OUT" 'LanternPost_Mat: base colour .*metallic 1, roughness 1, emissive \(1, 1, 1\), opaque, single-sided$' \
+    "info MODEL: a material's factors and sides"
 like "$OUT" '^      emissive: .*Lantern_emissive\.jpeg$' "info MODEL: a material's emissive map"
 like "$OUT" '^      normal: .*Lantern_normal\.jpeg$' "info MODEL: a material's normal map"
 like "$OUT" '^textures: 4 images, 0 missing$' "info MODEL: textures, none missing"
@@ -25,6 +25,8 @@ is_exit 0 "info on a model whose texture is missing" -- "$EMERALD" info "$tmp/ca
 like "$OUT" '^textures: 0 images, 1 missing$' "info MODEL: one texture missing"
 like "$OUT" '^  missing: .*duckCM\.tga$' "info MODEL: the missing texture's path"
 like "$OUT" 'blinn3: Kd \(1, 1, 1\), Ks 0, ' "info MODEL: duck.dae's Ks 0"
+like "$OUT" 'blinn3: .*, double-sided$' \
+    "info MODEL: a Collada material is drawn with both sides (Assimp says single-sided)"
 
 # ------------------------------------------------------------------ letter case
 cp "$MODELS/duck/duckCM.tga" "$tmp/case/DUCKcm.TGA"

@@ -200,8 +200,10 @@ static void test_obj_masks(void)
 /* ---------------------------------------------------------------- glTF */
 
 /* The quad of HALF_OBJ as glTF 2.0, buffer in half.bin: positions, normals, uvs (v up in
- * OBJ is v down in glTF: the texture's top row is v = 0), indices. */
-static void write_half_gltf_with(const char *material_json, const char *textures_json)
+ * OBJ is v down in glTF: the texture's top row is v = 0), indices; its one node is
+ * node_json. The quad's front face (counter-clockwise) faces +Z. */
+static void write_half_gltf_node(const char *node_json, const char *material_json,
+                                 const char *textures_json)
 {
     float positions[12] = {-2, -1, 0, 2, -1, 0, 2, 1, 0, -2, 1, 0};
     float normals[12] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
@@ -220,7 +222,7 @@ static void write_half_gltf_with(const char *material_json, const char *textures
     char json[4096];
     snprintf(json, sizeof json,
              "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
-             "\"nodes\":[{\"mesh\":0}],"
+             "\"nodes\":[%s],"
              "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0,\"NORMAL\":1,"
              "\"TEXCOORD_0\":2},\"indices\":3,\"material\":0}]}],"
              "\"materials\":[%s],"
@@ -236,8 +238,13 @@ static void write_half_gltf_with(const char *material_json, const char *textures
              "{\"bufferView\":1,\"componentType\":5126,\"count\":4,\"type\":\"VEC3\"},"
              "{\"bufferView\":2,\"componentType\":5126,\"count\":4,\"type\":\"VEC2\"},"
              "{\"bufferView\":3,\"componentType\":5123,\"count\":6,\"type\":\"SCALAR\"}]}",
-             material_json, textures_json);
+             node_json, material_json, textures_json);
     write_text_file(folder, "half.gltf", json);
+}
+
+static void write_half_gltf_with(const char *material_json, const char *textures_json)
+{
+    write_half_gltf_node("{\"mesh\":0}", material_json, textures_json);
 }
 
 /* ... with one texture, mask.png */
@@ -311,6 +318,50 @@ static void test_gltf_data_maps(void)
         TAP_NEAR(em_image_value(&image, "specular.Y", x, y), specular, 0.004,
                  "%s: metallic from blue, specular %.4f", materials[m][1], specular);
         em_image_free(&image);
+    }
+}
+
+/* glTF's doubleSided: a single-sided quad (the default) seen from behind is not drawn,
+ * a double-sided one is, and so is an OBJ quad (the original drew every back face). A
+ * node scaled by -1 along x turns the corners clockwise, which glTF says keeps the face
+ * in front: seen from +Z the mirrored quad is drawn, and from behind it is not. */
+static void test_gltf_sides(void)
+{
+    static const struct {
+        const char *node, *material, *model, *what;
+        float camera_z;
+        double coverage;
+    } cases[] = {
+        {"{\"mesh\":0}", "{}", "half.gltf", "single-sided glTF quad, from the front", 10, 1},
+        {"{\"mesh\":0}", "{}", "half.gltf", "single-sided glTF quad, from behind", -10, 0},
+        {"{\"mesh\":0}", "{\"doubleSided\":true}", "half.gltf",
+         "double-sided glTF quad, from behind", -10, 1},
+        {"{\"mesh\":0,\"scale\":[-1,1,1]}", "{}", "half.gltf",
+         "mirrored single-sided glTF quad, from the front", 10, 1},
+        {"{\"mesh\":0,\"scale\":[-1,1,1]}", "{}", "half.gltf",
+         "mirrored single-sided glTF quad, from behind", -10, 0},
+        {NULL, NULL, "sides.obj", "OBJ quad, from behind", -10, 1},
+    };
+    write_half_obj("sides.obj", "sides.mtl", "newmtl surface\nKd 0.5 0.5 0.5\n");
+    static const char *const modes[2] = {"--aov albedo", "--mode forward"};
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        if (cases[c].node)
+            write_half_gltf_node(cases[c].node, cases[c].material, "\"images\":[]");
+        char scene[512];
+        snprintf(scene, sizeof scene,
+                 "[camera]\nposition 0 0 %g\nlook_at 0 0 0\n[lights]\n0 0 6 | 0.8 0.8 0.8\n"
+                 "[models]\n%s 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n",
+                 (double)cases[c].camera_z, cases[c].model);
+        write_text_file(folder, "sides.txt", scene);
+        for (int m = 0; m < 2; m++) {
+            em_image image;
+            TAP_OK(render_exr("sides.txt", modes[m], "sides.exr", &image) == 0, "%s renders (%s)",
+                   cases[c].what, modes[m]);
+            TAP_NEAR(em_image_value(&image, "A", WIDTH / 2, HEIGHT / 2), cases[c].coverage, 1e-3,
+                     "%s: %s (%s)", cases[c].what, cases[c].coverage > 0 ? "drawn" : "culled",
+                     modes[m]);
+            em_image_free(&image);
+        }
     }
 }
 
@@ -394,6 +445,7 @@ int main(void)
     test_obj_masks();
     test_gltf_material();
     test_gltf_data_maps();
+    test_gltf_sides();
     test_obj_factors();
     test_model_tonemap();
     remove_temp_folder(folder);
