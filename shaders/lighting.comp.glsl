@@ -8,6 +8,7 @@
 layout(local_size_x = EM_LIGHT_TILE_SIZE, local_size_y = EM_LIGHT_TILE_SIZE) in;
 
 layout(binding = EM_UNIT_ALBEDO) uniform sampler2D g_albedo_specular;
+// 1 x 1 (0, 0, 0, 1) where no material emits (gpu/pipeline.h): every pixel reads that
 layout(binding = EM_UNIT_EMISSION) uniform sampler2D g_emission_occlusion;
 layout(rgba16f, binding = 0) uniform writeonly image2D u_output;
 
@@ -74,7 +75,8 @@ void main()
     EmGeometry g = em_gbuffer_geometry(covered ? pixel : ivec2(0));
 
     vec4 albedo_specular = covered ? texelFetch(g_albedo_specular, pixel, 0) : vec4(0.0);
-    vec4 emission_occlusion = covered ? texelFetch(g_emission_occlusion, pixel, 0) : vec4(0.0, 0.0, 0.0, 1.0);
+    ivec2 emission_size = textureSize(g_emission_occlusion, 0);
+    vec4 emission_occlusion = covered ? texelFetch(g_emission_occlusion, min(pixel, emission_size - 1), 0) : vec4(0.0, 0.0, 0.0, 1.0);
     float occlusion = covered ? em_ao_term(pixel, g) * emission_occlusion.a : 1.0;
     vec3 view_direction = normalize(u_camera_position - g.position);
     vec3 color = covered ? em_ambient(albedo_specular.rgb, occlusion) : u_background;

@@ -71,9 +71,13 @@ static const char *image_name(const em_assets *assets, int image)
 static void print_map(FILE *out, const em_assets *assets, const char *what, int image)
 {
     const char *name = image_name(assets, image);
-    if (name)
-        fprintf(out, "      %s: %s%s\n", what, name,
-               assets->images[image].has_alpha ? " (has alpha)" : "");
+    if (!name)
+        return;
+    fprintf(out, "      %s: %s%s", what, name, assets->images[image].has_alpha ? " (has alpha)" : "");
+    int same_as = assets->images[image].same_as;
+    if (same_as != EM_NO_IMAGE) /* stored once (scene/assets.c) */
+        fprintf(out, " (the same pixels as %s)", assets->images[same_as].name);
+    fprintf(out, "\n");
 }
 
 static void print_material(FILE *out, const em_assets *assets, int index, const em_material *m)
@@ -133,8 +137,13 @@ void em_model_describe(const em_assets *assets, FILE *out)
     fprintf(out, "materials: %d\n", model->material_count);
     for (int i = 0; i < model->material_count; i++)
         print_material(out, assets, i, &model->materials[i]);
-    fprintf(out, "textures: %d images, %d missing\n", assets->image_count,
-            assets->missing_texture_count);
+    int repeats = 0;
+    for (int i = 0; i < assets->image_count; i++)
+        repeats += assets->images[i].same_as != EM_NO_IMAGE;
+    fprintf(out, "textures: %d images", assets->image_count);
+    if (repeats > 0)
+        fprintf(out, " (%d with the same pixels as another, stored once)", repeats);
+    fprintf(out, ", %d missing\n", assets->missing_texture_count);
     for (int i = 0; i < assets->missing_texture_count; i++)
         fprintf(out, "  missing: %s\n", assets->missing_textures[i]);
     print_bounds(out, model);

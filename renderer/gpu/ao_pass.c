@@ -30,9 +30,10 @@ static void destroy_target(em_ao_target *t)
 static int create_targets(em_ao_pass *pass, int width, int height, em_error *err)
 {
     int low_width = (width + 1) / 2, low_height = (height + 1) / 2;
+    pass->width = width;
+    pass->height = height;
     /* the upsample reads AO and view depth from the low targets (ao_upsample.frag) */
-    if (create_target(&pass->between, GL_R16F, width, height, "AO denoise", err) ||
-        create_target(&pass->low, GL_RG32F, low_width, low_height, "half-size AO", err) ||
+    if (create_target(&pass->low, GL_RG32F, low_width, low_height, "half-size AO", err) ||
         create_target(&pass->low_between, GL_R16F, low_width, low_height,
                       "half-size AO denoise", err) ||
         create_target(&pass->low_denoised, GL_RG32F, low_width, low_height,
@@ -124,19 +125,34 @@ em_ao_target em_ao_pass_output(const em_ao_pass *pass, const em_ao_targets *t, b
     return half ? pass->low : (em_ao_target){t->raw_fbo, t->raw_texture, t->width, t->height};
 }
 
+/* A target of a format GL 4.5 requires to be renderable (its framebuffer is complete). */
+static void make_full_size_target(em_ao_target *t, const em_ao_pass *pass, GLenum format)
+{
+    t->width = pass->width;
+    t->height = pass->height;
+    t->texture = em_gl_texture(format, t->width, t->height);
+    glCreateFramebuffers(1, &t->fbo);
+    glNamedFramebufferTexture(t->fbo, GL_COLOR_ATTACHMENT0, t->texture, 0);
+}
+
 em_ao_target em_ao_pass_back_target(em_ao_pass *pass)
 {
     em_ao_target *back = &pass->back;
     if (back->fbo)
         return *back;
-    back->width = pass->between.width; /* full size */
-    back->height = pass->between.height;
-    back->texture = em_gl_texture(GL_R32F, back->width, back->height);
+    make_full_size_target(back, pass, GL_R32F);
     pass->back_depth_buffer = em_gl_texture(GL_DEPTH_COMPONENT32F, back->width, back->height);
-    glCreateFramebuffers(1, &back->fbo);
-    glNamedFramebufferTexture(back->fbo, GL_COLOR_ATTACHMENT0, back->texture, 0);
     glNamedFramebufferTexture(back->fbo, GL_DEPTH_ATTACHMENT, pass->back_depth_buffer, 0);
     return *back;
+}
+
+/* The full-size denoise's middle target, made the first time it runs (at half size the
+ * low one serves). */
+static em_ao_target full_size_between(em_ao_pass *pass)
+{
+    if (!pass->between.fbo)
+        make_full_size_target(&pass->between, pass, GL_R16F);
+    return pass->between;
 }
 
 void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
@@ -169,7 +185,7 @@ static void upsample(em_ao_pass *pass, const em_ao_targets *t, GLuint from, GLui
 
 void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *t, bool half)
 {
-    em_ao_target between = half ? pass->low_between : pass->between;
+    em_ao_target between = half ? pass->low_between : full_size_between(pass);
     em_ao_target into = half ? pass->low_denoised : full_size(t, t->denoised_fbo);
     if (!use(pass, &DENOISE))
         return;

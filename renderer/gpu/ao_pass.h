@@ -47,7 +47,9 @@ typedef struct {
     GLuint denoise;
     GLint denoise_step, denoise_scale;
     GLuint upsample;
-    em_ao_target between;     /* the full-size denoise along x, before the one along y */
+    int width, height;         /* the G-buffer's: full size */
+    em_ao_target between;     /* the full-size denoise along x, before the one along y
+                                  (made on first use) */
     em_ao_target low;          /* the half-size AO term, RG32F: AO, view depth */
     em_ao_target low_between;  /* its denoise along x */
     em_ao_target low_denoised; /* RG32F as low */

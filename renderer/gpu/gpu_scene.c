@@ -63,10 +63,11 @@ static void image_roles(const em_assets *assets, bool *srgb, unsigned *data_chan
             };
             for (size_t k = 0; k < sizeof srgb_images / sizeof srgb_images[0]; k++)
                 if (srgb_images[k] != EM_NO_IMAGE)
-                    srgb[srgb_images[k]] = true;
+                    srgb[em_stored_image(assets->images, srgb_images[k])] = true;
             for (size_t k = 0; k < sizeof data / sizeof data[0]; k++)
                 if (data[k].image != EM_NO_IMAGE)
-                    data_channels[data[k].image] |= data[k].channels;
+                    data_channels[em_stored_image(assets->images, data[k].image)] |=
+                        data[k].channels;
         }
     }
 }
@@ -139,6 +140,11 @@ static int upload_textures(em_gpu_scene *gpu, em_assets *assets, bool release)
     for (int i = 0; i < assets->image_count && status == 0; i++) {
         em_texture *image = &assets->images[i];
         gpu->opacity_has_alpha[i] = image->has_alpha;
+        if (image->same_as != EM_NO_IMAGE) { /* stored before: its textures serve both */
+            gpu->srgb_textures[i] = gpu->srgb_textures[image->same_as];
+            gpu->linear_textures[i] = gpu->linear_textures[image->same_as];
+            continue;
+        }
         if (srgb[i])
             gpu->srgb_textures[i] = upload_pixels(image, image->pixels, GL_SRGB8_ALPHA8, GL_RGBA);
         if (data_channels[i] && !(gpu->linear_textures[i] = upload_data_map(image, data_channels[i], release)))
@@ -210,6 +216,21 @@ static int upload_model(em_gpu_model *gpu_model, em_model *model, bool release)
     return 0;
 }
 
+static bool material_emits(const em_material *m)
+{
+    return m->emissive_color[0] > 0 || m->emissive_color[1] > 0 || m->emissive_color[2] > 0 ||
+           m->emissive_image != EM_NO_IMAGE || m->occlusion_image != EM_NO_IMAGE;
+}
+
+static bool scene_has_emission(const em_assets *assets)
+{
+    for (int m = 0; m < assets->model_count; m++)
+        for (int i = 0; i < assets->models[m].material_count; i++)
+            if (material_emits(&assets->models[m].materials[i]))
+                return true;
+    return false;
+}
+
 int em_gpu_scene_upload(em_gpu_scene *gpu, em_assets *assets, bool release, em_error *err)
 {
     memset(gpu, 0, sizeof *gpu);
@@ -219,6 +240,7 @@ int em_gpu_scene_upload(em_gpu_scene *gpu, em_assets *assets, bool release, em_e
     gpu->linear_textures = calloc(images, sizeof(GLuint));
     gpu->opacity_has_alpha = calloc(images, sizeof(bool));
     gpu->image_count = assets->image_count;
+    gpu->has_emission = scene_has_emission(assets);
     if (!gpu->models || !gpu->srgb_textures || !gpu->linear_textures || !gpu->opacity_has_alpha)
         return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "out of memory uploading the scene");
     for (int m = 0; m < assets->model_count; m++) {

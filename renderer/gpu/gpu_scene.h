@@ -29,6 +29,8 @@ typedef struct {
     GLuint *linear_textures; /* per image; 0 where no material uses it as data */
     bool *opacity_has_alpha; /* per image: a map_d's alpha (true) or red (false) cuts */
     int image_count;
+    bool has_emission; /* a material emits or has an occlusion map: the geometry pass
+                          fills the G-buffer's emission target */
 } em_gpu_scene;
 
 /* Uploads the assets; with release, frees each mesh's vertices and indices and each

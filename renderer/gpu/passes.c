@@ -74,6 +74,22 @@ static void draw_mesh(const em_pipeline *p, int model_index, int mesh_index)
                              mesh->base_vertex);
 }
 
+/* Counts a mesh's triangles into the current chunk and ends the chunk when it is full
+ * (pipeline.h, em_draw_chunks). */
+static void count_into_chunk(em_draw_chunks *chunks, long triangles)
+{
+    if (!chunks->enabled || (chunks->triangles += triangles) < EM_CHUNK_TRIANGLES)
+        return;
+    GLsync fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    glFlush();
+    if (chunks->last) {
+        glClientWaitSync(chunks->last, 0, GL_TIMEOUT_IGNORED);
+        glDeleteSync(chunks->last);
+    }
+    chunks->last = fence;
+    chunks->triangles = 0;
+}
+
 /* Which faces of a mesh are drawn: those its material has (a single-sided glTF material
  * loses its back faces), or the back faces only (GTAO's back-face pass, whose caller
  * culls the front faces). */
@@ -101,7 +117,7 @@ static void set_faces(face_rule faces, const em_model *model, int material_index
 }
 
 /* Draws every visible lit mesh with the bound program (geometry, forward or back faces). */
-static void draw_lit_meshes(const em_pipeline *p, const em_material_uniforms *u,
+static void draw_lit_meshes(em_pipeline *p, const em_material_uniforms *u,
                             const em_assets *assets, const em_frame_state *state,
                             face_rule faces)
 {
@@ -130,6 +146,7 @@ static void draw_lit_meshes(const em_pipeline *p, const em_material_uniforms *u,
         set_material(p, u, model, model->meshes[item.mesh].material);
         set_faces(faces, model, model->meshes[item.mesh].material, &culling);
         draw_mesh(p, model_index, item.mesh);
+        count_into_chunk(&p->chunks, p->gpu.models[model_index].meshes[item.mesh].index_count / 3);
     }
     if (faces == FACES_OF_MATERIAL)
         cull_back_faces(&culling, false);
@@ -218,7 +235,8 @@ static void bind_gbuffer(const em_pipeline *p, const em_frame_params *params)
     glBindTextureUnit(EM_UNIT_ALBEDO, p->albedo_texture);
     glBindTextureUnit(EM_UNIT_AO, ao_result(p, params));
     glBindTextureUnit(EM_UNIT_AO_RAW, p->ao_texture);
-    glBindTextureUnit(EM_UNIT_EMISSION, p->emission_texture);
+    glBindTextureUnit(EM_UNIT_EMISSION,
+                      p->emission_texture ? p->emission_texture : p->no_emission_texture);
     glBindTextureUnit(EM_UNIT_IDS, p->ids_texture);
     glBindTextureUnit(EM_UNIT_MOTION, p->motion_texture);
 }
@@ -228,8 +246,17 @@ static const float ZERO[4] = {0, 0, 0, 0};
 
 /* ---------------------------------------------------------------- the passes */
 
+/* The emission target is filled where a material emits and for the AOVs and views,
+ * which show it; elsewhere the lighting reads no emission (pipeline.h). */
+static bool needs_emission(const em_pipeline *p, const em_pass_inputs *in)
+{
+    return p->gpu.has_emission || in->need_gbuffer || in->params->mode == EM_MODE_VIEW;
+}
+
 static void geometry_pass(em_pipeline *p, const em_pass_inputs *in)
 {
+    if (needs_emission(p, in))
+        em_pipeline_need_emission_target(p);
     begin_surface_pass(p, p->gbuffer_fbo, 3, ZERO);
     glClearBufferfv(GL_COLOR, EM_GBUFFER_EMISSION, ZERO); /* in both G-buffers */
     if (in->need_ids) { /* the same G-buffer with the id and motion targets attached */
@@ -263,7 +290,8 @@ static void floor_output_pass(em_pipeline *p, const em_pass_inputs *in)
     glClearNamedFramebufferfv(p->output_fbo, GL_COLOR, 0, ZERO);
 }
 
-/* What the GTAO passes read and write (gpu/ao_pass.h). */
+/* What the GTAO passes read and write (gpu/ao_pass.h); the full-size AO targets are 0
+ * until a pass at full size (or an AO AOV) makes them. */
 static em_ao_targets ao_targets(const em_pipeline *p)
 {
     return (em_ao_targets){p->width, p->height, p->view_depth_texture, p->normal_texture,
@@ -293,6 +321,8 @@ static void back_depth_pass(em_pipeline *p, const em_pass_inputs *in)
 static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     const em_frame_params *params = in->params;
+    if (!params->ssao || !ao_half(params))
+        em_pipeline_need_full_ao_targets(p);
     if (!params->ssao) {
         glClearNamedFramebufferfv(p->ao_fbo, GL_COLOR, 0, OPEN);
         glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, OPEN);
@@ -327,12 +357,14 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
  * it (lighting_ao). */
 static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
 {
-    em_ao_targets targets = ao_targets(p);
     if (ao_half(in->params)) {
+        em_ao_targets targets = ao_targets(p);
         if (in->params->ssao_blur)
             em_ao_pass_denoise(&p->ao_pass, &targets, true);
         return;
     }
+    em_pipeline_need_full_ao_targets(p);
+    em_ao_targets targets = ao_targets(p);
     if (!in->params->ssao_blur) {
         glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, OPEN);
         return;
@@ -537,6 +569,7 @@ static void upsample_ao_for(em_pipeline *p, em_aov aov, const em_frame_params *p
 {
     if ((aov != EM_AOV_SSAO && aov != EM_AOV_SSAO_RAW) || !params->ssao || !ao_half(params))
         return;
+    em_pipeline_need_full_ao_targets(p);
     em_ao_targets targets = ao_targets(p);
     if (aov == EM_AOV_SSAO && params->ssao_blur)
         em_ao_pass_upsample_denoised(&p->ao_pass, &targets);

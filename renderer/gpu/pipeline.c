@@ -54,10 +54,10 @@ static int create_targets(em_pipeline *p, em_error *err)
     p->normal_texture = em_gl_texture(EM_GBUFFER_NORMAL_FORMAT, w, h);
     p->albedo_texture = em_gl_texture(GL_SRGB8_ALPHA8, w, h);
     p->depth_texture = em_gl_texture(GL_DEPTH_COMPONENT32F, w, h);
-    p->ao_texture = em_gl_texture(GL_R16F, w, h);
-    p->ao_blurred_texture = em_gl_texture(GL_R16F, w, h);
     p->hdr_texture = em_gl_texture(GL_RGBA16F, w, h);
-    p->emission_texture = em_gl_texture(GL_RGBA16F, w, h);
+    static const float no_emission[4] = {0, 0, 0, 1}; /* and the material's occlusion 1 */
+    p->no_emission_texture = em_gl_texture(GL_RGBA16F, 1, 1);
+    glTextureSubImage2D(p->no_emission_texture, 0, 0, 0, 1, 1, GL_RGBA, GL_FLOAT, no_emission);
     int ow = p->out_width, oh = p->out_height;
     p->output_texture = em_gl_texture(p->bit_depth == 16 ? GL_RGBA16 : GL_RGBA8, ow, oh);
     if (p->ssaa > 1) {
@@ -66,13 +66,9 @@ static int create_targets(em_pipeline *p, em_error *err)
     }
 
     p->gbuffer_fbo = gbuffer_framebuffer(p, false);
-    p->ao_fbo = framebuffer_with(&p->ao_texture, 1, 0);
-    p->blur_fbo = framebuffer_with(&p->ao_blurred_texture, 1, 0);
     p->hdr_fbo = framebuffer_with(&p->hdr_texture, 1, p->depth_texture);
     p->output_fbo = framebuffer_with(&p->output_texture, 1, 0);
     if (em_gl_check_framebuffer(p->gbuffer_fbo, "G-buffer", err) ||
-        em_gl_check_framebuffer(p->ao_fbo, "SSAO", err) ||
-        em_gl_check_framebuffer(p->blur_fbo, "SSAO blur", err) ||
         em_gl_check_framebuffer(p->hdr_fbo, "HDR", err) ||
         em_gl_check_framebuffer(p->output_fbo, "output", err) ||
         (p->filtered_fbo && em_gl_check_framebuffer(p->filtered_fbo, "filtered HDR", err)))
@@ -80,10 +76,11 @@ static int create_targets(em_pipeline *p, em_error *err)
     return 0;
 }
 
-/* The id, motion and AOV targets are made when a frame first needs them: at 1280x720
- * they are 40 MB that llvmpipe zeroes when it makes them (and this VM faults in, about
- * 0.1 s of a one-image run) and that would stay resident in every other render. Their
- * formats are ones GL 4.5 requires to be renderable, so the framebuffers are complete. */
+/* The id, motion, AOV, emission and full-size AO targets are made when a frame first
+ * needs them: at 1280x720 they are 55 MB that llvmpipe zeroes when it makes them (and
+ * this VM faults in, about 0.1 s of a one-image run) and that would stay resident in
+ * every other render. Their formats are ones GL 4.5 requires to be renderable, so the
+ * framebuffers are complete. */
 void em_pipeline_need_id_targets(em_pipeline *p)
 {
     if (p->gbuffer_ids_fbo)
@@ -91,6 +88,29 @@ void em_pipeline_need_id_targets(em_pipeline *p)
     p->ids_texture = em_gl_texture(GL_RGBA32UI, p->width, p->height);
     p->motion_texture = em_gl_texture(GL_RG32F, p->width, p->height);
     p->gbuffer_ids_fbo = gbuffer_framebuffer(p, true);
+}
+
+void em_pipeline_need_emission_target(em_pipeline *p)
+{
+    if (p->emission_texture)
+        return;
+    p->emission_texture = em_gl_texture(GL_RGBA16F, p->width, p->height);
+    glDeleteFramebuffers(1, &p->gbuffer_fbo);
+    p->gbuffer_fbo = gbuffer_framebuffer(p, false);
+    if (p->gbuffer_ids_fbo) {
+        glDeleteFramebuffers(1, &p->gbuffer_ids_fbo);
+        p->gbuffer_ids_fbo = gbuffer_framebuffer(p, true);
+    }
+}
+
+void em_pipeline_need_full_ao_targets(em_pipeline *p)
+{
+    if (p->ao_fbo)
+        return;
+    p->ao_texture = em_gl_texture(GL_R16F, p->width, p->height);
+    p->ao_blurred_texture = em_gl_texture(GL_R16F, p->width, p->height);
+    p->ao_fbo = framebuffer_with(&p->ao_texture, 1, 0);
+    p->blur_fbo = framebuffer_with(&p->ao_blurred_texture, 1, 0);
 }
 
 void em_pipeline_need_aov_target(em_pipeline *p)
@@ -157,6 +177,8 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets 
         return -1;
     create_ssao_data(p, desc.ssao_samples);
     glCreateVertexArrays(1, &p->empty_vertex_array);
+    const char *renderer = (const char *)glGetString(GL_RENDERER);
+    p->chunks.enabled = renderer && strstr(renderer, "llvmpipe");
     p->light_buffer_capacity = (GLsizeiptr)sizeof(em_light) * (max_lights > 0 ? max_lights : 1);
     glCreateBuffers(1, &p->light_buffer);
     glCreateBuffers(1, &p->camera_buffer);
@@ -262,7 +284,8 @@ void em_pipeline_destroy(em_pipeline *p)
 {
     em_gpu_scene_free(&p->gpu);
     GLuint textures[] = {p->view_depth_texture, p->normal_texture, p->albedo_texture,
-                         p->emission_texture, p->depth_texture, p->ao_texture,
+                         p->emission_texture, p->no_emission_texture, p->depth_texture,
+                         p->ao_texture,
                          p->ao_blurred_texture, p->hdr_texture, p->output_texture,
                          p->aov_texture, p->noise_texture, p->filtered_texture,
                          p->ids_texture, p->motion_texture};
@@ -275,6 +298,7 @@ void em_pipeline_destroy(em_pipeline *p)
     glDeleteBuffers(1, &p->light_block);
     glDeleteBuffers(2, p->pack_buffers);
     glDeleteVertexArrays(1, &p->empty_vertex_array);
+    glDeleteSync(p->chunks.last);
     em_programs_destroy(&p->programs);
     em_ao_pass_destroy(&p->ao_pass);
     memset(p, 0, sizeof *p);

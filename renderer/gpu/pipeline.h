@@ -7,9 +7,12 @@
  *                      coverage), shininess; world position = camera + ray * depth
  *   normal    RG16_SNORM octahedral world normal (within 0.004 degrees, gpu/gbuffer.h)
  *   albedo    SRGB8_A8 albedo (sRGB storage keeps dark tones), specular intensity in A
- *   emission  RGBA16F  emission (added unlit), the material's occlusion in A
+ *   emission  RGBA16F  emission (added unlit), the material's occlusion in A (made when
+ *                      a material emits or has an occlusion map, or for AOVs and views;
+ *                      a 1 x 1 texture of no emission stands in for it elsewhere)
  *   depth     DEPTH32F shared by the geometry/forward, lighting and flat passes
- *   ao, ao_blurred R16F  SSAO before and after the 4x4 blur
+ *   ao, ao_blurred R16F  SSAO before and after the 4x4 blur (made for full-size AO,
+ *                      --ssao off, and at half size for the AO AOVs)
  *   hdr       RGBA16F  linear lit image, alpha = coverage
  *   output    RGBA8 or RGBA16 (--bit-depth): the image a PNG file gets
  *   aov       RGBA32F  raw values of one G-buffer quantity, for EXR files (made when
@@ -51,6 +54,21 @@
 /* Motion is shown at full saturation from this fraction of the frame's longer side. */
 #define EM_MOTION_VIEW_FRACTION 0.05f
 
+/* Mesh draws in chunks (passes.c). llvmpipe bins a frame's triangles in main memory,
+ * about 330 bytes each in the geometry pass, until a flush, and queues flushed work
+ * without bound. So there, after every EM_CHUNK_TRIANGLES drawn, the work is flushed
+ * and the chunk flushed before it waited for: at most two chunks are binned at once.
+ * On Sponza at 1280x720 the peak is 31 MB lower (455 -> 424 MB) in the same frame time;
+ * 80k triangles a chunk stalled the frames (0.13 -> 0.19 s), 5k-20k did not. GPUs have
+ * their own memory for this, and waiting would starve them: not there. */
+#define EM_CHUNK_TRIANGLES 20000
+
+typedef struct {
+    bool enabled;    /* the renderer is llvmpipe */
+    long triangles;  /* drawn since the last flush */
+    GLsync last;     /* the fence of the last flush: the next one waits for it */
+} em_draw_chunks;
+
 typedef struct em_pipeline {
     int width, height;         /* the render targets': ssaa times the files' */
     int out_width, out_height; /* the files' */
@@ -58,6 +76,7 @@ typedef struct em_pipeline {
     int bit_depth;
     GLuint gbuffer_fbo, view_depth_texture, normal_texture, albedo_texture, depth_texture;
     GLuint emission_texture;
+    GLuint no_emission_texture; /* 1 x 1 (0, 0, 0, 1): what the lighting reads without it */
     GLuint gbuffer_ids_fbo, ids_texture, motion_texture; /* the G-buffer with ids and motion */
     GLuint ao_fbo, ao_texture, blur_fbo, ao_blurred_texture;
     GLuint hdr_fbo, hdr_texture;
@@ -73,6 +92,7 @@ typedef struct em_pipeline {
     GLuint light_block;               /* EM_MAX_BLOCK_LIGHTS lights, fragment lighting */
     em_lighting lit_by; /* the last frame's lighting pass; AUTO where none ran (forward, floor) */
     GLuint empty_vertex_array;        /* full-screen passes take no attributes */
+    em_draw_chunks chunks;            /* passes.h: mesh draws flushed in bounded chunks */
     em_programs programs;
     em_ao_pass ao_pass; /* --ao gtao */
     em_gpu_scene gpu;
@@ -87,10 +107,13 @@ typedef struct em_pipeline {
 int em_pipeline_create(em_pipeline *pipeline, const em_renderer_desc *desc, em_assets *assets,
                        int max_lights, em_error *err);
 
-/* Make the id and motion targets (and their G-buffer), and the AOV target, if they are
- * not made yet. */
+/* Make the id and motion targets (and their G-buffer), the AOV target, the emission
+ * target (attached to the G-buffers) and the full-size AO targets, if they are not made
+ * yet. */
 void em_pipeline_need_id_targets(em_pipeline *pipeline);
 void em_pipeline_need_aov_target(em_pipeline *pipeline);
+void em_pipeline_need_emission_target(em_pipeline *pipeline);
+void em_pipeline_need_full_ao_targets(em_pipeline *pipeline);
 
 /* Renders one frame by the pass table (passes.h): the beauty image in the HDR target
  * and, resolved, in the output target (or, in EM_MODE_VIEW, the chosen buffer's

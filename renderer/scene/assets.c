@@ -49,6 +49,26 @@ static int find_image(const em_assets *assets, const char *name)
     return EM_NO_IMAGE;
 }
 
+int em_stored_image(const em_texture *images, int i)
+{
+    return images[i].same_as == EM_NO_IMAGE ? i : images[i].same_as;
+}
+
+/* An earlier image with the same size and texels, or EM_NO_IMAGE. Models name one
+ * picture under several file names (Sponza: six normal maps are two pictures); each is
+ * stored once. Different pictures differ within their first bytes, so this is cheap. */
+static int image_with_same_pixels(const em_assets *assets, const em_decoded_image *image)
+{
+    size_t bytes = (size_t)image->width * (size_t)image->height * 4;
+    for (int i = 0; i < assets->image_count; i++) {
+        const em_texture *earlier = &assets->images[i];
+        if (earlier->pixels && earlier->width == image->width &&
+            earlier->height == image->height && memcmp(earlier->pixels, image->pixels, bytes) == 0)
+            return i;
+    }
+    return EM_NO_IMAGE;
+}
+
 /* Takes the decoded pixels out of image (or, when it failed, prints its warning). */
 static int add_image(em_assets *assets, const char *name, em_decoded_image *image)
 {
@@ -65,8 +85,12 @@ static int add_image(em_assets *assets, const char *name, em_decoded_image *imag
         free(name_copy);
         return EM_NO_IMAGE; /* the pixels stay with image, freed by its owner */
     }
+    int same_as = image_with_same_pixels(assets, image);
     images[assets->image_count] =
-        (em_texture){image->pixels, image->width, image->height, name_copy, image->has_alpha};
+        (em_texture){same_as == EM_NO_IMAGE ? image->pixels : NULL, image->width, image->height,
+                     name_copy, image->has_alpha, same_as};
+    if (same_as != EM_NO_IMAGE)
+        stbi_image_free(image->pixels);
     image->pixels = NULL;
     return assets->image_count++;
 }

@@ -32,9 +32,14 @@ typedef struct {
     int width, height;
     char *name;            /* file path, or "MODEL*N" for an embedded texture */
     bool has_alpha;        /* some texel's alpha is under 255 */
+    int same_as;           /* an earlier image with the same size and texels (pixels NULL
+                              here: that one is stored for both), or EM_NO_IMAGE */
 } em_texture;
 
 enum { EM_NO_IMAGE = -1 };
+
+/* The image whose pixels image i shows: i, or the earlier one it repeats. */
+int em_stored_image(const em_texture *images, int i);
 
 /* Textures over either limit are refused before they are decoded (a warning, and the
  * material's default): a corrupt or hostile header must not make the decoder allocate

@@ -91,7 +91,8 @@ static void check_assets(const em_assets *assets)
     }
     for (int i = 0; i < assets->image_count; i++) {
         const em_texture *image = &assets->images[i];
-        if (!image->pixels || image->width < 1 || image->height < 1 ||
+        bool repeats = image->same_as >= 0 && image->same_as < i && !image->pixels;
+        if ((!image->pixels && !repeats) || image->width < 1 || image->height < 1 ||
             image->width > EM_MAX_TEXTURE_SIDE || image->height > EM_MAX_TEXTURE_SIDE)
             abort();
     }

@@ -197,6 +197,52 @@ static void test_obj_masks(void)
     expect_left_half_cut("alpha.txt", "an OBJ map_d naming the diffuse map (its alpha cuts)");
 }
 
+/* ---------------------------------------------------------------- repeated pictures */
+
+/* Two 2 x 2 quads facing +Z, at x -3..-1 (material left) and 1..3 (material right). */
+static const char TWO_QUADS_OBJ[] =
+    "mtllib repeats.mtl\n"
+    "v -3 -1 0\nv -1 -1 0\nv -1 1 0\nv -3 1 0\n"
+    "v 1 -1 0\nv 3 -1 0\nv 3 1 0\nv 1 1 0\n"
+    "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n"
+    "usemtl left\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n"
+    "usemtl right\nf 5/1/1 6/2/1 7/3/1\nf 5/1/1 7/3/1 8/4/1\n";
+
+/* One picture under two file names is stored once (scene/assets.c), with the uses of
+ * both: the left quad's diffuse map (sRGB) and the right quad's normal map (linear) are
+ * the same texels (173, 189, 230), as in test_mirrored_normal_map. */
+static void test_repeated_pictures(void)
+{
+    write_uniform_png("picture.png", 173, 189, 230);
+    write_uniform_png("copy.png", 173, 189, 230);
+    write_text_file(folder, "repeats.obj", TWO_QUADS_OBJ);
+    write_text_file(folder, "repeats.mtl",
+                    "newmtl left\nKd 1 1 1\nmap_Kd picture.png\n"
+                    "newmtl right\nKd 0.5 0.5 0.5\nmap_bump copy.png\n");
+    TAP_OK(run_emerald("info %s/repeats.obj | grep -q 'copy.png (the same pixels as .*picture.png)'",
+                       folder) == 0,
+           "info: the copy is the same pixels as the picture");
+    TAP_OK(run_emerald("info %s/repeats.obj | grep -q '^textures: 2 images (1 with the same pixels "
+                       "as another, stored once), 0 missing$'", folder) == 0,
+           "info: two images, one stored once");
+    write_scene("repeats.txt", "repeats.obj");
+    em_image image;
+    TAP_OK(render_exr("repeats.txt", "--aov albedo,normal", "repeats.exr", &image) == 0,
+           "the quads sharing one picture render");
+    int lx, ly, rx, ry;
+    project((const float[]){-2, 0, 0}, &lx, &ly);
+    project((const float[]){2, 0, 0}, &rx, &ry);
+    TAP_NEAR(em_image_value(&image, "albedo.R", lx, ly), srgb_decode(173 / 255.0), 0.01,
+             "left quad: the picture as its diffuse map (sRGB)");
+    TAP_NEAR(em_image_value(&image, "albedo.G", rx, ry), 0.5, 0.01, "right quad: its Kd");
+    double x = 173 / 255.0 * 2 - 1, y = 189 / 255.0 * 2 - 1;
+    TAP_NEAR(em_image_value(&image, "N.X", rx, ry), x, 0.02,
+             "right quad: the copy as its normal map, x (linear)");
+    TAP_NEAR(em_image_value(&image, "N.Y", rx, ry), y, 0.02,
+             "right quad: the copy as its normal map, y (linear)");
+    em_image_free(&image);
+}
+
 /* ---------------------------------------------------------------- glTF */
 
 /* The quad of HALF_OBJ as glTF 2.0, buffer in half.bin: positions, normals, uvs (v up in
@@ -365,6 +411,35 @@ static void test_gltf_sides(void)
     }
 }
 
+/* A glTF occlusion map alone (no emission) darkens the lit image by its red channel:
+ * without lights the quad shows ambient x albedo x occlusion, so the map (64 / 255)
+ * scales it by exactly that. */
+static void test_gltf_occlusion(void)
+{
+    write_uniform_png("occlusion.png", 64, 255, 255);
+    static const char *const materials[2] = {
+        "{\"pbrMetallicRoughness\":{\"baseColorFactor\":[0.5,0.5,0.5,1]}}",
+        "{\"pbrMetallicRoughness\":{\"baseColorFactor\":[0.5,0.5,0.5,1]},"
+        "\"occlusionTexture\":{\"index\":0}}"};
+    double red[2] = {0, 0};
+    int x, y;
+    project((const float[]){1, 0, 0}, &x, &y);
+    for (int m = 0; m < 2; m++) {
+        write_half_gltf_with(materials[m], "\"textures\":[{\"source\":0}],"
+                                           "\"images\":[{\"uri\":\"occlusion.png\"}]");
+        write_text_file(folder, "dark.txt",
+                        "[camera]\nposition 0 0 10\nlook_at 0 0 0\n"
+                        "[models]\nhalf.gltf 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n");
+        em_image image;
+        TAP_OK(render_exr("dark.txt", "", "dark.exr", &image) == 0, "the quad renders %s",
+               m ? "with an occlusion map" : "without one");
+        red[m] = em_image_value(&image, "R", x, y);
+        em_image_free(&image);
+    }
+    TAP_NEAR(red[1] / (red[0] > 0 ? red[0] : 1), 64 / 255.0, 0.01,
+             "the occlusion map scales the ambient light by its red (%.4f / %.4f)", red[1], red[0]);
+}
+
 /* ---------------------------------------------------------------- OBJ Ks and Ke */
 
 /* Kd 0 and no lights: the beauty is the emission alone, in both modes. Ks 0: no specular
@@ -446,6 +521,8 @@ int main(void)
     test_gltf_material();
     test_gltf_data_maps();
     test_gltf_sides();
+    test_gltf_occlusion();
+    test_repeated_pictures();
     test_obj_factors();
     test_model_tonemap();
     remove_temp_folder(folder);
