@@ -58,6 +58,7 @@ done
 cmp -s "$tmp/a.png" "$tmp/r1.png" && cmp -s "$tmp/r1.png" "$tmp/r2.png" && cmp -s "$tmp/r2.png" "$tmp/r3.png"
 ok $? "the same bytes run after run"
 is_exit 0 "Sponza's 69 textures on the workers" -- "$EMERALD" info "$REPO_ROOT/../shared/models/sponza/Sponza.gltf"
-like "$OUT" '^textures: 69 images, 0 missing$' "info: every Sponza texture decoded"
+like "$OUT" '^textures: 69 images \(4 with the same pixels as another, stored once\), 0 missing$' \
+    "info: every Sponza texture decoded, the 4 repeated pictures stored once"
 
 done_testing
