@@ -10,7 +10,7 @@
 static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
 static const char *const UPSAMPLE_LIBRARIES[] = {"gbuffer.glsl", "ao_term.glsl", NULL};
 
-static int create_target(em_ao_target *t, GLenum format, int width, int height,
+static int create_target(em_ao_target *t, GLenum format, int width, int height, GLuint depth,
                          const char *what, em_error *err)
 {
     t->width = width;
@@ -18,6 +18,7 @@ static int create_target(em_ao_target *t, GLenum format, int width, int height,
     t->texture = em_gl_texture(format, width, height);
     glCreateFramebuffers(1, &t->fbo);
     glNamedFramebufferTexture(t->fbo, GL_COLOR_ATTACHMENT0, t->texture, 0);
+    glNamedFramebufferTexture(t->fbo, GL_DEPTH_ATTACHMENT, depth, 0);
     return em_gl_check_framebuffer(t->fbo, what, err);
 }
 
@@ -33,13 +34,18 @@ static int create_targets(em_ao_pass *pass, int width, int height, em_error *err
     pass->width = width;
     pass->height = height;
     /* the upsample reads AO and view depth from the low targets (ao_upsample.frag) */
-    if (create_target(&pass->low, GL_RG32F, low_width, low_height, "half-size AO", err) ||
-        create_target(&pass->low_between, GL_R16F, low_width, low_height,
+    pass->low_depth = em_gl_texture(GL_DEPTH_COMPONENT16, low_width, low_height);
+    if (create_target(&pass->low, GL_RG32F, low_width, low_height, pass->low_depth,
+                      "half-size AO", err) ||
+        create_target(&pass->low_between, GL_R16F, low_width, low_height, pass->low_depth,
                       "half-size AO denoise", err) ||
-        create_target(&pass->low_denoised, GL_RG32F, low_width, low_height,
+        create_target(&pass->low_denoised, GL_RG32F, low_width, low_height, pass->low_depth,
                       "half-size AO denoised", err))
         return -1;
-    return 0;
+    glCreateFramebuffers(1, &pass->coverage_fbo);
+    glNamedFramebufferTexture(pass->coverage_fbo, GL_DEPTH_ATTACHMENT, pass->low_depth, 0);
+    glNamedFramebufferDrawBuffer(pass->coverage_fbo, GL_NONE);
+    return em_gl_check_framebuffer(pass->coverage_fbo, "half-size AO coverage", err);
 }
 
 /* ---------------------------------------------------------------- programs */
@@ -71,6 +77,8 @@ static const em_program_def GTAO[2] = {
 };
 static const em_program_def DENOISE = {offsetof(em_ao_pass, denoise), "fullscreen.vert.glsl",
                                        "ao_denoise.frag.glsl", GBUFFER_LIBRARY, locate_denoise};
+static const em_program_def COVERAGE = {offsetof(em_ao_pass, coverage), "fullscreen.vert.glsl",
+                                        "ao_coverage.frag.glsl", GBUFFER_LIBRARY, NULL};
 static const em_program_def UPSAMPLE = {offsetof(em_ao_pass, upsample), "fullscreen.vert.glsl",
                                         "ao_upsample.frag.glsl", UPSAMPLE_LIBRARIES, NULL};
 
@@ -96,6 +104,9 @@ void em_ao_pass_destroy(em_ao_pass *pass)
     glDeleteProgram(pass->gtao[1]);
     glDeleteProgram(pass->denoise);
     glDeleteProgram(pass->upsample);
+    glDeleteProgram(pass->coverage);
+    glDeleteFramebuffers(1, &pass->coverage_fbo);
+    glDeleteTextures(1, &pass->low_depth);
     destroy_target(&pass->between);
     destroy_target(&pass->low);
     destroy_target(&pass->low_between);
@@ -113,6 +124,27 @@ static void draw_fullscreen(const em_ao_targets *t, em_ao_target into)
     glDepthMask(GL_FALSE);
     glBindVertexArray(t->empty_vertex_array);
     glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void em_ao_pass_draw_covered(const em_ao_targets *t, em_ao_target into)
+{
+    static const float background[4] = {1, 0, 0, 0}; /* open, view depth 0 */
+    em_gl_draw_covered(into.fbo, into.width, into.height, t->empty_vertex_array, background);
+}
+
+void em_ao_pass_mark_coverage(em_ao_pass *pass, const em_ao_targets *t)
+{
+    if (!use(pass, &COVERAGE))
+        return;
+    glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
+    glBindFramebuffer(GL_FRAMEBUFFER, pass->coverage_fbo);
+    glViewport(0, 0, pass->low.width, pass->low.height);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    glDepthMask(GL_TRUE);
+    glBindVertexArray(t->empty_vertex_array);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthFunc(GL_LESS);
 }
 
 static em_ao_target full_size(const em_ao_targets *t, GLuint fbo)
@@ -148,10 +180,12 @@ em_ao_target em_ao_pass_back_target(em_ao_pass *pass)
 
 /* The full-size denoise's middle target, made the first time it runs (at half size the
  * low one serves). */
-static em_ao_target full_size_between(em_ao_pass *pass)
+static em_ao_target full_size_between(em_ao_pass *pass, const em_ao_targets *t)
 {
-    if (!pass->between.fbo)
+    if (!pass->between.fbo) {
         make_full_size_target(&pass->between, pass, GL_R16F);
+        glNamedFramebufferTexture(pass->between.fbo, GL_DEPTH_ATTACHMENT, t->depth_texture, 0);
+    }
     return pass->between;
 }
 
@@ -169,7 +203,7 @@ void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *t, const em_camera *
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
     if (v)
         glBindTextureUnit(EM_UNIT_BACK_DEPTH, em_ao_pass_back_target(pass).texture);
-    draw_fullscreen(t, em_ao_pass_output(pass, t, half));
+    em_ao_pass_draw_covered(t, em_ao_pass_output(pass, t, half));
 }
 
 /* The 2x2 upsample of a low target into a full-size one. */
@@ -185,7 +219,7 @@ static void upsample(em_ao_pass *pass, const em_ao_targets *t, GLuint from, GLui
 
 void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *t, bool half)
 {
-    em_ao_target between = half ? pass->low_between : full_size_between(pass);
+    em_ao_target between = half ? pass->low_between : full_size_between(pass, t);
     em_ao_target into = half ? pass->low_denoised : full_size(t, t->denoised_fbo);
     if (!use(pass, &DENOISE))
         return;
@@ -194,10 +228,10 @@ void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *t, bool half)
     glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
     glBindTextureUnit(EM_UNIT_AO, half ? pass->low.texture : t->raw_texture);
-    draw_fullscreen(t, between);
+    em_ao_pass_draw_covered(t, between);
     glUniform2i(pass->denoise_step, 0, 1);
     glBindTextureUnit(EM_UNIT_AO, between.texture);
-    draw_fullscreen(t, into);
+    em_ao_pass_draw_covered(t, into);
 }
 
 GLuint em_ao_pass_half_term(const em_ao_pass *pass, bool denoised)

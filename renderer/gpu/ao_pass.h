@@ -53,6 +53,11 @@ typedef struct {
     em_ao_target low;          /* the half-size AO term, RG32F: AO, view depth */
     em_ao_target low_between;  /* its denoise along x */
     em_ao_target low_denoised; /* RG32F as low */
+    GLuint low_depth;          /* DEPTH16 at half size: 0 where the G-buffer's texel 2q is
+                                  covered, 1 elsewhere (ao_coverage.frag), attached to
+                                  the three low targets so their passes skip the rest */
+    GLuint coverage_fbo;       /* low_depth alone */
+    GLuint coverage;           /* its program */
     em_ao_target back;         /* R32F back-face view depth at full size (made on first
                                   use, with its depth buffer) */
     GLuint back_depth_buffer;
@@ -63,8 +68,9 @@ typedef struct {
 typedef struct {
     int width, height;
     GLuint view_depth_texture, normal_texture; /* the G-buffer (pipeline.h, gbuffer.glsl) */
-    GLuint raw_fbo, raw_texture;             /* AO before the denoise */
-    GLuint denoised_fbo;                     /* AO after it */
+    GLuint depth_texture;                    /* the G-buffer's depth buffer */
+    GLuint raw_fbo, raw_texture;             /* AO before the denoise (with depth_texture) */
+    GLuint denoised_fbo;                     /* AO after it (with depth_texture) */
     GLuint empty_vertex_array;
 } em_ao_targets;
 
@@ -87,6 +93,14 @@ em_ao_target em_ao_pass_back_target(em_ao_pass *pass);
  * camera's position and axes from the frame's camera block (gpu/gbuffer.h). */
 void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *targets,
                      const em_camera *camera, float radius, bool half);
+
+/* Half size: marks which low texels a surface covers, for the AO pass and the denoise
+ * that follow in the frame (they skip the others). */
+void em_ao_pass_mark_coverage(em_ao_pass *pass, const em_ao_targets *targets);
+
+/* Draws the bound AO program (gtao, ssao, the denoise) into an AO target, at the pixels
+ * a surface covers: the others get the AO of the background, 1 (and view depth 0). */
+void em_ao_pass_draw_covered(const em_ao_targets *targets, em_ao_target into);
 
 /* The denoise of raw_texture into denoised_fbo (the blur pass's slot), or at half size of
  * the low target into the half-size denoised one. */

@@ -104,6 +104,22 @@ GLuint em_gl_texture(GLenum internal_format, int width, int height)
     return texture;
 }
 
+void em_gl_draw_covered(GLuint fbo, int width, int height, GLuint vertex_array,
+                        const float outside[4])
+{
+    glClearNamedFramebufferfv(fbo, GL_COLOR, 0, outside);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, width, height);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GREATER); /* the triangle lies at depth 1: in front of every surface */
+    glDepthMask(GL_FALSE);
+    glDepthRangef(1.0f, 1.0f);
+    glBindVertexArray(vertex_array);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthRangef(0.0f, 1.0f);
+    glDepthFunc(GL_LESS);
+}
+
 int em_gl_check_framebuffer(GLuint framebuffer, const char *what, em_error *err)
 {
     GLenum status = glCheckNamedFramebufferStatus(framebuffer, GL_DRAW_FRAMEBUFFER);

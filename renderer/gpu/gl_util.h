@@ -21,6 +21,15 @@ GLuint em_gl_compute_program(const char *name, const char *const *libraries, em_
 /* A 2D texture with storage for one level, linear filtering, clamped to the edge. */
 GLuint em_gl_texture(GLenum internal_format, int width, int height);
 
+/* The full-screen triangle (shaders/fullscreen.vert, from vertex_array, which has no
+ * attributes) with the bound program, over the pixels of fbo (width x height) whose
+ * depth is under 1, where a surface was drawn; the colour target is first set to
+ * outside, what the shader writes at the others. llvmpipe runs every instruction of a
+ * shader for each pixel of a block, masked or not, but skips a block the depth test
+ * rejects, so a pass over a frame that a model covers 5% of costs a twentieth. */
+void em_gl_draw_covered(GLuint fbo, int width, int height, GLuint vertex_array,
+                        const float outside[4]);
+
 /* Checks that a framebuffer is complete. */
 int em_gl_check_framebuffer(GLuint framebuffer, const char *what, em_error *err);
 

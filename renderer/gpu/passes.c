@@ -2,7 +2,9 @@
 #include "passes.h"
 
 #include <math.h>
+#include <string.h>
 
+#include "gl_util.h"
 #include "pipeline.h"
 #include "ssao_kernel.h"
 
@@ -191,6 +193,15 @@ static void fullscreen_pass_sized(GLuint fbo, GLuint program, const em_pipeline 
         fullscreen_pass_into(fbo, program, p, p->width, p->height);
 }
 
+/* A full-screen pass over the covered pixels of a render-size target whose framebuffer
+ * has the G-buffer's depth attached (gl_util.h, em_gl_draw_covered). */
+static void covered_pass(GLuint fbo, GLuint program, const em_pipeline *p,
+                         const float outside[4])
+{
+    glUseProgram(program);
+    em_gl_draw_covered(fbo, p->width, p->height, p->empty_vertex_array, outside);
+}
+
 static void fullscreen_pass(GLuint fbo, GLuint program, const em_pipeline *p)
 {
     fullscreen_pass_sized(fbo, program, p, false);
@@ -295,7 +306,7 @@ static void floor_output_pass(em_pipeline *p, const em_pass_inputs *in)
 static em_ao_targets ao_targets(const em_pipeline *p)
 {
     return (em_ao_targets){p->width, p->height, p->view_depth_texture, p->normal_texture,
-                           p->ao_fbo, p->ao_texture, p->blur_fbo, p->empty_vertex_array};
+                           p->depth_texture, p->ao_fbo, p->ao_texture, p->blur_fbo, p->empty_vertex_array};
 }
 
 static bool ao_half(const em_frame_params *params)
@@ -328,15 +339,16 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
         glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, OPEN);
         return;
     }
+    em_ao_targets targets = ao_targets(p);
+    if (ao_half(params))
+        em_ao_pass_mark_coverage(&p->ao_pass, &targets);
     if (params->ao_method == EM_AO_GTAO) {
         if (!ao_half(params)) /* at half size, the fast path, thickness is assumed */
             back_depth_pass(p, in);
-        em_ao_targets targets = ao_targets(p);
         em_ao_pass_gtao(&p->ao_pass, &targets, &in->state->camera, params->ssao_radius,
                         ao_half(params));
         return;
     }
-    em_ao_targets targets = ao_targets(p);
     em_ao_target into = em_ao_pass_output(&p->ao_pass, &targets, ao_half(params));
     const em_programs *g = &p->programs;
     em_programs_use(&p->programs, EM_PROGRAM_SSAO);
@@ -350,7 +362,7 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     glBindTextureUnit(EM_UNIT_VIEW_DEPTH, p->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, p->normal_texture);
     glBindTextureUnit(EM_UNIT_NOISE, p->noise_texture);
-    fullscreen_pass_into(into.fbo, g->ssao, p, into.width, into.height);
+    em_ao_pass_draw_covered(&targets, into);
 }
 
 /* At half size the term stays at half size: the lighting pass upsamples it as it reads
@@ -384,6 +396,16 @@ static const float *background_of(const em_frame_params *params)
 {
     static const float none[3] = {0, 0, 0};
     return params->transparent ? none : params->background;
+}
+
+/* The HDR target's background texel as the lighting and forward passes clear it. */
+static void hdr_background(const em_frame_params *params, float texel[4])
+{
+    const float *b = background_of(params);
+    texel[0] = b[0];
+    texel[1] = b[1];
+    texel[2] = b[2];
+    texel[3] = 0.0f; /* coverage */
 }
 
 /* --lighting auto. The fragment pass shades every light in view at every pixel; the
@@ -483,7 +505,9 @@ static void fragment_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
     glUniform3fv(g->lighting_fragment_background[v], 1, background_of(in->params));
     bind_gbuffer(p, in->params);
     bind_lighting_ao(p, in->params);
-    fullscreen_pass(p->hdr_fbo, g->lighting_fragment[v], p);
+    float background[4];
+    hdr_background(in->params, background);
+    covered_pass(p->hdr_fbo, g->lighting_fragment[v], p, background);
 }
 
 /* Both passes give the same bytes; one timer slot ("lighting") for either. */
@@ -498,8 +522,8 @@ static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 
 static void forward_pass(em_pipeline *p, const em_pass_inputs *in)
 {
-    const float *b = background_of(in->params);
-    const float background[4] = {b[0], b[1], b[2], 0.0f};
+    float background[4];
+    hdr_background(in->params, background);
     begin_surface_pass(p, p->hdr_fbo, 1, background);
     upload_lights(p, in->state);
     em_programs_use(&p->programs, EM_PROGRAM_FORWARD);
@@ -534,9 +558,7 @@ static void flat_pass(em_pipeline *p, const em_pass_inputs *in)
     }
 }
 
-/* raw: the box-filtered linear HDR image into the filtered target (--ssaa), for EXR
- * files; else the tone-mapped, encoded image into the output target. */
-static void resolve_into(em_pipeline *p, const em_pass_inputs *in, bool raw)
+static void set_resolve(em_pipeline *p, const em_pass_inputs *in, bool raw)
 {
     const em_programs *g = &p->programs;
     em_programs_use(&p->programs, EM_PROGRAM_RESOLVE);
@@ -546,8 +568,51 @@ static void resolve_into(em_pipeline *p, const em_pass_inputs *in, bool raw)
     glUniform1i(g->resolve_ssaa, p->ssaa);
     glUniform1i(g->resolve_raw, raw);
     glUniform1i(g->resolve_keep_alpha, in->params->transparent);
+}
+
+/* raw: the box-filtered linear HDR image into the filtered target (--ssaa), for EXR
+ * files; else the tone-mapped, encoded image into the output target. */
+static void resolve_into(em_pipeline *p, const em_pass_inputs *in, bool raw)
+{
+    set_resolve(p, in, raw);
     glBindTextureUnit(EM_UNIT_HDR, p->hdr_texture);
-    fullscreen_pass_sized(raw ? p->filtered_fbo : p->output_fbo, g->resolve, p, true);
+    fullscreen_pass_sized(raw ? p->filtered_fbo : p->output_fbo, p->programs.resolve, p, true);
+}
+
+/* The output's value at the background for this frame's look (pipeline.h). */
+static const float *resolved_background(em_pipeline *p, const em_pass_inputs *in)
+{
+    em_resolved_background *b = &p->resolved_background;
+    const em_frame_params *params = in->params;
+    float look[8];
+    hdr_background(params, look);
+    look[3] = params->exposure;
+    look[4] = (float)params->tonemap;
+    look[5] = params->srgb;
+    look[6] = params->transparent;
+    look[7] = 0.0f;
+    if (b->known && memcmp(look, b->look, sizeof look) == 0)
+        return b->value;
+    float texel[4];
+    hdr_background(params, texel);
+    glClearNamedFramebufferfv(b->hdr_fbo, GL_COLOR, 0, texel);
+    set_resolve(p, in, false);
+    glBindTextureUnit(EM_UNIT_HDR, b->hdr_texture);
+    fullscreen_pass_into(b->fbo, p->programs.resolve, p, 1, 1);
+    if (p->bit_depth == 16) {
+        GLushort code[4];
+        glGetTextureImage(b->texture, 0, GL_RGBA, GL_UNSIGNED_SHORT, sizeof code, code);
+        for (int c = 0; c < 4; c++)
+            b->value[c] = code[c] / 65535.0f; /* clears back to the same code */
+    } else {
+        GLubyte code[4];
+        glGetTextureImage(b->texture, 0, GL_RGBA, GL_UNSIGNED_BYTE, sizeof code, code);
+        for (int c = 0; c < 4; c++)
+            b->value[c] = code[c] / 255.0f;
+    }
+    memcpy(b->look, look, sizeof look);
+    b->known = true;
+    return b->value;
 }
 
 /* With --ssaa the HDR image read back (EXR beauty) is the filtered one. */
@@ -557,10 +622,19 @@ static void filter_hdr(em_pipeline *p, const em_pass_inputs *in)
         resolve_into(p, in, true);
 }
 
+/* Without --ssaa the output target has the G-buffer's depth: only covered pixels (lit,
+ * forward or flat) are resolved, the rest set to the resolved background. */
 static void resolve_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     filter_hdr(p, in);
-    resolve_into(p, in, false);
+    if (p->ssaa > 1) {
+        resolve_into(p, in, false);
+        return;
+    }
+    const float *outside = resolved_background(p, in);
+    set_resolve(p, in, false);
+    glBindTextureUnit(EM_UNIT_HDR, p->hdr_texture);
+    em_gl_draw_covered(p->output_fbo, p->width, p->height, p->empty_vertex_array, outside);
 }
 
 /* At half size the full-size AO targets are filled only for the AO AOVs: the raw term,

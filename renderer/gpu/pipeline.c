@@ -67,7 +67,14 @@ static int create_targets(em_pipeline *p, em_error *err)
 
     p->gbuffer_fbo = gbuffer_framebuffer(p, false);
     p->hdr_fbo = framebuffer_with(&p->hdr_texture, 1, p->depth_texture);
-    p->output_fbo = framebuffer_with(&p->output_texture, 1, 0);
+    /* with the G-buffer's depth where it is the same size: the resolve skips the
+     * background (passes.c) */
+    p->output_fbo = framebuffer_with(&p->output_texture, 1, p->ssaa > 1 ? 0 : p->depth_texture);
+    em_resolved_background *b = &p->resolved_background;
+    b->hdr_texture = em_gl_texture(GL_RGBA16F, 1, 1);
+    b->hdr_fbo = framebuffer_with(&b->hdr_texture, 1, 0);
+    b->texture = em_gl_texture(p->bit_depth == 16 ? GL_RGBA16 : GL_RGBA8, 1, 1);
+    b->fbo = framebuffer_with(&b->texture, 1, 0);
     if (em_gl_check_framebuffer(p->gbuffer_fbo, "G-buffer", err) ||
         em_gl_check_framebuffer(p->hdr_fbo, "HDR", err) ||
         em_gl_check_framebuffer(p->output_fbo, "output", err) ||
@@ -109,8 +116,9 @@ void em_pipeline_need_full_ao_targets(em_pipeline *p)
         return;
     p->ao_texture = em_gl_texture(GL_R16F, p->width, p->height);
     p->ao_blurred_texture = em_gl_texture(GL_R16F, p->width, p->height);
-    p->ao_fbo = framebuffer_with(&p->ao_texture, 1, 0);
-    p->blur_fbo = framebuffer_with(&p->ao_blurred_texture, 1, 0);
+    /* with the G-buffer's depth: the AO passes skip the background (ao_pass.h) */
+    p->ao_fbo = framebuffer_with(&p->ao_texture, 1, p->depth_texture);
+    p->blur_fbo = framebuffer_with(&p->ao_blurred_texture, 1, p->depth_texture);
 }
 
 void em_pipeline_need_aov_target(em_pipeline *p)
@@ -290,8 +298,12 @@ void em_pipeline_destroy(em_pipeline *p)
                          p->aov_texture, p->noise_texture, p->filtered_texture,
                          p->ids_texture, p->motion_texture};
     glDeleteTextures(sizeof textures / sizeof textures[0], textures);
+    const em_resolved_background *b = &p->resolved_background;
+    GLuint background_textures[] = {b->hdr_texture, b->texture};
+    glDeleteTextures(2, background_textures);
     GLuint framebuffers[] = {p->gbuffer_fbo, p->gbuffer_ids_fbo, p->ao_fbo, p->blur_fbo,
-                             p->hdr_fbo, p->output_fbo, p->aov_fbo, p->filtered_fbo};
+                             p->hdr_fbo, p->output_fbo, p->aov_fbo, p->filtered_fbo,
+                             b->hdr_fbo, b->fbo};
     glDeleteFramebuffers(sizeof framebuffers / sizeof framebuffers[0], framebuffers);
     glDeleteBuffers(1, &p->light_buffer);
     glDeleteBuffers(1, &p->camera_buffer);

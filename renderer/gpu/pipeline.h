@@ -69,6 +69,18 @@ typedef struct {
     GLsync last;     /* the fence of the last flush: the next one waits for it */
 } em_draw_chunks;
 
+/* What the resolve pass writes at the background (passes.c): the resolve program run on
+ * a 1 x 1 HDR target cleared as the frame's is, read back once for each look (background,
+ * exposure, tone mapping, transfer function); the pass then clears the output target to it
+ * and resolves only the covered pixels, with the same bytes. */
+typedef struct {
+    GLuint hdr_texture, hdr_fbo; /* 1 x 1 RGBA16F */
+    GLuint texture, fbo;         /* 1 x 1 in the output target's format */
+    float look[8];               /* what the value was made for */
+    bool known;
+    float value[4];              /* the read-back value, as a clear colour */
+} em_resolved_background;
+
 typedef struct em_pipeline {
     int width, height;         /* the render targets': ssaa times the files' */
     int out_width, out_height; /* the files' */
@@ -92,7 +104,8 @@ typedef struct em_pipeline {
     GLuint light_block;               /* EM_MAX_BLOCK_LIGHTS lights, fragment lighting */
     em_lighting lit_by; /* the last frame's lighting pass; AUTO where none ran (forward, floor) */
     GLuint empty_vertex_array;        /* full-screen passes take no attributes */
-    em_draw_chunks chunks;            /* passes.h: mesh draws flushed in bounded chunks */
+    em_draw_chunks chunks;            /* mesh draws flushed in bounded chunks */
+    em_resolved_background resolved_background;
     em_programs programs;
     em_ao_pass ao_pass; /* --ao gtao */
     em_gpu_scene gpu;
