@@ -73,9 +73,9 @@ is "$(programs_for --mode forward)" "3" "--mode forward builds forward, flat and
 is "$(programs_for --ao hemisphere)" "6" \
     "deferred with hemisphere SSAO: geometry, ssao, blur, a lighting pass, flat, resolve"
 is "$(programs_for --ao hemisphere --aov normal)" "7" "an AOV adds the buffer program"
-is "$(programs_for --ao gtao --ssao-resolution half)" "6" \
-    "GTAO at half size: gtao and its denoise instead of ssao and blur (lighting upsamples)"
-is "$(programs_for --ao gtao --ssao-resolution half --aov ssao)" "8" \
+is "$(programs_for --ao gtao --ssao-resolution half)" "7" \
+    "GTAO at half size: coverage, gtao and its denoise instead of ssao and blur (lighting upsamples)"
+is "$(programs_for --ao gtao --ssao-resolution half --aov ssao)" "9" \
     "... and the ssao AOV adds the buffer program and the full-size upsample"
 unlike <(ls -a "$tmp") '\.tmp' "no temporary log file is left"
 
