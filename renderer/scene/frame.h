@@ -38,6 +38,7 @@ typedef struct {
 typedef struct {
     int instance;
     int mesh;
+    float nearest; /* distance from the camera to its bounding sphere (negative: inside) */
 } em_draw_item;
 
 typedef struct {
@@ -46,7 +47,7 @@ typedef struct {
     mat4 *instance_matrices;
     em_light *lights;
     int light_count; /* the lights that reach the view (all of them with --no-cull) */
-    em_draw_item *lit_draws;  /* visible meshes of [models] instances */
+    em_draw_item *lit_draws;  /* visible meshes of [models] instances, nearest first */
     int lit_draw_count;
     em_draw_item *flat_draws; /* visible meshes of [flat] instances */
     int flat_draw_count;

@@ -104,6 +104,27 @@ static void test_automatic_camera(const em_scene *scene, em_frame_state *state,
            "a [camera] position and look_at are used as given");
 }
 
+/* Meshes are drawn nearest first: from z = 600 the second [models] instance (at z = 500,
+ * radius 1) comes before the first (near the origin, scale 2). */
+static void test_nearest_first(const em_scene *scene, em_frame_state *state,
+                               const em_assets *assets, const em_render_options *options)
+{
+    em_camera_source camera;
+    em_camera_source_from_scene(scene, &camera);
+    camera.anim.present = false;
+    camera.fixed.has_position = camera.fixed.has_look_at = true;
+    memcpy(camera.fixed.position, (float[]){0, 0, 600}, sizeof(float) * 3);
+    memcpy(camera.fixed.look_at, (float[]){0, 0, 0}, sizeof(float) * 3);
+    em_render_options no_cull = *options;
+    no_cull.frame.cull = false;
+    em_frame_evaluate(state, scene, assets, &camera, &no_cull, 0);
+    TAP_OK(state->lit_draw_count == 2 && state->lit_draws[0].instance == 1 &&
+               state->lit_draws[1].instance == 0,
+           "the nearer instance is drawn first (%d, then %d)", state->lit_draws[0].instance,
+           state->lit_draws[1].instance);
+    TAP_NEAR(state->lit_draws[0].nearest, 99.0, 1e-3, "its distance: to the near side of its sphere");
+}
+
 int main(void)
 {
     em_scene scene;
@@ -123,6 +144,7 @@ int main(void)
     TAP_OK(em_frame_state_init(&state, &scene, &assets, &err) == 0, "frame state allocates once");
     test_paths_and_lights(&scene, &state, &assets, &options);
     test_automatic_camera(&scene, &state, &assets, &options);
+    test_nearest_first(&scene, &state, &assets, &options);
     em_frame_state_free(&state);
     em_scene_free(&scene);
     return tap_done();
