@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <png.h>
+#include <zlib.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -108,6 +109,17 @@ static void append_bytes(png_structp png, png_bytep data, png_size_t length)
     buffer->size += length;
 }
 
+/* With the defaults (level 1, the sub filter) zlib's run-length strategy: after the sub
+ * filter, flat and smooth areas are runs of one byte. Against libpng's choice
+ * (Z_FILTERED) on frames at 1280x720, deflate took 0.85-0.96 of the time for 0.80-0.99
+ * of the size (spider, demo, Lantern, Sponza). Other filters and levels keep libpng's:
+ * unfiltered rows have few runs (the demo's 1.32 times larger), and higher levels are
+ * asked for their longer matches. */
+static bool run_length_strategy(const em_png_image *image)
+{
+    return image->level == 1 && image->filter == EM_PNG_FILTER_SUB;
+}
+
 static int filter_flags(em_png_filter filter)
 {
     switch (filter) {
@@ -142,6 +154,8 @@ static int encode_png(em_byte_buffer *buffer, const em_png_image *image, const e
     }
     png_set_write_fn(png, buffer, append_bytes, flush_nothing);
     png_set_compression_level(png, image->level);
+    if (run_length_strategy(image))
+        png_set_compression_strategy(png, Z_RLE);
     png_set_filter(png, PNG_FILTER_TYPE_BASE, filter_flags(image->filter));
     png_set_IHDR(png, info, (png_uint_32)image->width, (png_uint_32)image->height,
                  image->bit_depth, image->alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
