@@ -44,6 +44,16 @@ uniform int u_scale;  // 1, or 2 at half size: a fragment stands for G-buffer te
 #define GTAO_BACK_REACH 0.65
 // The nearest sample, in pixels: closer ones see the pixel's own surface.
 #define GTAO_MIN_PIXELS 1.5
+// Where a slice's samples lie, as a fraction of the radius for t = (step + jitter) /
+// GTAO_STEPS. At full size evenly (t): against t^2, which crowds them near the pixel and
+// reaches 0.77 R at most, make ao-check's demo MAE 0.034 -> 0.029 and its crease bias
+// +0.068 -> +0.041, the sphere's +0.082 -> +0.035 and every case's r higher; at half size
+// t^2, whose demo halo (-0.033) evenly spaced samples worsen to -0.045.
+#ifdef GTAO_BACK_FACES
+#define GTAO_SPACING(t) (t)
+#else
+#define GTAO_SPACING(t) ((t) * (t))
+#endif
 
 const float BAYER[16] = float[16](0.0, 8.0, 2.0, 10.0, 12.0, 4.0, 14.0, 6.0,
                                   3.0, 11.0, 1.0, 9.0, 15.0, 7.0, 13.0, 5.0);
@@ -175,7 +185,7 @@ void main()
         float direction_facing = dot(direction, normal);
         for (int j = 0; j < GTAO_STEPS; j++) {
             float t = (float(j) + jitter) / float(GTAO_STEPS);
-            float pixels = max(t * t * radius_pixels, GTAO_MIN_PIXELS + float(j));
+            float pixels = max(GTAO_SPACING(t) * radius_pixels, GTAO_MIN_PIXELS + float(j));
             vec2 offset = omega * pixels;
             float world_step = pixels / u_pixel_scale; // the ray's shift per unit of depth
             vec3 ray_offset = direction * world_step;

@@ -3,7 +3,7 @@
  *    vertical face: 1 - (acos a - a sqrt(1 - a^2)) / pi, a = d / R;
  *  - `--ao gtao` on every case of tests/ao/ao_cases.c (cube and sphere on a floor, the
  *    Wuson figure, demo frame 0) meets issue 13's targets: MAE <= 0.03, crease bias within
- *    +-0.08, Pearson r >= 0.9, halo bias >= -0.02. Targets not yet met are TODO.
+ *    +-0.08, Pearson r >= 0.9, halo bias >= -0.02.
  * Low resolution and few rays keep it short; `make ao-check` prints the full table. */
 #include <stdbool.h>
 #include <string.h>
@@ -37,31 +37,6 @@ static void closed_form_matches_reference(void)
     ao_mesh_free(&mesh);
 }
 
-/* A target issue 13 sets that gtao does not meet yet on this case: reported as TODO. */
-static bool known_miss(const char *case_name, const char *metric)
-{
-    static const char *const misses[][2] = {
-        {"demo frame 0", "MAE"}, /* 0.033 */
-    };
-    for (size_t i = 0; i < sizeof misses / sizeof misses[0]; i++)
-        if (strcmp(misses[i][0], case_name) == 0 && strcmp(misses[i][1], metric) == 0)
-            return true;
-    return false;
-}
-
-#define TARGET(cond, case_name, metric, ...)                                              \
-    do {                                                                                  \
-        if (known_miss(case_name, metric)) {                                              \
-            bool pass_ = (cond);                                                          \
-            tap_count++;                                                                  \
-            printf("%s %d - ", pass_ ? "ok" : "not ok", tap_count);                       \
-            printf(__VA_ARGS__);                                                          \
-            printf(" # TODO issue 13 target not met yet\n");                              \
-        } else {                                                                          \
-            TAP_OK(cond, __VA_ARGS__);                                                    \
-        }                                                                                 \
-    } while (0)
-
 static void gtao_meets_targets(const ao_case *c, const char *folder)
 {
     ao_gbuffer g;
@@ -78,12 +53,11 @@ static void gtao_meets_targets(const ao_case *c, const char *folder)
         TAP_OK(m.crease_pixels > 50 && m.halo_pixels > 50,
                "%s: the frame has creases (%d px) and open pixels beside nearer silhouettes "
                "(%d px) to measure", c->name, m.crease_pixels, m.halo_pixels);
-        TARGET(m.mae <= 0.03, c->name, "MAE", "%s: MAE %.3f <= 0.03", c->name, m.mae);
-        TARGET(fabs(m.crease_bias) <= 0.08, c->name, "crease",
-               "%s: crease bias %+.3f within +-0.08", c->name, m.crease_bias);
-        TARGET(m.pearson_r >= 0.9, c->name, "r", "%s: Pearson r %.3f >= 0.9", c->name,
+        TAP_OK(m.mae <= 0.03, "%s: MAE %.4f <= 0.03", c->name, m.mae);
+        TAP_OK(fabs(m.crease_bias) <= 0.08, "%s: crease bias %+.3f within +-0.08", c->name, m.crease_bias);
+        TAP_OK(m.pearson_r >= 0.9, "%s: Pearson r %.3f >= 0.9", c->name,
                m.pearson_r);
-        TARGET(m.halo_bias >= -0.02, c->name, "halo", "%s: halo bias %+.3f >= -0.02", c->name,
+        TAP_OK(m.halo_bias >= -0.02, "%s: halo bias %+.3f >= -0.02", c->name,
                m.halo_bias);
     }
     free(reference);
