@@ -365,6 +365,14 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     em_ao_pass_draw_covered(&targets, into);
 }
 
+/* Whether a frame shows the blurred AO at the background: the ssao AOV and view do
+ * (there the box blur mixes in the AO of surfaces beside it); the lighting reads it only
+ * where a surface is, so other frames blur only those pixels. */
+static bool shows_ao_background(const em_pass_inputs *in)
+{
+    return in->need_gbuffer || in->params->mode == EM_MODE_VIEW;
+}
+
 /* At half size the term stays at half size: the lighting pass upsamples it as it reads
  * it (lighting_ao). */
 static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
@@ -387,7 +395,10 @@ static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
     }
     glBindTextureUnit(EM_UNIT_AO, p->ao_texture);
     em_programs_need(&p->programs, EM_PROGRAM_BLUR);
-    fullscreen_pass(p->blur_fbo, p->programs.blur, p);
+    if (shows_ao_background(in))
+        fullscreen_pass(p->blur_fbo, p->programs.blur, p);
+    else
+        covered_pass(p->blur_fbo, p->programs.blur, p, OPEN);
 }
 
 /* What uncovered pixels show: the background colour, or 0 in a transparent frame (so

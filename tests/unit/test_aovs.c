@@ -1,7 +1,8 @@
 /* The AOVs of issue 14 through the real binary, with known answers: id channels (UINT,
  * numbered in scene order, a manifest in the EXR header and beside PNG files, stable
  * false colours), motion vectors (P of frame N reprojected with frame N+1's worldToNDC
- * and model matrices), transparent frames and Cryptomatte layers.
+ * and model matrices), transparent frames, Cryptomatte layers, and the ssao AOV as the
+ * box blur of ssao-raw everywhere.
  *
  * The scene: one model of two unit quads side by side (mesh "left" of material "red",
  * mesh "right" of material "blue"), instanced twice, one above the other, seen from 10
@@ -452,6 +453,42 @@ static void test_cryptomatte(void)
            "--aov cryptomatte with PNG output is a usage error");
 }
 
+/* The ssao AOV is the original's 4x4 box blur (offsets -2..1, clamped at the edges) of
+ * ssao-raw at every pixel, the background beside a surface too, where it mixes in that
+ * surface's AO (a frame without AO AOVs blurs only the covered pixels, which are all the
+ * lighting reads). The demo's frame 0 with the hemisphere AO. */
+static void test_ssao_blur(void)
+{
+    int rc = run_emerald("render scenes/demo.txt -f 0 -s 96x54 --ao hemisphere -q --exr-float "
+                         "--aov ssao,ssao-raw -o %s/blur.exr", folder);
+    em_image image = {0};
+    TAP_OK(rc == 0 && load_exr("blur.exr", &image) == 0, "the demo renders with the AO AOVs");
+    if (rc || !image.width)
+        return;
+    int wrong = 0, mixed_background = 0;
+    float worst = 0;
+    for (int y = 0; y < image.height; y++)
+        for (int x = 0; x < image.width; x++) {
+            double sum = 0;
+            for (int dy = -1; dy <= 2; dy++) /* rows top first: GL's -2..1 upwards */
+                for (int dx = -2; dx < 2; dx++) {
+                    int sx = x + dx < 0 ? 0 : x + dx >= image.width ? image.width - 1 : x + dx;
+                    int sy = y + dy < 0 ? 0 : y + dy >= image.height ? image.height - 1 : y + dy;
+                    sum += em_image_value(&image, "AO_raw.Y", sx, sy);
+                }
+            float blurred = em_image_value(&image, "AO.Y", x, y);
+            float error = fabsf(blurred - (float)(sum / 16));
+            worst = fmaxf(worst, error);
+            wrong += error > 2e-3f;
+            mixed_background += em_image_value(&image, "A", x, y) == 0 && blurred < 0.999f;
+        }
+    TAP_OK(wrong == 0, "ssao is the 4x4 box blur of ssao-raw everywhere (%d pixels off, "
+           "worst by %.4f)", wrong, worst);
+    TAP_OK(mixed_background > 20, "background beside surfaces included: %d such pixels below 1",
+           mixed_background);
+    em_image_free(&image);
+}
+
 int main(void)
 {
     folder = make_temp_folder();
@@ -472,6 +509,7 @@ int main(void)
     test_motion();
     test_transparent();
     test_cryptomatte();
+    test_ssao_blur();
     remove_temp_folder(folder);
     return tap_done();
 }
