@@ -228,9 +228,20 @@ static void place_camera(em_frame_state *state, const em_camera_source *source,
     em_camera_build(&params, &state->camera);
 }
 
+/* How near a mesh is, to draw near ones first: the distance to its bounding sphere, or
+ * for a sphere around the camera (a mesh spanning the view: a building's walls and
+ * floor, most of which lies far off) to its centre. Measured, geometry pass: the Sponza
+ * turntable (outside) 0.84 of its time in file order either way; bench/sponza.txt (inside
+ * the atrium) 0.65-0.75 of the time by the sphere's near side alone, which put those
+ * meshes first. */
+static float draw_distance(const float center[3], float radius, const float camera[3])
+{
+    float distance = glm_vec3_distance((float *)center, (float *)camera);
+    return distance > radius ? distance - radius : distance;
+}
+
 /* Nearest first, then in scene order: drawn front to back, a mesh's hidden fragments
- * fail the depth test before they are shaded (on Sponza the geometry pass takes 0.84 of
- * its time in file order; the demo 0.85). */
+ * fail the depth test before they are shaded. */
 static int nearest_first(const void *a, const void *b)
 {
     const em_draw_item *x = a, *y = b;
@@ -256,7 +267,7 @@ static void cull_meshes(em_frame_state *state, const em_scene *scene, const em_a
                 state->culled_count++;
                 continue;
             }
-            em_draw_item item = {i, m, glm_vec3_distance(center, state->camera.position) - radius};
+            em_draw_item item = {i, m, draw_distance(center, radius, state->camera.position)};
             state->triangles_drawn += model->meshes[m].index_count / 3;
             if (scene->instances[i].flat)
                 state->flat_draws[state->flat_draw_count++] = item;

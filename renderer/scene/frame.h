@@ -38,7 +38,7 @@ typedef struct {
 typedef struct {
     int instance;
     int mesh;
-    float nearest; /* distance from the camera to its bounding sphere (negative: inside) */
+    float nearest; /* how near the camera: frame.c, draw_distance */
 } em_draw_item;
 
 typedef struct {

@@ -105,7 +105,8 @@ static void test_automatic_camera(const em_scene *scene, em_frame_state *state,
 }
 
 /* Meshes are drawn nearest first: from z = 600 the second [models] instance (at z = 500,
- * radius 1) comes before the first (near the origin, scale 2). */
+ * radius 1) comes before the first (near the origin, scale 2); from inside its sphere,
+ * by the distance to its centre. */
 static void test_nearest_first(const em_scene *scene, em_frame_state *state,
                                const em_assets *assets, const em_render_options *options)
 {
@@ -123,6 +124,11 @@ static void test_nearest_first(const em_scene *scene, em_frame_state *state,
            "the nearer instance is drawn first (%d, then %d)", state->lit_draws[0].instance,
            state->lit_draws[1].instance);
     TAP_NEAR(state->lit_draws[0].nearest, 99.0, 1e-3, "its distance: to the near side of its sphere");
+    memcpy(camera.fixed.position, (float[]){0, 0, 500.5f}, sizeof(float) * 3);
+    em_frame_evaluate(state, scene, assets, &camera, &no_cull, 0);
+    TAP_NEAR(state->lit_draws[0].nearest, 0.5, 1e-3,
+             "a sphere around the camera: the distance to its centre (%g)",
+             state->lit_draws[0].nearest);
 }
 
 int main(void)
