@@ -18,8 +18,9 @@
 #       `xvfb-run f3d MODEL -q --output x.png` (f3d's SSAO on), median of 3 each
 #   (i) seconds per frame of a sequence: Blender EEVEE (1 sample, GTAO, via
 #       ../shared/peers/bl_anim.py: the median of the frame times it logs, frame 1 and its
-#       shader compilation left out) / emerald (--orbit, the -v loop time over N), on a
-#       model orbit and a Sponza turntable
+#       shader compilation left out) / emerald (--orbit, the -v loop time over N = 24
+#       frames, which includes writing the last frame's file after the loop), on a model
+#       orbit and a Sponza turntable
 #   (j) peak resident memory rendering ../shared/models/sponza: emerald's turntable of it
 #       (--orbit 5, PNG files), the work of Blender's Sponza turntable (4 frames), whose
 #       peak is printed beside it; and bench/sponza.txt (5 frames) for reference
@@ -374,7 +375,7 @@ peak_memory() {
         if want h; then one_image; fi
         if want i; then
             per_frame "$PEER_MODEL" lantern 6 24 15 "model orbit"
-            per_frame "$SPONZA" sponza 4 12 12 "Sponza turntable"
+            per_frame "$SPONZA" sponza 4 24 12 "Sponza turntable"
         fi
         if want j; then peak_memory; fi
     elif want h || want i || want j; then
