@@ -48,10 +48,8 @@ static const em_material *material_of(const em_model *model, int material_index,
 }
 
 static void set_material(const em_pipeline *p, const em_material_uniforms *u,
-                         const em_model *model, int material_index)
+                         const em_material *m)
 {
-    const em_material default_material = em_material_default();
-    const em_material *m = material_of(model, material_index, &default_material);
     glUniform1i(u->has_diffuse_map, m->diffuse_image != EM_NO_IMAGE);
     glUniform1i(u->has_specular_map, m->specular_image != EM_NO_IMAGE);
     glUniform1i(u->has_normal_map, m->normal_image != EM_NO_IMAGE);
@@ -110,19 +108,12 @@ static void cull_back_faces(int *culling, bool cull)
     *culling = cull;
 }
 
-static void set_faces(face_rule faces, const em_model *model, int material_index,
-                      int *culling)
-{
-    const em_material default_material = em_material_default();
-    if (faces == FACES_OF_MATERIAL)
-        cull_back_faces(culling, !material_of(model, material_index, &default_material)->double_sided);
-}
-
 /* Draws every visible lit mesh with the bound program (geometry, forward or back faces). */
 static void draw_lit_meshes(em_pipeline *p, const em_material_uniforms *u,
                             const em_assets *assets, const em_frame_state *state,
                             face_rule faces)
 {
+    const em_material default_material = em_material_default();
     int culling = -1;
     glUniformMatrix4fv(u->view_projection, 1, GL_FALSE, (const float *)state->camera.view_projection);
     glUniformMatrix4fv(u->next_view_projection, 1, GL_FALSE,
@@ -145,8 +136,11 @@ static void draw_lit_meshes(em_pipeline *p, const em_material_uniforms *u,
         glUniform3ui(u->ids, (unsigned)item.instance + 1,
                      em_id_mesh(&state->ids, assets, item.instance, item.mesh),
                      em_id_material(&state->ids, assets, item.instance, item.mesh));
-        set_material(p, u, model, model->meshes[item.mesh].material);
-        set_faces(faces, model, model->meshes[item.mesh].material, &culling);
+        const em_material *material =
+            material_of(model, model->meshes[item.mesh].material, &default_material);
+        set_material(p, u, material);
+        if (faces == FACES_OF_MATERIAL)
+            cull_back_faces(&culling, !material->double_sided);
         draw_mesh(p, model_index, item.mesh);
         count_into_chunk(&p->chunks, p->gpu.models[model_index].meshes[item.mesh].index_count / 3);
     }
@@ -595,17 +589,12 @@ static const float *resolved_background(em_pipeline *p, const em_pass_inputs *in
 {
     em_resolved_background *b = &p->resolved_background;
     const em_frame_params *params = in->params;
-    float look[8];
-    hdr_background(params, look);
-    look[3] = params->exposure;
-    look[4] = (float)params->tonemap;
-    look[5] = params->srgb;
-    look[6] = params->transparent;
-    look[7] = 0.0f;
-    if (b->known && memcmp(look, b->look, sizeof look) == 0)
-        return b->value;
     float texel[4];
     hdr_background(params, texel);
+    const float look[8] = {texel[0], texel[1], texel[2], texel[3], params->exposure,
+                           (float)params->tonemap, params->srgb, params->transparent};
+    if (b->known && memcmp(look, b->look, sizeof look) == 0)
+        return b->value;
     glClearNamedFramebufferfv(b->hdr_fbo, GL_COLOR, 0, texel);
     set_resolve(p, in, false);
     glBindTextureUnit(EM_UNIT_HDR, b->hdr_texture);
