@@ -1,9 +1,10 @@
 // ao_denoise.frag: the depth-aware denoise of GTAO (renderer/ao_pass.h), run twice: along
-// x (u_step 1,0), then along y (0,1). Four taps (offsets -2..1) each way cover the 4x4
-// pattern of slice rotations once; a neighbour counts only when it lies near the pixel's
-// tangent plane, so AO never bleeds across a silhouette and leaves no halo. At
-// --ssao-resolution half it runs on the half-size term (u_scale 2: texel q was made from
-// the G-buffer's texel 2q), before the upsample.
+// x (u_step 1,0), then along y (0,1). Four taps (offsets -2..1) each way cover a 4x4
+// pattern once (GTAO's slice rotations at full size, the hemisphere's noise); with
+// AO_DENOISE_3 three (-1..1) cover GTAO's 3x3 at half size. A neighbour counts only when
+// it lies near the pixel's tangent plane, so AO never bleeds across a silhouette and
+// leaves no halo. At --ssao-resolution half it runs on the half-size term (u_scale 2:
+// texel q was made from the G-buffer's texel 2q), before the upsample.
 in vec2 v_uv;
 // AO, and the view depth (0: background) for the half-size upsample (as gtao.frag)
 layout(location = 0) out vec2 out_occlusion;
@@ -26,7 +27,11 @@ void main()
     float tolerance = EM_GBUFFER_SAME_SURFACE * view_depth;
     ivec2 last = textureSize(u_occlusion, 0) - 1;
     float sum = texelFetch(u_occlusion, pixel, 0).r, weights = 1.0; // the pixel itself
+#ifdef AO_DENOISE_3
+    for (int k = 1; k < 3; k++) {
+#else
     for (int k = 0; k < 3; k++) {
+#endif
         int i = k - 2 + (k >> 1); // -2, -1, 1
         ivec2 q = clamp(pixel + u_step * i, ivec2(0), last);
         float other = em_gbuffer_view_depth(q * u_scale);

@@ -2,19 +2,27 @@
 // XeGTAO) from the world-space G-buffer; renderer/ao_pass.h. Output 1 = open.
 //
 // Each pixel takes GTAO_SLICES planes through the view direction, rotated by a 4x4
-// interleaved pattern (the denoise averages the 16), finds the highest horizon on both
-// sides of each slice within u_radius (world units) by GTAO_STEPS screen-space samples
-// per side, and integrates the cosine-weighted visibility between the two horizons in
-// closed form. Everything is done in world space: the slice direction on screen is a
-// world direction along the camera's right and up axes (the camera block of
-// gbuffer.glsl).
+// interleaved pattern (3x3 at half size; the denoise averages them), finds the highest
+// horizon on both sides of each slice within u_radius (world units) by GTAO_STEPS
+// screen-space samples per side, and integrates the cosine-weighted visibility between
+// the two horizons in closed form. Everything is done in world space: the slice direction
+// on screen is a world direction along the camera's right and up axes (the camera block
+// of gbuffer.glsl).
+//
+// GTAO_HALF (--ssao-resolution half) samples the view depth the coverage pass left at
+// half size (ao_coverage.frag: texel q is the G-buffer's texel 2q) instead of the
+// G-buffer's: a quarter of the texels, an eighth of the bytes, which took the demo's AO
+// pass from 37 to 26 ms at 1280x720 on llvmpipe (the same pixels' fetches, from memory
+// that stays in the cache).
 in vec2 v_uv;
 // AO, and the view depth (0: background) that the half-size upsample tests texels by; a
 // full-size target keeps only the AO
 layout(location = 0) out vec2 out_occlusion;
 
 uniform float u_radius;
-#ifdef GTAO_BACK_FACES // at full size (ao_pass.c); at half the thickness is assumed
+#ifdef GTAO_HALF
+layout(binding = EM_UNIT_LOW_VIEW_DEPTH) uniform sampler2D u_low_view_depth; // R32F
+#else
 layout(binding = EM_UNIT_BACK_DEPTH) uniform sampler2D u_back_depth; // back_depth.frag
 #endif
 uniform float u_pixel_scale; // pixels per world unit at view depth 1
@@ -45,25 +53,48 @@ uniform int u_scale;  // 1, or 2 at half size: a fragment stands for G-buffer te
 // The nearest sample, in pixels: closer ones see the pixel's own surface.
 #define GTAO_MIN_PIXELS 1.5
 // Where a slice's samples lie, as a fraction of the radius for t = (step + jitter) /
-// GTAO_STEPS. At full size evenly (t): against t^2, which crowds them near the pixel and
-// reaches 0.77 R at most, make ao-check's demo MAE 0.034 -> 0.029 and its crease bias
-// +0.068 -> +0.041, the sphere's +0.082 -> +0.035 and every case's r higher; at half size
-// t^2, whose demo halo (-0.033) evenly spaced samples worsen to -0.045.
-#ifdef GTAO_BACK_FACES
+// GTAO_STEPS: evenly. Against t^2, which crowds them near the pixel and reaches 0.77 R at
+// most, make ao-check's demo MAE 0.034 -> 0.029 and its crease bias +0.068 -> +0.041, the
+// sphere's +0.082 -> +0.035 and every case's r higher (at half size too: the demo's crease
+// bias +0.072 -> +0.043).
 #define GTAO_SPACING(t) (t)
+
+// The slice rotations, each pattern's cells in an order that puts distant rotations side
+// by side. At half size the denoise's 3 taps are centred on the pixel: the 4 of a 4x4
+// pattern (offsets -2..1) shifted the term by a full-size pixel and spread it over 8, which
+// took ao-check's crease biases at half size to +0.082 (cube) and the demo's halo to -0.033
+// (3x3: +0.058, -0.012; both measured sampling the G-buffer's depth).
+#ifdef GTAO_HALF
+#define GTAO_PATTERN 3
+const float ROTATION_ORDER[9] = float[9](0.0, 7.0, 3.0, 6.0, 5.0, 2.0, 4.0, 1.0, 8.0);
 #else
-#define GTAO_SPACING(t) ((t) * (t))
+#define GTAO_PATTERN 4
+const float ROTATION_ORDER[16] = float[16](0.0, 8.0, 2.0, 10.0, 12.0, 4.0, 14.0, 6.0,
+                                           3.0, 11.0, 1.0, 9.0, 15.0, 7.0, 13.0, 5.0);
 #endif
 
-const float BAYER[16] = float[16](0.0, 8.0, 2.0, 10.0, 12.0, 4.0, 14.0, 6.0,
-                                  3.0, 11.0, 1.0, 9.0, 15.0, 7.0, 13.0, 5.0);
+// The view depth of the nearest back face behind a G-buffer texel, 0 where there is none,
+// or at half size, where they are not drawn (passes.c, back_depth_pass).
+float back_face_depth(ivec2 texel_at)
+{
+#ifdef GTAO_HALF
+    return 0.0;
+#else
+    return texelFetch(u_back_depth, texel_at, 0).r;
+#endif
+}
 
 // What every sample of a pixel needs.
 struct Pixel {
     vec3 centre_ray;  // camera ray through the pixel, forward component 1
     float view_depth; // p = camera + centre_ray * view_depth
+    vec3 p_offset;    // p - camera: centre_ray * view_depth
     vec3 normal;
-    float camera_n;   // dot(camera, normal)
+    // dot(normal, ray(w)) for the camera ray through window position w is
+    // dot(normal_ndc, vec3(ndc(w), 1)): a texel's distance along its ray to the plane
+    // through p with this normal takes no reconstructed position (ao_term.glsl's test)
+    vec3 normal_ndc;
+    float plane_offset; // dot(normal, p_offset)
     vec3 v;           // unit, towards the camera
 };
 
@@ -72,35 +103,46 @@ struct Pixel {
 // camera ray through `at` (forward component 1), in the slice's plane; facing: its dot
 // with the pixel's normal.
 //
-// The texel holds the point seen through its centre, not through `at`: the sample is
-// taken where the ray through `at` meets the plane through that point with the pixel's
-// normal, which keeps it in the slice's plane and is exact on the pixel's own flat
-// surface (a snapped sample would tilt its horizon); where that is far off (grazing),
-// at the texel's depth on the ray.
+// The texel holds the point seen through its centre, not through `at` (at half size the
+// centre of the G-buffer's texel 2q, up to 1.5 pixels away): the sample is taken where the
+// ray through `at` meets the plane through that point with the pixel's normal, which
+// keeps it in the slice's plane and its height above the pixel's plane, and is exact on
+// the pixel's own flat surface (a snapped sample would tilt its horizon). Where that
+// meeting is far along the ray (grazing) and the point is off the pixel's plane, the
+// sample is at the texel's depth on the ray instead. That a point on the plane keeps the
+// meeting matters at half size, where the snap is longer: without it the far floor of
+// ao-check's cases darkened (cube halo -0.212).
 float horizon_cos(vec2 at, vec3 ray, float facing, Pixel px, float low)
 {
+#ifdef GTAO_HALF
+    ivec2 low_at = ivec2(floor(at * 0.5)), texel_at = low_at * 2;
+    if (any(lessThan(low_at, ivec2(0))) ||
+        any(greaterThanEqual(low_at, textureSize(u_low_view_depth, 0))))
+        return low;
+    float texel_depth = texelFetch(u_low_view_depth, low_at, 0).r;
+#else
     ivec2 texel_at = ivec2(floor(at));
     if (any(lessThan(texel_at, ivec2(0))) || any(greaterThanEqual(texel_at, ivec2(em_gbuffer_size()))))
         return low;
     float texel_depth = em_gbuffer_view_depth(texel_at);
+#endif
     if (texel_depth == 0.0)
         return low;
-    vec3 texel = em_gbuffer_position(texel_at, texel_depth);
-    float t = (dot(texel, px.normal) - px.camera_n) / facing;
-    if (!(abs(t - texel_depth) * u_pixel_scale < 4.0 * texel_depth))
+    vec2 ndc = (vec2(texel_at) + 0.5) * (2.0 / em_gbuffer_size()) - 1.0;
+    float along_normal = texel_depth * dot(px.normal_ndc, vec3(ndc, 1.0)); // (texel - camera).n
+    float t = along_normal / facing;
+    float height = along_normal - px.plane_offset;
+    if (!(abs(t - texel_depth) * u_pixel_scale < 4.0 * texel_depth) &&
+        !(abs(height) < EM_GBUFFER_SAME_SURFACE * px.view_depth))
         t = texel_depth;
-    vec3 delta = ray * t - px.centre_ray * px.view_depth;
+    vec3 delta = ray * t - px.p_offset;
     float dist_squared = dot(delta, delta), radius_squared = u_radius * u_radius;
     if (dist_squared > radius_squared) {
         // the nearest point of the slab [delta, delta + thickness * r] within the radius
         vec3 r = ray * inversesqrt(dot(ray, ray));
         float b = dot(delta, r), c = dist_squared - radius_squared;
         float entry = -b - sqrt(max(b * b - c, 0.0));
-#ifdef GTAO_BACK_FACES
-        float back = texelFetch(u_back_depth, texel_at, 0).r;
-#else
-        float back = 0.0; // none drawn
-#endif
+        float back = back_face_depth(texel_at);
         bool measured = back > texel_depth;
         float thickness = measured ? (back - texel_depth) * length(ray) : GTAO_THICKNESS * u_radius;
         if (b >= 0.0 || b * b < c || entry > thickness)
@@ -137,7 +179,7 @@ float arc(float h, float n, float cos_n, float sin_n)
 void main()
 {
     // Positions are the G-buffer's pixels throughout; the rotation pattern tiles this
-    // pass's own pixels, so the upsample's 4 x 4 half-size texels cover it once.
+    // pass's own pixels, so that the denoise's taps cover it once at either size.
     ivec2 own = ivec2(gl_FragCoord.xy), pixel = own * u_scale;
     vec2 centre = vec2(pixel) + 0.5;
     float view_depth = em_gbuffer_view_depth(pixel);
@@ -150,15 +192,20 @@ void main()
     vec3 p = camera + centre_ray * view_depth;
     vec3 normal = em_gbuffer_normal(pixel);
     vec3 v = normalize(camera - p);
-    Pixel px = Pixel(centre_ray, view_depth, normal, dot(camera, normal), v);
+    vec2 focal = em_camera.focal_size.xy;
+    vec3 normal_ndc = vec3(dot(normal, em_camera.right.xyz) / focal.x,
+                           dot(normal, em_camera.up.xyz) / focal.y,
+                           dot(normal, em_camera.forward.xyz));
+    Pixel px = Pixel(centre_ray, view_depth, centre_ray * view_depth, normal, normal_ndc,
+                     dot(normal, centre_ray * view_depth), v);
     float centre_facing = dot(px.centre_ray, normal);
     float radius_pixels = u_radius * u_pixel_scale / view_depth;
     if (radius_pixels < GTAO_MIN_PIXELS) {
         out_occlusion = vec2(1.0, view_depth);
         return;
     }
-    int cell = (own.x & 3) + 4 * (own.y & 3);
-    float rotation = (BAYER[cell] + 0.5) / 16.0;
+    int cell = own.x % GTAO_PATTERN + GTAO_PATTERN * (own.y % GTAO_PATTERN);
+    float rotation = (ROTATION_ORDER[cell] + 0.5) / float(GTAO_PATTERN * GTAO_PATTERN);
     float jitter = fract(0.5 + float(cell) * 0.618034);
 
     // Each slice's visibility is divided by what it would be unoccluded, summed over the

@@ -42,9 +42,10 @@ static int create_targets(em_ao_pass *pass, int width, int height, em_error *err
         create_target(&pass->low_denoised, GL_RG32F, low_width, low_height, pass->low_depth,
                       "half-size AO denoised", err))
         return -1;
+    pass->low_view_depth = em_gl_texture(GL_R32F, low_width, low_height);
     glCreateFramebuffers(1, &pass->coverage_fbo);
     glNamedFramebufferTexture(pass->coverage_fbo, GL_DEPTH_ATTACHMENT, pass->low_depth, 0);
-    glNamedFramebufferDrawBuffer(pass->coverage_fbo, GL_NONE);
+    glNamedFramebufferTexture(pass->coverage_fbo, GL_COLOR_ATTACHMENT0, pass->low_view_depth, 0);
     return em_gl_check_framebuffer(pass->coverage_fbo, "half-size AO coverage", err);
 }
 
@@ -62,21 +63,26 @@ static void locate_gtao(void *owner, GLuint program)
 static void locate_denoise(void *owner, GLuint program)
 {
     em_ao_pass *pass = owner;
-    pass->denoise_step = glGetUniformLocation(program, "u_step");
-    pass->denoise_scale = glGetUniformLocation(program, "u_scale");
+    int v = em_program_variant(pass->denoise, program);
+    pass->denoise_step[v] = glGetUniformLocation(program, "u_step");
+    pass->denoise_scale[v] = glGetUniformLocation(program, "u_scale");
 }
 
 /* Each built the first time a frame uses it (programs.h). */
-static const char *const BACK_FACES_LIBRARIES[] = {"#define GTAO_BACK_FACES\n", "gbuffer.glsl",
-                                                   NULL};
+static const char *const GTAO_HALF_LIBRARIES[] = {"#define GTAO_HALF\n", "gbuffer.glsl", NULL};
 static const em_program_def GTAO[2] = {
-    {offsetof(em_ao_pass, gtao[0]), "fullscreen.vert.glsl", "gtao.frag.glsl", GBUFFER_LIBRARY,
+    {offsetof(em_ao_pass, gtao[0]), "fullscreen.vert.glsl", "gtao.frag.glsl",
+     GTAO_HALF_LIBRARIES, locate_gtao},
+    {offsetof(em_ao_pass, gtao[1]), "fullscreen.vert.glsl", "gtao.frag.glsl", GBUFFER_LIBRARY,
      locate_gtao},
-    {offsetof(em_ao_pass, gtao[1]), "fullscreen.vert.glsl", "gtao.frag.glsl",
-     BACK_FACES_LIBRARIES, locate_gtao},
 };
-static const em_program_def DENOISE = {offsetof(em_ao_pass, denoise), "fullscreen.vert.glsl",
-                                       "ao_denoise.frag.glsl", GBUFFER_LIBRARY, locate_denoise};
+static const char *const DENOISE_3_LIBRARIES[] = {"#define AO_DENOISE_3\n", "gbuffer.glsl", NULL};
+static const em_program_def DENOISE[2] = {
+    {offsetof(em_ao_pass, denoise[0]), "fullscreen.vert.glsl", "ao_denoise.frag.glsl",
+     GBUFFER_LIBRARY, locate_denoise},
+    {offsetof(em_ao_pass, denoise[1]), "fullscreen.vert.glsl", "ao_denoise.frag.glsl",
+     DENOISE_3_LIBRARIES, locate_denoise},
+};
 static const em_program_def COVERAGE = {offsetof(em_ao_pass, coverage), "fullscreen.vert.glsl",
                                         "ao_coverage.frag.glsl", GBUFFER_LIBRARY, NULL};
 static const em_program_def UPSAMPLE = {offsetof(em_ao_pass, upsample), "fullscreen.vert.glsl",
@@ -102,11 +108,13 @@ void em_ao_pass_destroy(em_ao_pass *pass)
 {
     glDeleteProgram(pass->gtao[0]);
     glDeleteProgram(pass->gtao[1]);
-    glDeleteProgram(pass->denoise);
+    glDeleteProgram(pass->denoise[0]);
+    glDeleteProgram(pass->denoise[1]);
     glDeleteProgram(pass->upsample);
     glDeleteProgram(pass->coverage);
     glDeleteFramebuffers(1, &pass->coverage_fbo);
     glDeleteTextures(1, &pass->low_depth);
+    glDeleteTextures(1, &pass->low_view_depth);
     destroy_target(&pass->between);
     destroy_target(&pass->low);
     destroy_target(&pass->low_between);
@@ -192,7 +200,7 @@ static em_ao_target full_size_between(em_ao_pass *pass, const em_ao_targets *t)
 void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
                      float radius, bool half)
 {
-    int v = !half; /* the back faces at full size */
+    int v = !half;
     if (!use(pass, &GTAO[v]))
         return;
     glUniform1f(pass->gtao_radius[v], radius);
@@ -201,7 +209,9 @@ void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *t, const em_camera *
     glUniform1i(pass->gtao_scale[v], half ? 2 : 1);
     glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
-    if (v)
+    if (half)
+        glBindTextureUnit(EM_UNIT_LOW_VIEW_DEPTH, pass->low_view_depth);
+    else
         glBindTextureUnit(EM_UNIT_BACK_DEPTH, em_ao_pass_back_target(pass).texture);
     em_ao_pass_draw_covered(t, em_ao_pass_output(pass, t, half));
 }
@@ -217,19 +227,20 @@ static void upsample(em_ao_pass *pass, const em_ao_targets *t, GLuint from, GLui
     draw_fullscreen(t, full_size(t, into_fbo));
 }
 
-void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *t, bool half)
+void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *t, bool half, bool gtao)
 {
     em_ao_target between = half ? pass->low_between : full_size_between(pass, t);
     em_ao_target into = half ? pass->low_denoised : full_size(t, t->denoised_fbo);
-    if (!use(pass, &DENOISE))
+    int v = half && gtao; /* GTAO's 3x3 pattern */
+    if (!use(pass, &DENOISE[v]))
         return;
-    glUniform1i(pass->denoise_scale, half ? 2 : 1);
-    glUniform2i(pass->denoise_step, 1, 0);
+    glUniform1i(pass->denoise_scale[v], half ? 2 : 1);
+    glUniform2i(pass->denoise_step[v], 1, 0);
     glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
     glBindTextureUnit(EM_UNIT_AO, half ? pass->low.texture : t->raw_texture);
     em_ao_pass_draw_covered(t, between);
-    glUniform2i(pass->denoise_step, 0, 1);
+    glUniform2i(pass->denoise_step[v], 0, 1);
     glBindTextureUnit(EM_UNIT_AO, between.texture);
     em_ao_pass_draw_covered(t, into);
 }

@@ -4,8 +4,8 @@
  * Occlusion") and XeGTAO: per pixel a few slices through the view direction, a
  * screen-space horizon search to the radius on both sides, the cosine-weighted
  * visibility integral of each slice in closed form, a thickness heuristic (a slab
- * behind each surface in front), then a depth-aware 4x4 denoise (4 taps along x, then 4
- * along y) that never mixes surfaces.
+ * behind each surface in front, measured from the back faces at full size),
+ * then a depth-aware denoise (4x4; 3x3 at half size) that never mixes surfaces.
  *
  * At half size the AO pass (GTAO or the hemisphere's) runs at ceil(w/2) x ceil(h/2)
  * into this module's low targets, each texel q from the G-buffer's texel 2q; the
@@ -39,13 +39,15 @@ typedef struct {
 } em_ao_target;
 
 typedef struct {
-    /* [0] half size, thickness assumed; [1] full size, thickness from the back faces
-     * (GTAO_BACK_FACES): a uniform branch would cost the half-size pass the back faces'
-     * fetches too */
+    /* [0] half size (GTAO_HALF: thickness assumed, the half-size view depth, a 3x3
+     * rotation pattern), [1] full size: a uniform branch would cost every sample its
+     * test */
     GLuint gtao[2];
     GLint gtao_radius[2], gtao_pixel_scale[2], gtao_scale[2];
-    GLuint denoise;
-    GLint denoise_step, denoise_scale;
+    /* [0] 4 taps each way, for a 4x4 pattern (GTAO at full size, the hemisphere's noise);
+     * [1] 3 taps (AO_DENOISE_3), for GTAO's 3x3 at half size */
+    GLuint denoise[2];
+    GLint denoise_step[2], denoise_scale[2];
     GLuint upsample;
     int width, height;         /* the G-buffer's: full size */
     em_ao_target between;     /* the full-size denoise along x, before the one along y
@@ -56,7 +58,9 @@ typedef struct {
     GLuint low_depth;          /* DEPTH16 at half size: 0 where the G-buffer's texel 2q is
                                   covered, 1 elsewhere (ao_coverage.frag), attached to
                                   the three low targets so their passes skip the rest */
-    GLuint coverage_fbo;       /* low_depth alone */
+    GLuint low_view_depth;     /* R32F at half size: the view depth of the G-buffer's texel
+                                  2q, for GTAO's samples (written by the coverage pass) */
+    GLuint coverage_fbo;       /* low_depth, low_view_depth */
     GLuint coverage;           /* its program */
     em_ao_target back;         /* R32F back-face view depth at full size (made on first
                                   use, with its depth buffer) */
@@ -89,8 +93,9 @@ em_ao_target em_ao_pass_back_target(em_ao_pass *pass);
 
 /* GTAO to `radius` world units into em_ao_pass_output (the SSAO pass's slot). At full
  * size its surfaces' thickness comes from the back target, drawn first; at half size
- * (the fast path) it is assumed (shaders/gtao.frag.glsl). All three passes take the
- * camera's position and axes from the frame's camera block (gpu/gbuffer.h). */
+ * (the fast path) it is assumed, and its samples read the view depth the coverage pass
+ * left at half size (shaders/gtao.frag.glsl). All three passes take the camera's
+ * position and axes from the frame's camera block (gpu/gbuffer.h). */
 void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *targets,
                      const em_camera *camera, float radius, bool half);
 
@@ -103,8 +108,9 @@ void em_ao_pass_mark_coverage(em_ao_pass *pass, const em_ao_targets *targets);
 void em_ao_pass_draw_covered(const em_ao_targets *targets, em_ao_target into);
 
 /* The denoise of raw_texture into denoised_fbo (the blur pass's slot), or at half size of
- * the low target into the half-size denoised one. */
-void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *targets, bool half);
+ * the low target into the half-size denoised one; gtao: the term is GTAO's (at half size
+ * its pattern is 3x3), else the hemisphere's. */
+void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *targets, bool half, bool gtao);
 
 /* Half size: the term the lighting passes read (RG32F: AO, view depth), denoised or raw. */
 GLuint em_ao_pass_half_term(const em_ao_pass *pass, bool denoised);

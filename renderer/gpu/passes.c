@@ -308,11 +308,18 @@ static bool ao_half(const em_frame_params *params)
     return params->ao_resolution == EM_AO_HALF;
 }
 
+static bool params_gtao(const em_frame_params *params)
+{
+    return params->ao_method == EM_AO_GTAO;
+}
+
 /* GTAO's back faces: the meshes with their front faces culled, nearest first, into the
  * AO pass's back target (shaders/back_depth.frag.glsl). Closed meshes get the span they
  * occupy along each ray; open ones (planes, walls) draw nothing there. A second draw of
- * every mesh: on Sponza it costs about what the geometry pass does, so only GTAO at full
- * size has it. */
+ * every mesh, whose cost is its vertices' on llvmpipe (the same at half size: a 16x9
+ * viewport took nothing off), about what the geometry pass costs on Sponza: so only GTAO
+ * at full size has it. At half size it would take ao-check's sphere crease bias from
+ * +0.279 to +0.057, and the Sponza turntable from 0.071 to 0.097 s a frame. */
 static void back_depth_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     begin_surface_pass(p, em_ao_pass_back_target(&p->ao_pass).fbo, 1, ZERO); /* full size */
@@ -374,7 +381,7 @@ static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
     if (ao_half(in->params)) {
         em_ao_targets targets = ao_targets(p);
         if (in->params->ssao_blur)
-            em_ao_pass_denoise(&p->ao_pass, &targets, true);
+            em_ao_pass_denoise(&p->ao_pass, &targets, true, params_gtao(in->params));
         return;
     }
     em_pipeline_need_full_ao_targets(p);
@@ -384,7 +391,7 @@ static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
         return;
     }
     if (in->params->ao_method == EM_AO_GTAO) {
-        em_ao_pass_denoise(&p->ao_pass, &targets, false);
+        em_ao_pass_denoise(&p->ao_pass, &targets, false, true);
         return;
     }
     glBindTextureUnit(EM_UNIT_AO, p->ao_texture);

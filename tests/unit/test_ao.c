@@ -3,7 +3,9 @@
  *    vertical face: 1 - (acos a - a sqrt(1 - a^2)) / pi, a = d / R;
  *  - `--ao gtao` on every case of tests/ao/ao_cases.c (cube and sphere on a floor, the
  *    Wuson figure, demo frame 0) meets issue 13's targets: MAE <= 0.03, crease bias within
- *    +-0.08, Pearson r >= 0.9, halo bias >= -0.02.
+ *    +-0.08, Pearson r >= 0.9, halo bias >= -0.02;
+ *  - so does `--ao gtao --ssao-resolution half`, but for the targets it does not meet yet,
+ *    reported as TODO (README, the ao-check table).
  * Low resolution and few rays keep it short; `make ao-check` prints the full table. */
 #include <stdbool.h>
 #include <string.h>
@@ -37,11 +39,41 @@ static void closed_form_matches_reference(void)
     ao_mesh_free(&mesh);
 }
 
-static void gtao_meets_targets(const ao_case *c, const char *folder)
+/* A target of issue 13 that gtao at half size does not meet yet on this case (ao-check at
+ * 512 rays): reported as TODO, so that it shows, and shows when it is met. */
+static bool known_half_miss(const char *case_name, const char *metric)
+{
+    static const char *const misses[][2] = {
+        {"sphere on a floor", "crease"}, /* +0.233: no back faces at half size */
+        {"figure (wuson)", "r"},         /* 0.894 */
+        {"demo frame 0", "halo"},        /* -0.023 */
+        {"demo frame 0", "MAE"},         /* 0.029, and 0.0302 with this test's 100 rays */
+    };
+    for (size_t i = 0; i < sizeof misses / sizeof misses[0]; i++)
+        if (strcmp(misses[i][0], case_name) == 0 && strcmp(misses[i][1], metric) == 0)
+            return true;
+    return false;
+}
+
+#define TARGET(cond, half, case_name, metric, ...)                                        \
+    do {                                                                                  \
+        if ((half) && known_half_miss(case_name, metric)) {                               \
+            bool pass_ = (cond);                                                          \
+            tap_count++;                                                                  \
+            printf("%s %d - ", pass_ ? "ok" : "not ok", tap_count);                       \
+            printf(__VA_ARGS__);                                                          \
+            printf(" # TODO issue 13 target not met at half size yet\n");                 \
+        } else {                                                                          \
+            TAP_OK(cond, __VA_ARGS__);                                                    \
+        }                                                                                 \
+    } while (0)
+
+static void gtao_meets_targets(const ao_case *c, bool half, const char *folder)
 {
     ao_gbuffer g;
-    bool rendered = ao_case_render(c, "gtao", WIDTH, HEIGHT, folder, &g) == 0;
-    TAP_OK(rendered, "%s: renders with --ao gtao", c->name);
+    const char *size = half ? "half" : "full", *name = c->name;
+    bool rendered = ao_case_render_at(c, "gtao", size, WIDTH, HEIGHT, folder, &g) == 0;
+    TAP_OK(rendered, "%s: renders with --ao gtao --ssao-resolution %s", name, size);
     if (!rendered)
         return;
     float *reference = malloc(sizeof(float) * (size_t)WIDTH * HEIGHT);
@@ -51,14 +83,15 @@ static void gtao_meets_targets(const ao_case *c, const char *folder)
         ao_metrics m;
         ao_measure(&g, reference, false, c->radius, &m);
         TAP_OK(m.crease_pixels > 50 && m.halo_pixels > 50,
-               "%s: the frame has creases (%d px) and open pixels beside nearer silhouettes "
-               "(%d px) to measure", c->name, m.crease_pixels, m.halo_pixels);
-        TAP_OK(m.mae <= 0.03, "%s: MAE %.4f <= 0.03", c->name, m.mae);
-        TAP_OK(fabs(m.crease_bias) <= 0.08, "%s: crease bias %+.3f within +-0.08", c->name, m.crease_bias);
-        TAP_OK(m.pearson_r >= 0.9, "%s: Pearson r %.3f >= 0.9", c->name,
-               m.pearson_r);
-        TAP_OK(m.halo_bias >= -0.02, "%s: halo bias %+.3f >= -0.02", c->name,
-               m.halo_bias);
+               "%s, %s: the frame has creases (%d px) and open pixels beside nearer "
+               "silhouettes (%d px) to measure", name, size, m.crease_pixels, m.halo_pixels);
+        TARGET(m.mae <= 0.03, half, name, "MAE", "%s, %s: MAE %.4f <= 0.03", name, size, m.mae);
+        TARGET(fabs(m.crease_bias) <= 0.08, half, name, "crease",
+               "%s, %s: crease bias %+.3f within +-0.08", name, size, m.crease_bias);
+        TARGET(m.pearson_r >= 0.9, half, name, "r", "%s, %s: Pearson r %.3f >= 0.9", name,
+               size, m.pearson_r);
+        TARGET(m.halo_bias >= -0.02, half, name, "halo", "%s, %s: halo bias %+.3f >= -0.02",
+               name, size, m.halo_bias);
     }
     free(reference);
     ao_gbuffer_free(&g);
@@ -70,8 +103,10 @@ int main(void)
     char *folder = make_temp_folder();
     TAP_OK(folder != NULL, "temporary folder");
     if (folder) {
-        for (int c = 0; c < AO_CASE_COUNT; c++)
-            gtao_meets_targets(&AO_CASES[c], folder);
+        for (int c = 0; c < AO_CASE_COUNT; c++) {
+            gtao_meets_targets(&AO_CASES[c], false, folder);
+            gtao_meets_targets(&AO_CASES[c], true, folder);
+        }
         remove_temp_folder(folder);
     }
     return tap_done();
