@@ -56,14 +56,14 @@ uniform int u_scale;  // 1, or 2 at half size: a fragment stands for G-buffer te
 // GTAO_STEPS: evenly. Against t^2, which crowds them near the pixel and reaches 0.77 R at
 // most, make ao-check's demo MAE 0.034 -> 0.029 and its crease bias +0.068 -> +0.041, the
 // sphere's +0.082 -> +0.035 and every case's r higher (at half size too: the demo's crease
-// bias +0.072 -> +0.043).
+// bias +0.098 -> +0.072).
 #define GTAO_SPACING(t) (t)
 
 // The slice rotations, each pattern's cells in an order that puts distant rotations side
 // by side. At half size the denoise's 3 taps are centred on the pixel: the 4 of a 4x4
 // pattern (offsets -2..1) shifted the term by a full-size pixel and spread it over 8, which
-// took ao-check's crease biases at half size to +0.082 (cube) and the demo's halo to -0.033
-// (3x3: +0.058, -0.012; both measured sampling the G-buffer's depth).
+// took ao-check's cube crease bias at half size to +0.069 and the demo's halo to -0.036
+// (3x3: +0.040, -0.023).
 #ifdef GTAO_HALF
 #define GTAO_PATTERN 3
 const float ROTATION_ORDER[9] = float[9](0.0, 7.0, 3.0, 6.0, 5.0, 2.0, 4.0, 1.0, 8.0);

@@ -319,7 +319,7 @@ static bool params_gtao(const em_frame_params *params)
  * every mesh, whose cost is its vertices' on llvmpipe (the same at half size: a 16x9
  * viewport took nothing off), about what the geometry pass costs on Sponza: so only GTAO
  * at full size has it. At half size it would take ao-check's sphere crease bias from
- * +0.279 to +0.057, and the Sponza turntable from 0.071 to 0.097 s a frame. */
+ * +0.233 to +0.047, and the Sponza turntable from 0.071 to 0.097 s a frame. */
 static void back_depth_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     begin_surface_pass(p, em_ao_pass_back_target(&p->ao_pass).fbo, 1, ZERO); /* full size */
