@@ -7,7 +7,8 @@
 #   make golden-update   re-render the approved images of golden/images/ (on purpose)
 #   make fuzz            build the libFuzzer targets of tests/fuzz/ with clang and run each
 #                        for FUZZ_SECONDS (60) seconds; needs `install-deps.sh --fuzz`
-#   make ao-check        the AO error table against a ray-traced reference (issue 13)
+#   make ao-check        the AO error table against a ray-traced reference (issue 13);
+#                        AO_REAL=1 adds the real assets' cases (Sponza: minutes more)
 #   make valgrind        a short render under valgrind; fails on a definite leak or an
 #                        invalid access outside the GL driver (tests/valgrind.supp)
 #   make farm-check      a one-node Slurm cluster on localhost renders job arrays through

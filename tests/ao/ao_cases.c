@@ -13,6 +13,12 @@ const ao_case AO_CASES[] = {
 };
 const int AO_CASE_COUNT = sizeof AO_CASES / sizeof AO_CASES[0];
 
+const ao_case AO_REAL_CASES[] = {
+    /* inside the atrium, normal-mapped, the scene's own radius */
+    {"sponza atrium", "bench/sponza.txt", 0, 0.6f},
+};
+const int AO_REAL_CASE_COUNT = sizeof AO_REAL_CASES / sizeof AO_REAL_CASES[0];
+
 int ao_case_render(const ao_case *c, const char *method, int width, int height,
                    const char *folder, ao_gbuffer *g)
 {

@@ -16,6 +16,11 @@ typedef struct {
 extern const ao_case AO_CASES[];
 extern const int AO_CASE_COUNT;
 
+/* Real assets, measured by `make ao-check` only with AO_REAL=1 (their reference takes
+ * minutes): no target is set on them. */
+extern const ao_case AO_REAL_CASES[];
+extern const int AO_REAL_CASE_COUNT;
+
 /* Renders case c with --ao `method` at width x height into folder and reads it back.
  * 0 or -1 (message printed). */
 int ao_case_render(const ao_case *c, const char *method, int width, int height,

@@ -1,6 +1,7 @@
 /* ao_check: `make ao-check`, the AO error table of issue 13 (a benchmark, not a test):
  * every case of ao_cases.c and every method against the ray-traced reference, as a
- * Markdown table. Usage: ao_check [WIDTH HEIGHT RAYS] (default 320 180 512). */
+ * Markdown table; with AO_REAL=1 the real assets' cases too. Usage: ao_check [WIDTH
+ * HEIGHT RAYS] (default 320 180 512). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <unistd.h>
@@ -34,52 +35,73 @@ static void row(const char *case_name, const char *method, const ao_metrics *m)
            m->crease_pixels, m->halo_bias, m->halo_pixels);
 }
 
+/* method, --ssao-resolution, the row's name */
+static const char *const METHODS[][3] = {
+    {"hemisphere", "full", "hemisphere"}, {"gtao", "full", "gtao"}, {"gtao", "half", "gtao half"}};
+#define METHOD_COUNT ((int)(sizeof METHODS / sizeof METHODS[0]))
+
+typedef struct {
+    int width, height, rays;
+    const char *folder; /* the renders' */
+} check_setup;
+
+/* One method's row of case c against its reference (traced from the first method's
+ * G-buffer: every method renders the same one). 0, or 1 on a failure (printed). */
+static int measure_method(const ao_case *c, int m, const check_setup *setup, float *reference)
+{
+    ao_gbuffer g;
+    if (ao_case_render_at(c, METHODS[m][0], METHODS[m][1], setup->width, setup->height,
+                          setup->folder, &g))
+        return 1;
+    if (m == 0 && ao_case_reference(c, &g, setup->rays, reference)) {
+        ao_gbuffer_free(&g);
+        return 1;
+    }
+    char name[128], dump_name[64], raw_name[80];
+    snprintf(name, sizeof name, "%s (%g)", c->name, (double)c->radius);
+    ao_metrics metrics;
+    ao_measure(&g, reference, false, c->radius, &metrics);
+    row(name, METHODS[m][2], &metrics);
+    if (m == 0)
+        dump(c->name, "reference", reference, setup->width, setup->height);
+    snprintf(dump_name, sizeof dump_name, "%s-%s", METHODS[m][0], METHODS[m][1]);
+    dump(c->name, dump_name, g.ao, setup->width, setup->height);
+    snprintf(raw_name, sizeof raw_name, "%s-raw", dump_name);
+    dump(c->name, raw_name, g.ao_raw, setup->width, setup->height);
+    ao_gbuffer_free(&g);
+    return 0;
+}
+
+/* Every method's row of case c. 0, or 1 on a failure. */
+static int measure_case(const ao_case *c, const check_setup *setup)
+{
+    float *reference = malloc(sizeof(float) * (size_t)setup->width * (size_t)setup->height);
+    int rc = reference ? 0 : 1;
+    for (int m = 0; m < METHOD_COUNT && !rc; m++)
+        rc = measure_method(c, m, setup, reference);
+    free(reference);
+    fflush(stdout);
+    return rc;
+}
+
 int main(int argc, char **argv)
 {
-    int width = argc > 3 ? atoi(argv[1]) : 320, height = argc > 3 ? atoi(argv[2]) : 180;
-    int rays = argc > 3 ? atoi(argv[3]) : 512;
-    /* method, --ssao-resolution, the row's name */
-    static const char *const methods[][3] = {
-        {"hemisphere", "full", "hemisphere"}, {"gtao", "full", "gtao"}, {"gtao", "half", "gtao half"}};
-    const int method_count = sizeof methods / sizeof methods[0];
+    check_setup setup = {argc > 3 ? atoi(argv[1]) : 320, argc > 3 ? atoi(argv[2]) : 180,
+                         argc > 3 ? atoi(argv[3]) : 512, NULL};
+    const char *real = getenv("AO_REAL");
     char folder[] = "/tmp/emerald-ao-check-XXXXXX";
     if (!mkdtemp(folder))
         return 4;
+    setup.folder = folder;
     printf("AO against a ray-traced reference (%d rays per pixel), %dx%d, blurred AO\n\n",
-           rays, width, height);
+           setup.rays, setup.width, setup.height);
     printf("| case (R) | method | MAE | RMSE | bias | r | crease bias (ref < 0.7) | halo |\n");
     printf("| --- | --- | --- | --- | --- | --- | --- | --- |\n");
     int rc = 0;
-    for (int c = 0; c < AO_CASE_COUNT && !rc; c++) {
-        float *reference = malloc(sizeof(float) * (size_t)width * (size_t)height);
-        char name[128];
-        snprintf(name, sizeof name, "%s (%g)", AO_CASES[c].name, (double)AO_CASES[c].radius);
-        for (int m = 0; m < method_count && !rc; m++) {
-            ao_gbuffer g;
-            if (!reference || ao_case_render_at(&AO_CASES[c], methods[m][0], methods[m][1], width,
-                                                height, folder, &g)) {
-                rc = 1;
-                break;
-            }
-            if (m == 0 && ao_case_reference(&AO_CASES[c], &g, rays, reference))
-                rc = 1;
-            ao_metrics metrics;
-            if (!rc) {
-                ao_measure(&g, reference, false, AO_CASES[c].radius, &metrics);
-                row(name, methods[m][2], &metrics);
-                if (m == 0)
-                    dump(AO_CASES[c].name, "reference", reference, width, height);
-                char dump_name[64], raw_name[80];
-                snprintf(dump_name, sizeof dump_name, "%s-%s", methods[m][0], methods[m][1]);
-                dump(AO_CASES[c].name, dump_name, g.ao, width, height);
-                snprintf(raw_name, sizeof raw_name, "%s-raw", dump_name);
-                dump(AO_CASES[c].name, raw_name, g.ao_raw, width, height);
-            }
-            ao_gbuffer_free(&g);
-        }
-        free(reference);
-        fflush(stdout);
-    }
+    for (int c = 0; c < AO_CASE_COUNT && !rc; c++)
+        rc = measure_case(&AO_CASES[c], &setup);
+    for (int c = 0; real && *real == '1' && c < AO_REAL_CASE_COUNT && !rc; c++)
+        rc = measure_case(&AO_REAL_CASES[c], &setup);
     char command[128];
     snprintf(command, sizeof command, "rm -rf '%s'", folder);
     if (system(command) != 0)
