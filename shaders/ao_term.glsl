@@ -21,13 +21,9 @@ float em_ao_upsample(sampler2D half_term, ivec2 pixel, float view_depth, vec3 po
 {
     vec3 offset = position - em_camera.position.xyz;
     float tolerance = EM_GBUFFER_SAME_SURFACE * view_depth;
-    // a point at view depth d on the ray through window position w is camera + ray(w) d,
-    // ray(w) = forward + right ndc.x / focal.x + up ndc.y / focal.y; its distance to the
-    // plane is d dot(normal, ray(w)) - dot(normal, offset), linear in ndc
-    vec2 focal = em_camera.focal_size.xy;
-    vec3 normal_view = vec3(dot(normal, em_camera.right.xyz) / focal.x,
-                            dot(normal, em_camera.up.xyz) / focal.y,
-                            dot(normal, em_camera.forward.xyz));
+    // a texel's point at view depth d lies d dot(normal, ray) - dot(normal, offset) from
+    // the pixel's plane (gbuffer.glsl, em_gbuffer_normal_ndc)
+    vec3 normal_view = em_gbuffer_normal_ndc(normal);
     float normal_offset = dot(normal, offset);
     ivec2 first = pixel >> 1, last = textureSize(half_term, 0) - 1;
     vec2 second = vec2(pixel & 1) * 0.5; // bilinear weight of the farther texel per axis
@@ -36,8 +32,7 @@ float em_ao_upsample(sampler2D half_term, ivec2 pixel, float view_depth, vec3 po
         ivec2 corner = ivec2(k & 1, k >> 1);
         ivec2 q = min(first + corner, last);
         vec2 texel = texelFetch(half_term, q, 0).rg;
-        vec2 ndc = (vec2(q * 2) + 0.5) / em_gbuffer_size() * 2.0 - 1.0;
-        float facing = dot(normal_view, vec3(ndc, 1.0));
+        float facing = dot(normal_view, vec3(em_gbuffer_ndc(q * 2), 1.0));
         float plane = texel.g == 0.0 ? EM_AO_FAR_OFF : abs(texel.g * facing - normal_offset);
         vec2 axis = mix(1.0 - second, second, vec2(corner));
         float w = axis.x * axis.y * clamp(1.0 - plane / tolerance, 0.0, 1.0);

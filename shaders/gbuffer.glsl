@@ -79,11 +79,28 @@ float em_gbuffer_shininess(ivec2 pixel)
     return texelFetch(g_view_depth_shininess, pixel, 0).g;
 }
 
+// The pixel's centre in normalized device coordinates.
+vec2 em_gbuffer_ndc(ivec2 pixel)
+{
+    return (vec2(pixel) + 0.5) / em_gbuffer_size() * 2.0 - 1.0;
+}
+
 // The camera ray through the pixel's centre, in view space, with z = -1.
 vec3 em_gbuffer_view_ray(ivec2 pixel)
 {
-    vec2 ndc = (vec2(pixel) + 0.5) / em_gbuffer_size() * 2.0 - 1.0;
-    return vec3(ndc / em_camera.focal_size.xy, -1.0);
+    return vec3(em_gbuffer_ndc(pixel) / em_camera.focal_size.xy, -1.0);
+}
+
+// The camera ray through window position w (forward component 1) is forward + right
+// ndc.x / focal.x + up ndc.y / focal.y, so its dot with a world vector n is
+// dot(em_gbuffer_normal_ndc(n), vec3(ndc(w), 1)): linear in ndc. A point at view depth d
+// on that ray lies d times it from the camera, which takes the distance of a pixel's
+// point to a plane without rebuilding the point (the AO passes' surface tests).
+vec3 em_gbuffer_normal_ndc(vec3 n)
+{
+    vec2 focal = em_camera.focal_size.xy;
+    return vec3(dot(n, em_camera.right.xyz) / focal.x, dot(n, em_camera.up.xyz) / focal.y,
+                dot(n, em_camera.forward.xyz));
 }
 
 // The same ray in world space: forward component 1.

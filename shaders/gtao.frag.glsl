@@ -90,10 +90,8 @@ struct Pixel {
     float view_depth; // p = camera + centre_ray * view_depth
     vec3 p_offset;    // p - camera: centre_ray * view_depth
     vec3 normal;
-    // dot(normal, ray(w)) for the camera ray through window position w is
-    // dot(normal_ndc, vec3(ndc(w), 1)): a texel's distance along its ray to the plane
-    // through p with this normal takes no reconstructed position (ao_term.glsl's test)
-    vec3 normal_ndc;
+    vec3 normal_ndc;    // em_gbuffer_normal_ndc(normal): a texel's plane tests take no
+                        // rebuilt position
     float plane_offset; // dot(normal, p_offset)
     vec3 v;           // unit, towards the camera
 };
@@ -128,8 +126,8 @@ float horizon_cos(vec2 at, vec3 ray, float facing, Pixel px, float low)
 #endif
     if (texel_depth == 0.0)
         return low;
-    vec2 ndc = (vec2(texel_at) + 0.5) * (2.0 / em_gbuffer_size()) - 1.0;
-    float along_normal = texel_depth * dot(px.normal_ndc, vec3(ndc, 1.0)); // (texel - camera).n
+    // (texel - camera).n
+    float along_normal = texel_depth * dot(px.normal_ndc, vec3(em_gbuffer_ndc(texel_at), 1.0));
     float t = along_normal / facing;
     float height = along_normal - px.plane_offset;
     if (!(abs(t - texel_depth) * u_pixel_scale < 4.0 * texel_depth) &&
@@ -187,17 +185,12 @@ void main()
         out_occlusion = vec2(1.0, 0.0);
         return;
     }
-    vec3 camera = em_camera.position.xyz;
     vec3 centre_ray = em_gbuffer_ray(pixel);
-    vec3 p = camera + centre_ray * view_depth;
+    vec3 p_offset = centre_ray * view_depth;
     vec3 normal = em_gbuffer_normal(pixel);
-    vec3 v = normalize(camera - p);
-    vec2 focal = em_camera.focal_size.xy;
-    vec3 normal_ndc = vec3(dot(normal, em_camera.right.xyz) / focal.x,
-                           dot(normal, em_camera.up.xyz) / focal.y,
-                           dot(normal, em_camera.forward.xyz));
-    Pixel px = Pixel(centre_ray, view_depth, centre_ray * view_depth, normal, normal_ndc,
-                     dot(normal, centre_ray * view_depth), v);
+    vec3 v = normalize(-p_offset);
+    Pixel px = Pixel(centre_ray, view_depth, p_offset, normal, em_gbuffer_normal_ndc(normal),
+                     dot(normal, p_offset), v);
     float centre_facing = dot(px.centre_ray, normal);
     float radius_pixels = u_radius * u_pixel_scale / view_depth;
     if (radius_pixels < GTAO_MIN_PIXELS) {

@@ -30,6 +30,17 @@ static int tap_count, tap_failed;
                    (double)(tol));                                                        \
     } while (0)
 
+/* A check of a target not met yet: reported as TODO, which prove counts as passing but
+ * lists (and lists as "unexpectedly succeeded" once it passes). */
+#define TAP_TODO(cond, reason, ...)                                                       \
+    do {                                                                                  \
+        int tap_pass_ = (cond) ? 1 : 0;                                                   \
+        tap_count++;                                                                      \
+        printf("%s %d - ", tap_pass_ ? "ok" : "not ok", tap_count);                       \
+        printf(__VA_ARGS__);                                                              \
+        printf(" # TODO %s\n", reason);                                                   \
+    } while (0)
+
 /* Prints the plan last and returns the exit status for main. */
 static inline int tap_done(void)
 {

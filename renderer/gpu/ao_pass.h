@@ -100,7 +100,8 @@ void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *targets,
                      const em_camera *camera, float radius, bool half);
 
 /* Half size: marks which low texels a surface covers, for the AO pass and the denoise
- * that follow in the frame (they skip the others). */
+ * that follow in the frame (they skip the others), and writes their view depth into
+ * low_view_depth, which GTAO samples. */
 void em_ao_pass_mark_coverage(em_ao_pass *pass, const em_ao_targets *targets);
 
 /* Draws the bound AO program (gtao, ssao, the denoise) into an AO target, at the pixels

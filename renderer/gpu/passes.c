@@ -308,7 +308,7 @@ static bool ao_half(const em_frame_params *params)
     return params->ao_resolution == EM_AO_HALF;
 }
 
-static bool params_gtao(const em_frame_params *params)
+static bool ao_gtao(const em_frame_params *params)
 {
     return params->ao_method == EM_AO_GTAO;
 }
@@ -343,7 +343,7 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     em_ao_targets targets = ao_targets(p);
     if (ao_half(params))
         em_ao_pass_mark_coverage(&p->ao_pass, &targets);
-    if (params->ao_method == EM_AO_GTAO) {
+    if (ao_gtao(params)) {
         if (!ao_half(params)) /* at half size, the fast path, thickness is assumed */
             back_depth_pass(p, in);
         em_ao_pass_gtao(&p->ao_pass, &targets, &in->state->camera, params->ssao_radius,
@@ -381,7 +381,7 @@ static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
     if (ao_half(in->params)) {
         em_ao_targets targets = ao_targets(p);
         if (in->params->ssao_blur)
-            em_ao_pass_denoise(&p->ao_pass, &targets, true, params_gtao(in->params));
+            em_ao_pass_denoise(&p->ao_pass, &targets, true, ao_gtao(in->params));
         return;
     }
     em_pipeline_need_full_ao_targets(p);
@@ -390,7 +390,7 @@ static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
         glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, OPEN);
         return;
     }
-    if (in->params->ao_method == EM_AO_GTAO) {
+    if (ao_gtao(in->params)) {
         em_ao_pass_denoise(&p->ao_pass, &targets, false, true);
         return;
     }

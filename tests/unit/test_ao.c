@@ -57,15 +57,10 @@ static bool known_half_miss(const char *case_name, const char *metric)
 
 #define TARGET(cond, half, case_name, metric, ...)                                        \
     do {                                                                                  \
-        if ((half) && known_half_miss(case_name, metric)) {                               \
-            bool pass_ = (cond);                                                          \
-            tap_count++;                                                                  \
-            printf("%s %d - ", pass_ ? "ok" : "not ok", tap_count);                       \
-            printf(__VA_ARGS__);                                                          \
-            printf(" # TODO issue 13 target not met at half size yet\n");                 \
-        } else {                                                                          \
+        if ((half) && known_half_miss(case_name, metric))                                 \
+            TAP_TODO(cond, "issue 13 target not met at half size yet", __VA_ARGS__);      \
+        else                                                                              \
             TAP_OK(cond, __VA_ARGS__);                                                    \
-        }                                                                                 \
     } while (0)
 
 static void gtao_meets_targets(const ao_case *c, bool half, const char *folder)
