@@ -5,7 +5,10 @@
 // interleaved pattern (3x3 at half size; the denoise averages them), finds the highest
 // horizon on both sides of each slice within u_radius (world units) by GTAO_STEPS
 // screen-space samples per side, and integrates the cosine-weighted visibility between
-// the two horizons in closed form. Everything is done in world space: the slice direction
+// the two horizons in closed form. Where a sample is an overhang (sample_blocks), it
+// blocks only its own span of angles, not everything below it: what it hides between the
+// horizons is taken off in closed form too, as with a visibility bitmask (Therrien et al.
+// 2023) of a single run per side. Everything is done in world space: the slice direction
 // on screen is a world direction along the camera's right and up axes (the camera block
 // of gbuffer.glsl).
 //
@@ -96,70 +99,6 @@ struct Pixel {
     vec3 v;           // unit, towards the camera
 };
 
-// The cosine of the elevation of the sample at window position `at` seen from the
-// pixel, or `low` when it is background, off screen or beyond the radius. ray: the
-// camera ray through `at` (forward component 1), in the slice's plane; facing: its dot
-// with the pixel's normal.
-//
-// The texel holds the point seen through its centre, not through `at` (at half size the
-// centre of the G-buffer's texel 2q, up to 1.5 pixels away): the sample is taken where the
-// ray through `at` meets the plane through that point with the pixel's normal, which
-// keeps it in the slice's plane and its height above the pixel's plane, and is exact on
-// the pixel's own flat surface (a snapped sample would tilt its horizon). Where that
-// meeting is far along the ray (grazing) and the point is off the pixel's plane, the
-// sample is at the texel's depth on the ray instead. That a point on the plane keeps the
-// meeting matters at half size, where the snap is longer: without it the far floor of
-// ao-check's cases darkened (cube halo -0.212).
-float horizon_cos(vec2 at, vec3 ray, float facing, Pixel px, float low)
-{
-#ifdef GTAO_HALF
-    ivec2 low_at = ivec2(floor(at * 0.5)), texel_at = low_at * 2;
-    if (any(lessThan(low_at, ivec2(0))) ||
-        any(greaterThanEqual(low_at, textureSize(u_low_view_depth, 0))))
-        return low;
-    float texel_depth = texelFetch(u_low_view_depth, low_at, 0).r;
-#else
-    ivec2 texel_at = ivec2(floor(at));
-    if (any(lessThan(texel_at, ivec2(0))) || any(greaterThanEqual(texel_at, ivec2(em_gbuffer_size()))))
-        return low;
-    float texel_depth = em_gbuffer_view_depth(texel_at);
-#endif
-    if (texel_depth == 0.0)
-        return low;
-    // (texel - camera).n
-    float along_normal = texel_depth * dot(px.normal_ndc, vec3(em_gbuffer_ndc(texel_at), 1.0));
-    float t = along_normal / facing;
-    float height = along_normal - px.plane_offset;
-    if (!(abs(t - texel_depth) * u_pixel_scale < 4.0 * texel_depth) &&
-        !(abs(height) < EM_GBUFFER_SAME_SURFACE * px.view_depth))
-        t = texel_depth;
-    vec3 delta = ray * t - px.p_offset;
-    float dist_squared = dot(delta, delta), radius_squared = u_radius * u_radius;
-    if (dist_squared > radius_squared) {
-        // the nearest point of the slab [delta, delta + thickness * r] within the radius
-        vec3 r = ray * inversesqrt(dot(ray, ray));
-        float b = dot(delta, r), c = dist_squared - radius_squared;
-        float entry = -b - sqrt(max(b * b - c, 0.0));
-        float back = back_face_depth(texel_at);
-        bool measured = back > texel_depth;
-        float thickness = measured ? (back - texel_depth) * length(ray) : GTAO_THICKNESS * u_radius;
-        if (b >= 0.0 || b * b < c || entry > thickness)
-            return low;
-        // Far in front, only a surface that faces the pixel hides an underside near it (an
-        // overhang), or one whose back faces reach back to about the pixel's depth; any
-        // other facing away is the front of something standing between the pixel and the
-        // camera, and its slab would be a halo (the demo's: -0.041 without this test).
-        bool reaches_pixel = measured && back > px.view_depth - GTAO_BACK_REACH * u_radius;
-        if (!reaches_pixel && dot(delta, px.v) > GTAO_SLAB_FRONT * u_radius &&
-            dot(em_gbuffer_normal(texel_at), delta) > 0.0)
-            return low;
-        return max(low, dot(delta + r * entry, px.v) / u_radius);
-    }
-    float dist = sqrt(dist_squared);
-    float weight = clamp((u_radius - dist) / (GTAO_FALLOFF * u_radius), 0.0, 1.0);
-    return mix(low, dot(delta, px.v) / max(dist, 1e-9), weight);
-}
-
 // acos to within 0.01 radians, far cheaper on a CPU rasteriser (XeGTAO's FastACos).
 float fast_acos(float x)
 {
@@ -172,6 +111,139 @@ float fast_acos(float x)
 float arc(float h, float n, float cos_n, float sin_n)
 {
     return 0.25 * (cos_n + 2.0 * h * sin_n - cos(2.0 * h - n));
+}
+
+// What a sample blocks, (top, bottom), in cosines of elevations against v on the sample's
+// side of the slice: as a height field everything from its elevation `top` down to the
+// hemisphere's edge (bottom FIELD); a span only the elevations from top down to bottom;
+// nothing (top NOTHING). Cosines lie in [-1, 1], so the markers compare with them.
+#define FIELD -2.0
+#define NOTHING -2.0
+bool is_field(vec2 b)
+{
+    return b.y < -1.5;
+}
+bool is_span(vec2 b)
+{
+    return b.x > -1.5 && b.y > -1.5;
+}
+
+// What the sample at window position `at` blocks, seen from the pixel. ray: the camera
+// ray through `at` (forward component 1), in the slice's plane; facing: its dot with the
+// pixel's normal; low: the cosine of the hemisphere's edge on the sample's side.
+//
+// The texel holds the point seen through its centre, not through `at` (at half size the
+// centre of the G-buffer's texel 2q, up to 1.5 pixels away): the sample is taken where the
+// ray through `at` meets the plane through that point with the pixel's normal, which
+// keeps it in the slice's plane and its height above the pixel's plane, and is exact on
+// the pixel's own flat surface (a snapped sample would tilt its horizon). Where that
+// meeting is far along the ray (grazing) and the point is off the pixel's plane, the
+// sample is at the texel's depth on the ray instead. That a point on the plane keeps the
+// meeting matters at half size, where the snap is longer: without it the far floor of
+// ao-check's cases darkened (cube halo -0.212).
+//
+// A sample within the radius blocks as a height field. One beyond it blocks through its
+// slab, the part of its camera ray it occupies (its thickness), where that comes within
+// the radius: as a height field from where the slab enters the radius if its surface
+// faces the pixel (a wall or a crate rising from the pixel's floor), but only the slab's
+// own angles within the radius if it faces away (an overhang: the floor under a figure's
+// belly sees past it, below it). Against a height field there too (make ao-check, with
+// add_sample's joins), the figure's r 0.908 -> 0.920 at full size and 0.894 -> 0.900 at
+// half, the demo's halo at half -0.023 -> -0.019.
+vec2 sample_blocks(vec2 at, vec3 ray, float facing, Pixel px, float low)
+{
+    const vec2 nothing = vec2(NOTHING, 2.0);
+#ifdef GTAO_HALF
+    ivec2 low_at = ivec2(floor(at * 0.5)), texel_at = low_at * 2;
+    if (any(lessThan(low_at, ivec2(0))) ||
+        any(greaterThanEqual(low_at, textureSize(u_low_view_depth, 0))))
+        return nothing;
+    float texel_depth = texelFetch(u_low_view_depth, low_at, 0).r;
+#else
+    ivec2 texel_at = ivec2(floor(at));
+    if (any(lessThan(texel_at, ivec2(0))) || any(greaterThanEqual(texel_at, ivec2(em_gbuffer_size()))))
+        return nothing;
+    float texel_depth = em_gbuffer_view_depth(texel_at);
+#endif
+    if (texel_depth == 0.0)
+        return nothing;
+    // (texel - camera).n
+    float along_normal = texel_depth * dot(px.normal_ndc, vec3(em_gbuffer_ndc(texel_at), 1.0));
+    float t = along_normal / facing;
+    float height = along_normal - px.plane_offset;
+    if (!(abs(t - texel_depth) * u_pixel_scale < 4.0 * texel_depth) &&
+        !(abs(height) < EM_GBUFFER_SAME_SURFACE * px.view_depth))
+        t = texel_depth;
+    vec3 delta = ray * t - px.p_offset;
+    float dist_squared = dot(delta, delta), radius_squared = u_radius * u_radius;
+    if (dist_squared <= radius_squared) {
+        float dist = sqrt(dist_squared);
+        float weight = clamp((u_radius - dist) / (GTAO_FALLOFF * u_radius), 0.0, 1.0);
+        return vec2(mix(low, dot(delta, px.v) / max(dist, 1e-9), weight), FIELD);
+    }
+    // the part of the slab [delta, delta + thickness * r] within the radius
+    vec3 r = ray * inversesqrt(dot(ray, ray));
+    float b = dot(delta, r), c = dist_squared - radius_squared;
+    float entry = -b - sqrt(max(b * b - c, 0.0));
+    float back = back_face_depth(texel_at);
+    bool measured = back > texel_depth;
+    float thickness = measured ? (back - texel_depth) * length(ray) : GTAO_THICKNESS * u_radius;
+    if (b >= 0.0 || b * b < c || entry > thickness)
+        return nothing;
+    bool faces_away = dot(em_gbuffer_normal(texel_at), delta) > 0.0;
+    // Far in front, only a surface that faces the pixel hides an underside near it (an
+    // overhang), or one whose back faces reach back to about the pixel's depth; any
+    // other facing away is the front of something standing between the pixel and the
+    // camera, and its slab would be a halo (the demo's: -0.041 without this test).
+    bool reaches_pixel = measured && back > px.view_depth - GTAO_BACK_REACH * u_radius;
+    if (!reaches_pixel && dot(delta, px.v) > GTAO_SLAB_FRONT * u_radius && faces_away)
+        return nothing;
+    if (!faces_away)
+        return vec2(max(low, dot(delta + r * entry, px.v) / u_radius), FIELD);
+    float exit = min(-b + sqrt(max(b * b - c, 0.0)), thickness);
+    vec3 last = delta + r * exit;
+    float from = dot(delta + r * entry, px.v) / u_radius; // on the radius
+    float to = dot(last, px.v) * inversesqrt(max(dot(last, last), 1e-18));
+    return vec2(max(from, to), min(from, to));
+}
+
+// The cosine-weighted measure from 0 to h, negative below 0.
+float signed_arc(float h, float n, float cos_n, float sin_n)
+{
+    float a = arc(h, n, cos_n, sin_n);
+    return h < 0.0 ? -a : a;
+}
+
+// Adds a sample's blocks b to its side's: horizon, the highest elevation its height
+// fields reach; spans, the hull of its other spans (empty: top < bottom); last, its
+// previous sample's. Occluding samples in a row are taken as one surface between them:
+// a span beside a height field joins it (the field reaches up to the span's top), and a
+// side's other spans count as one, their hull. Against each span on its own (make
+// ao-check, full size), the sphere's crease bias +0.064 -> +0.050 and the demo's +0.074
+// -> +0.055.
+void add_sample(vec2 b, inout float horizon, inout vec2 spans, inout vec2 last)
+{
+    bool joins = is_field(b) || (is_span(b) && is_field(last));
+    horizon = max(horizon, joins ? b.x : -1.0);
+    horizon = max(horizon, is_field(b) && is_span(last) ? last.x : -1.0);
+    if (is_span(b) && !is_field(last))
+        spans = vec2(max(spans.x, b.x), min(spans.y, b.y));
+    last = b;
+}
+
+// The cosine-weighted measure of what a side's spans (add_sample; sign: the side's, +1
+// or -1) hide between the horizons h_minus and h_plus (slice angles from v towards ortho):
+// their hull's, as one run of a visibility bitmask. The two sides' hulls do not overlap,
+// one lying on each side of v.
+float hidden_by_spans(vec2 spans, float sign, float h_minus, float h_plus, float n,
+                      float cos_n, float sin_n)
+{
+    if (!(spans.x >= spans.y))
+        return 0.0;
+    float high = sign * fast_acos(clamp(spans.x, -1.0, 1.0));
+    float low = sign * fast_acos(clamp(spans.y, -1.0, 1.0));
+    float from = max(min(high, low), h_minus), to = min(max(high, low), h_plus);
+    return to > from ? signed_arc(to, n, cos_n, sin_n) - signed_arc(from, n, cos_n, sin_n) : 0.0;
 }
 
 void main()
@@ -217,11 +289,14 @@ void main()
         if (projected_length < 1e-6)
             continue;
         float cos_n = clamp(dot(projected, v) / projected_length, 0.0, 1.0);
-        float side = dot(projected, ortho) < 0.0 ? -1.0 : 1.0;
-        float n = side * fast_acos(cos_n);
-        float sin_n = side * sqrt(1.0 - cos_n * cos_n);
+        float sign_n = dot(projected, ortho) < 0.0 ? -1.0 : 1.0;
+        float n = sign_n * fast_acos(cos_n);
+        float sin_n = sign_n * sqrt(1.0 - cos_n * cos_n);
         float low_plus = -sin_n, low_minus = sin_n; // cos(n + pi/2), cos(n - pi/2)
-        float cos_plus = low_plus, cos_minus = low_minus;
+        const vec2 no_spans = vec2(-2.0, 2.0), no_sample = vec2(NOTHING, 2.0);
+        float horizon_plus = low_plus, horizon_minus = low_minus;
+        vec2 spans_plus = no_spans, spans_minus = no_spans;
+        vec2 last_plus = no_sample, last_minus = no_sample;
         float direction_facing = dot(direction, normal);
         for (int j = 0; j < GTAO_STEPS; j++) {
             float t = (float(j) + jitter) / float(GTAO_STEPS);
@@ -230,17 +305,19 @@ void main()
             float world_step = pixels / u_pixel_scale; // the ray's shift per unit of depth
             vec3 ray_offset = direction * world_step;
             float facing_offset = direction_facing * world_step;
-            cos_plus = max(cos_plus, horizon_cos(centre + offset,
-                                                 px.centre_ray + ray_offset,
-                                                 centre_facing + facing_offset, px, low_plus));
-            cos_minus = max(cos_minus, horizon_cos(centre - offset,
-                                                   px.centre_ray - ray_offset,
-                                                   centre_facing - facing_offset, px, low_minus));
+            add_sample(sample_blocks(centre + offset, px.centre_ray + ray_offset,
+                                     centre_facing + facing_offset, px, low_plus),
+                       horizon_plus, spans_plus, last_plus);
+            add_sample(sample_blocks(centre - offset, px.centre_ray - ray_offset,
+                                     centre_facing - facing_offset, px, low_minus),
+                       horizon_minus, spans_minus, last_minus);
         }
-        float h_plus = min(fast_acos(clamp(cos_plus, -1.0, 1.0)), n + HALF_PI);
-        float h_minus = max(-fast_acos(clamp(cos_minus, -1.0, 1.0)), n - HALF_PI);
-        visibility += projected_length *
-                      (arc(h_plus, n, cos_n, sin_n) + arc(h_minus, n, cos_n, sin_n));
+        float h_plus = min(fast_acos(clamp(horizon_plus, -1.0, 1.0)), n + HALF_PI);
+        float h_minus = max(-fast_acos(clamp(horizon_minus, -1.0, 1.0)), n - HALF_PI);
+        float seen = arc(h_plus, n, cos_n, sin_n) + arc(h_minus, n, cos_n, sin_n);
+        seen -= hidden_by_spans(spans_plus, 1.0, h_minus, h_plus, n, cos_n, sin_n) +
+                hidden_by_spans(spans_minus, -1.0, h_minus, h_plus, n, cos_n, sin_n);
+        visibility += projected_length * max(seen, 0.0);
         open += projected_length * (cos_n + n * sin_n);
     }
     out_occlusion = vec2(open > 0.0 ? clamp(visibility / open, 0.0, 1.0) : 1.0, view_depth);

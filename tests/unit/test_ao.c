@@ -5,7 +5,9 @@
  *    Wuson figure, demo frame 0) meets issue 13's targets: MAE <= 0.03, crease bias within
  *    +-0.08, Pearson r >= 0.9, halo bias >= -0.02;
  *  - so does `--ao gtao --ssao-resolution half`, but for the targets it does not meet yet,
- *    reported as TODO (README, the ao-check table).
+ *    reported as TODO (README, the ao-check table);
+ *  - an overhang blocks only its own span of angles (shaders/gtao.frag.glsl): the
+ *    figure's r at full size stays above what a height field there gives.
  * Low resolution and few rays keep it short; `make ao-check` prints the full table. */
 #include <stdbool.h>
 #include <string.h>
@@ -44,10 +46,9 @@ static void closed_form_matches_reference(void)
 static bool known_half_miss(const char *case_name, const char *metric)
 {
     static const char *const misses[][2] = {
-        {"sphere on a floor", "crease"}, /* +0.233: no back faces at half size */
-        {"figure (wuson)", "r"},         /* 0.894 */
-        {"demo frame 0", "halo"},        /* -0.023 */
-        {"demo frame 0", "MAE"},         /* 0.029, and 0.0302 with this test's 100 rays */
+        {"sphere on a floor", "crease"}, /* +0.235: no back faces at half size */
+        {"figure (wuson)", "r"},         /* 0.900, and 0.896 with this test's 100 rays */
+        {"demo frame 0", "MAE"},         /* 0.029, and 0.0297 here: at the bound */
     };
     for (size_t i = 0; i < sizeof misses / sizeof misses[0]; i++)
         if (strcmp(misses[i][0], case_name) == 0 && strcmp(misses[i][1], metric) == 0)
@@ -87,6 +88,11 @@ static void gtao_meets_targets(const ao_case *c, bool half, const char *folder)
                size, m.pearson_r);
         TARGET(m.halo_bias >= -0.02, half, name, "halo", "%s, %s: halo bias %+.3f >= -0.02",
                name, size, m.halo_bias);
+        if (!half && strcmp(name, "figure (wuson)") == 0)
+            TAP_OK(m.pearson_r >= 0.91,
+                   "%s, full: Pearson r %.3f >= 0.91, as an overhang (the floor under the "
+                   "belly) blocks only its own span (0.903 when it blocks as a height field)",
+                   name, m.pearson_r);
     }
     free(reference);
     ao_gbuffer_free(&g);
