@@ -116,9 +116,9 @@ float arc(float h, float n, float cos_n, float sin_n)
 // What a sample blocks, (top, bottom), in cosines of elevations against v on the sample's
 // side of the slice: as a height field everything from its elevation `top` down to the
 // hemisphere's edge (bottom FIELD); a span only the elevations from top down to bottom;
-// nothing (top NOTHING). Cosines lie in [-1, 1], so the markers compare with them.
+// nothing (BLOCKS_NOTHING). Cosines lie in [-1, 1], so the markers compare with them.
 #define FIELD -2.0
-#define NOTHING -2.0
+const vec2 BLOCKS_NOTHING = vec2(-2.0, 2.0);
 bool is_field(vec2 b)
 {
     return b.y < -1.5;
@@ -152,21 +152,20 @@ bool is_span(vec2 b)
 // half, the demo's halo at half -0.023 -> -0.019.
 vec2 sample_blocks(vec2 at, vec3 ray, float facing, Pixel px, float low)
 {
-    const vec2 nothing = vec2(NOTHING, 2.0);
 #ifdef GTAO_HALF
     ivec2 low_at = ivec2(floor(at * 0.5)), texel_at = low_at * 2;
     if (any(lessThan(low_at, ivec2(0))) ||
         any(greaterThanEqual(low_at, textureSize(u_low_view_depth, 0))))
-        return nothing;
+        return BLOCKS_NOTHING;
     float texel_depth = texelFetch(u_low_view_depth, low_at, 0).r;
 #else
     ivec2 texel_at = ivec2(floor(at));
     if (any(lessThan(texel_at, ivec2(0))) || any(greaterThanEqual(texel_at, ivec2(em_gbuffer_size()))))
-        return nothing;
+        return BLOCKS_NOTHING;
     float texel_depth = em_gbuffer_view_depth(texel_at);
 #endif
     if (texel_depth == 0.0)
-        return nothing;
+        return BLOCKS_NOTHING;
     // (texel - camera).n
     float along_normal = texel_depth * dot(px.normal_ndc, vec3(em_gbuffer_ndc(texel_at), 1.0));
     float t = along_normal / facing;
@@ -189,7 +188,7 @@ vec2 sample_blocks(vec2 at, vec3 ray, float facing, Pixel px, float low)
     bool measured = back > texel_depth;
     float thickness = measured ? (back - texel_depth) * length(ray) : GTAO_THICKNESS * u_radius;
     if (b >= 0.0 || b * b < c || entry > thickness)
-        return nothing;
+        return BLOCKS_NOTHING;
     bool faces_away = dot(em_gbuffer_normal(texel_at), delta) > 0.0;
     // Far in front, only a surface that faces the pixel hides an underside near it (an
     // overhang), or one whose back faces reach back to about the pixel's depth; any
@@ -197,7 +196,7 @@ vec2 sample_blocks(vec2 at, vec3 ray, float facing, Pixel px, float low)
     // camera, and its slab would be a halo (the demo's: -0.041 without this test).
     bool reaches_pixel = measured && back > px.view_depth - GTAO_BACK_REACH * u_radius;
     if (!reaches_pixel && dot(delta, px.v) > GTAO_SLAB_FRONT * u_radius && faces_away)
-        return nothing;
+        return BLOCKS_NOTHING;
     if (!faces_away)
         return vec2(max(low, dot(delta + r * entry, px.v) / u_radius), FIELD);
     float exit = min(-b + sqrt(max(b * b - c, 0.0)), thickness);
@@ -293,10 +292,9 @@ void main()
         float n = sign_n * fast_acos(cos_n);
         float sin_n = sign_n * sqrt(1.0 - cos_n * cos_n);
         float low_plus = -sin_n, low_minus = sin_n; // cos(n + pi/2), cos(n - pi/2)
-        const vec2 no_spans = vec2(-2.0, 2.0), no_sample = vec2(NOTHING, 2.0);
         float horizon_plus = low_plus, horizon_minus = low_minus;
-        vec2 spans_plus = no_spans, spans_minus = no_spans;
-        vec2 last_plus = no_sample, last_minus = no_sample;
+        vec2 spans_plus = BLOCKS_NOTHING, spans_minus = BLOCKS_NOTHING; // empty hulls
+        vec2 last_plus = BLOCKS_NOTHING, last_minus = BLOCKS_NOTHING;
         float direction_facing = dot(direction, normal);
         for (int j = 0; j < GTAO_STEPS; j++) {
             float t = (float(j) + jitter) / float(GTAO_STEPS);
