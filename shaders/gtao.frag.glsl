@@ -183,7 +183,8 @@ vec2 sample_blocks(vec2 at, vec3 ray, float facing, Pixel px, float low)
     // the part of the slab [delta, delta + thickness * r] within the radius
     vec3 r = ray * inversesqrt(dot(ray, ray));
     float b = dot(delta, r), c = dist_squared - radius_squared;
-    float entry = -b - sqrt(max(b * b - c, 0.0));
+    float half_chord = sqrt(max(b * b - c, 0.0)); // of the ray's path through the radius
+    float entry = -b - half_chord;
     float back = back_face_depth(texel_at);
     bool measured = back > texel_depth;
     float thickness = measured ? (back - texel_depth) * length(ray) : GTAO_THICKNESS * u_radius;
@@ -197,13 +198,12 @@ vec2 sample_blocks(vec2 at, vec3 ray, float facing, Pixel px, float low)
     bool reaches_pixel = measured && back > px.view_depth - GTAO_BACK_REACH * u_radius;
     if (!reaches_pixel && dot(delta, px.v) > GTAO_SLAB_FRONT * u_radius && faces_away)
         return BLOCKS_NOTHING;
+    float top = dot(delta + r * entry, px.v) / u_radius; // the entry lies on the radius
     if (!faces_away)
-        return vec2(max(low, dot(delta + r * entry, px.v) / u_radius), FIELD);
-    float exit = min(-b + sqrt(max(b * b - c, 0.0)), thickness);
-    vec3 last = delta + r * exit;
-    float from = dot(delta + r * entry, px.v) / u_radius; // on the radius
-    float to = dot(last, px.v) * inversesqrt(max(dot(last, last), 1e-18));
-    return vec2(max(from, to), min(from, to));
+        return vec2(max(low, top), FIELD);
+    vec3 last = delta + r * min(-b + half_chord, thickness);
+    float bottom = dot(last, px.v) * inversesqrt(max(dot(last, last), 1e-18));
+    return vec2(max(top, bottom), min(top, bottom));
 }
 
 // The cosine-weighted measure from 0 to h, negative below 0.
@@ -222,9 +222,10 @@ float signed_arc(float h, float n, float cos_n, float sin_n)
 // -> +0.055.
 void add_sample(vec2 b, inout float horizon, inout vec2 spans, inout vec2 last)
 {
-    bool joins = is_field(b) || (is_span(b) && is_field(last));
-    horizon = max(horizon, joins ? b.x : -1.0);
-    horizon = max(horizon, is_field(b) && is_span(last) ? last.x : -1.0);
+    if (is_field(b) || (is_span(b) && is_field(last)))
+        horizon = max(horizon, b.x);
+    if (is_field(b) && is_span(last))
+        horizon = max(horizon, last.x);
     if (is_span(b) && !is_field(last))
         spans = vec2(max(spans.x, b.x), min(spans.y, b.y));
     last = b;

@@ -316,10 +316,11 @@ static bool ao_gtao(const em_frame_params *params)
 /* GTAO's back faces: the meshes with their front faces culled, nearest first, into the
  * AO pass's back target (shaders/back_depth.frag.glsl). Closed meshes get the span they
  * occupy along each ray; open ones (planes, walls) draw nothing there. A second draw of
- * every mesh, whose cost is its vertices' on llvmpipe (the same at half size: a 16x9
- * viewport took nothing off), about what the geometry pass costs on Sponza: so only GTAO
- * at full size has it. At half size it would take ao-check's sphere crease bias from
- * +0.233 to +0.047, and the Sponza turntable from 0.071 to 0.097 s a frame. */
+ * every mesh, whose cost is llvmpipe's per triangle (the same at half size, and with a
+ * position-only vertex shader and an empty fragment shader), about what the geometry
+ * pass costs on Sponza: so only GTAO at full size has it. At half size it would take
+ * ao-check's sphere crease bias from +0.235 to +0.058, and the Sponza turntable's AO
+ * pass from 9 to 30 ms a frame. */
 static void back_depth_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     begin_surface_pass(p, em_ao_pass_back_target(&p->ao_pass).fbo, 1, ZERO); /* full size */
