@@ -2,12 +2,66 @@
 // covers. Texel q is made from the G-buffer's texel 2q (gtao.frag, ssao.frag): its depth
 // is 0 where that texel is covered and 1 at the background, which the AO passes at half
 // size then skip (gpu/gl_util.h, em_gl_draw_covered). Its colour is that texel's view
-// depth (0: background), which half-size GTAO samples instead of the G-buffer.
-layout(location = 0) out float out_view_depth;
+// depth (0: background), which half-size GTAO samples instead of the G-buffer, and for
+// GTAO (AO_COVERAGE_BACK) the view depth of the back it guesses behind the texel, where
+// the back faces are not drawn (0: none guessed).
+layout(location = 0) out vec2 out_view_depth_back;
+
+#ifdef AO_COVERAGE_BACK
+uniform float u_radius; // GTAO's
+
+// A surface counts as a ball where its curvature along one screen axis is at least this
+// fraction of the other's: a sphere is, a tube (a leg, a belly) is not.
+#define BALL_ALIKE 0.7
+// No ball wider than this times the radius is guessed: a gentle dome is not known to be
+// thick.
+#define BALL_MOST 4.0
+
+// The normal curvature 1 / radius (positive: convex) along the step dp to the texel beside
+// this one in its 2x2 quad (two G-buffer texels away; dn: the change of normal), where
+// both are covered and the other lies near this one's tangent plane (on the same
+// surface, not across a silhouette); 0 elsewhere. The quad's differences are the
+// derivatives, which fetch nothing: reading the neighbours on both sides of each axis
+// cost 3 ms more on the demo at 1280x720 for the same ao-check figures within 0.01.
+float step_curvature(vec3 dp, vec3 dn, vec3 n, bool both_covered)
+{
+    float dp2 = dot(dp, dp);
+    if (!both_covered || !(dp2 > 0.0) || abs(dot(n, dp)) > 0.25 * sqrt(dp2))
+        return 0.0;
+    return dot(dn, dp) / dp2;
+}
+
+// Where the surface curves alike both ways (n, p: the texel's normal and position from
+// the camera; covered: 1 or 0) it is taken for a ball of that radius, which the camera ray
+// leaves 2 radius cos(theta) behind the texel; 0 elsewhere. Every fragment of the quad
+// must come here: the derivatives take the neighbours' values.
+float guessed_back_depth(vec3 ray, float view_depth, vec3 n, float covered)
+{
+    vec3 p = ray * view_depth;
+    float across = step_curvature(dFdx(p), dFdx(n), n, dFdx(covered) == 0.0);
+    float up = step_curvature(dFdy(p), dFdy(n), n, dFdy(covered) == 0.0);
+    float curvature = max(across, up);
+    if (covered == 0.0 ||
+        !(curvature * BALL_MOST * u_radius > 1.0 && min(across, up) > BALL_ALIKE * curvature))
+        return 0.0;
+    float ray_length = length(ray);
+    float cos_theta = max(-dot(n, ray) / ray_length, 0.0);
+    return view_depth + 2.0 * cos_theta / (curvature * ray_length);
+}
+#endif
 
 void main()
 {
-    float view_depth = em_gbuffer_view_depth(ivec2(gl_FragCoord.xy) * 2);
+    // clamped: the quad's helpers beyond the edge read the edge (no curvature), not
+    // texels outside the G-buffer
+    ivec2 texel = min(ivec2(gl_FragCoord.xy) * 2, ivec2(em_gbuffer_size()) - 1);
+    float view_depth = em_gbuffer_view_depth(texel);
     gl_FragDepth = view_depth == 0.0 ? 1.0 : 0.0;
-    out_view_depth = view_depth;
+    float back = 0.0;
+#ifdef AO_COVERAGE_BACK
+    float covered = view_depth != 0.0 ? 1.0 : 0.0;
+    back = guessed_back_depth(em_gbuffer_ray(texel), view_depth, em_gbuffer_normal(texel),
+                              covered);
+#endif
+    out_view_depth_back = vec2(view_depth, back);
 }

@@ -16,7 +16,8 @@
 // half size (ao_coverage.frag: texel q is the G-buffer's texel 2q) instead of the
 // G-buffer's: a quarter of the texels, an eighth of the bytes, which took the demo's AO
 // pass from 37 to 26 ms at 1280x720 on llvmpipe (the same pixels' fetches, from memory
-// that stays in the cache).
+// that stays in the cache). The same fetch brings the back the coverage pass guessed
+// where a surface is a ball, as the back faces are not drawn at half size.
 in vec2 v_uv;
 // AO, and the view depth (0: background) that the half-size upsample tests texels by; a
 // full-size target keeps only the AO
@@ -24,7 +25,8 @@ layout(location = 0) out vec2 out_occlusion;
 
 uniform float u_radius;
 #ifdef GTAO_HALF
-layout(binding = EM_UNIT_LOW_VIEW_DEPTH) uniform sampler2D u_low_view_depth; // R32F
+// RG32F: view depth, guessed back depth (ao_coverage.frag)
+layout(binding = EM_UNIT_LOW_VIEW_DEPTH) uniform sampler2D u_low_view_depth;
 #else
 layout(binding = EM_UNIT_BACK_DEPTH) uniform sampler2D u_back_depth; // back_depth.frag
 #endif
@@ -38,9 +40,9 @@ uniform int u_scale;  // 1, or 2 at half size: a fragment stands for G-buffer te
 // Samples fade out over the last part of the radius, the reference's hard limit.
 #define GTAO_FALLOFF 0.1
 // Thickness: a surface seen in front of the pixel spans, along its camera ray, from its
-// depth to the nearest back face behind it (back_depth.frag), or where it has none (an
-// open mesh, or at half size, where the back faces are not drawn) this thick times the
-// radius. A depth buffer alone is a height field, as if
+// depth to the nearest back face behind it (back_depth.frag; at half size a ball's
+// guessed back), or where it has none (an open mesh; at half size anything but a ball)
+// this thick times the radius. A depth buffer alone is a height field, as if
 // everything were infinitely thick, which darkens open surfaces behind a silhouette (a
 // halo); a sample counts as an occluder where its span comes within the radius, so an
 // overhang whose underside is hidden from the camera still occludes. Measured against
@@ -76,12 +78,21 @@ const float ROTATION_ORDER[16] = float[16](0.0, 8.0, 2.0, 10.0, 12.0, 4.0, 14.0,
                                            3.0, 11.0, 1.0, 9.0, 15.0, 7.0, 13.0, 5.0);
 #endif
 
-// The view depth of the nearest back face behind a G-buffer texel, 0 where there is none,
-// or at half size, where they are not drawn (passes.c, back_depth_pass).
-float back_face_depth(ivec2 texel_at)
+// The view depth of the nearest back face behind a G-buffer texel, 0 where there is none
+// (passes.c, back_depth_pass). At half size, where the back faces are not drawn, the one
+// the coverage pass guessed where the surface is a ball (ao_coverage.frag), where that
+// is thicker along the sample's ray than the assumed thickness (ray_length: the ray's
+// length per unit of view depth). Against no guess (make ao-check, half size): the
+// sphere's crease bias +0.235 -> +0.066 and its r 0.902 -> 0.983, the figure's and the
+// demo's figures the same within 0.002, the Sponza atrium's too. A ball guessed wherever
+// the surface is convex along either axis, not only where it curves alike both ways,
+// made the figure's halo -0.044 and the demo's -0.052 (the figure's belly is a tube, far
+// thinner than a ball of its girth).
+float back_face_depth(ivec2 texel_at, vec2 depth_back, float ray_length)
 {
 #ifdef GTAO_HALF
-    return 0.0;
+    float thickness = (depth_back.y - depth_back.x) * ray_length;
+    return thickness > GTAO_THICKNESS * u_radius ? depth_back.y : 0.0;
 #else
     return texelFetch(u_back_depth, texel_at, 0).r;
 #endif
@@ -157,9 +168,11 @@ vec2 sample_blocks(vec2 at, vec3 ray, float facing, Pixel px, float low)
     if (any(lessThan(low_at, ivec2(0))) ||
         any(greaterThanEqual(low_at, textureSize(u_low_view_depth, 0))))
         return BLOCKS_NOTHING;
-    float texel_depth = texelFetch(u_low_view_depth, low_at, 0).r;
+    vec2 depth_back = texelFetch(u_low_view_depth, low_at, 0).rg;
+    float texel_depth = depth_back.x;
 #else
     ivec2 texel_at = ivec2(floor(at));
+    vec2 depth_back = vec2(0.0);
     if (any(lessThan(texel_at, ivec2(0))) || any(greaterThanEqual(texel_at, ivec2(em_gbuffer_size()))))
         return BLOCKS_NOTHING;
     float texel_depth = em_gbuffer_view_depth(texel_at);
@@ -185,9 +198,10 @@ vec2 sample_blocks(vec2 at, vec3 ray, float facing, Pixel px, float low)
     float b = dot(delta, r), c = dist_squared - radius_squared;
     float half_chord = sqrt(max(b * b - c, 0.0)); // of the ray's path through the radius
     float entry = -b - half_chord;
-    float back = back_face_depth(texel_at);
+    float ray_length = length(ray);
+    float back = back_face_depth(texel_at, depth_back, ray_length);
     bool measured = back > texel_depth;
-    float thickness = measured ? (back - texel_depth) * length(ray) : GTAO_THICKNESS * u_radius;
+    float thickness = measured ? (back - texel_depth) * ray_length : GTAO_THICKNESS * u_radius;
     if (b >= 0.0 || b * b < c || entry > thickness)
         return BLOCKS_NOTHING;
     bool faces_away = dot(em_gbuffer_normal(texel_at), delta) > 0.0;

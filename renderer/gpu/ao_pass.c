@@ -42,7 +42,7 @@ static int create_targets(em_ao_pass *pass, int width, int height, em_error *err
         create_target(&pass->low_denoised, GL_RG32F, low_width, low_height, pass->low_depth,
                       "half-size AO denoised", err))
         return -1;
-    pass->low_view_depth = em_gl_texture(GL_R32F, low_width, low_height);
+    pass->low_view_depth = em_gl_texture(GL_RG32F, low_width, low_height);
     glCreateFramebuffers(1, &pass->coverage_fbo);
     glNamedFramebufferTexture(pass->coverage_fbo, GL_DEPTH_ATTACHMENT, pass->low_depth, 0);
     glNamedFramebufferTexture(pass->coverage_fbo, GL_COLOR_ATTACHMENT0, pass->low_view_depth, 0);
@@ -83,8 +83,20 @@ static const em_program_def DENOISE[2] = {
     {offsetof(em_ao_pass, denoise[1]), "fullscreen.vert.glsl", "ao_denoise.frag.glsl",
      DENOISE_3_LIBRARIES, locate_denoise},
 };
-static const em_program_def COVERAGE = {offsetof(em_ao_pass, coverage), "fullscreen.vert.glsl",
-                                        "ao_coverage.frag.glsl", GBUFFER_LIBRARY, NULL};
+static void locate_coverage(void *owner, GLuint program)
+{
+    em_ao_pass *pass = owner;
+    pass->coverage_radius = glGetUniformLocation(program, "u_radius");
+}
+
+static const char *const COVERAGE_BACK_LIBRARIES[] = {"#define AO_COVERAGE_BACK\n", "gbuffer.glsl",
+                                                      NULL};
+static const em_program_def COVERAGE[2] = {
+    {offsetof(em_ao_pass, coverage[0]), "fullscreen.vert.glsl", "ao_coverage.frag.glsl",
+     GBUFFER_LIBRARY, NULL},
+    {offsetof(em_ao_pass, coverage[1]), "fullscreen.vert.glsl", "ao_coverage.frag.glsl",
+     COVERAGE_BACK_LIBRARIES, locate_coverage},
+};
 static const em_program_def UPSAMPLE = {offsetof(em_ao_pass, upsample), "fullscreen.vert.glsl",
                                         "ao_upsample.frag.glsl", UPSAMPLE_LIBRARIES, NULL};
 
@@ -111,7 +123,8 @@ void em_ao_pass_destroy(em_ao_pass *pass)
     glDeleteProgram(pass->denoise[0]);
     glDeleteProgram(pass->denoise[1]);
     glDeleteProgram(pass->upsample);
-    glDeleteProgram(pass->coverage);
+    glDeleteProgram(pass->coverage[0]);
+    glDeleteProgram(pass->coverage[1]);
     glDeleteFramebuffers(1, &pass->coverage_fbo);
     glDeleteTextures(1, &pass->low_depth);
     glDeleteTextures(1, &pass->low_view_depth);
@@ -140,11 +153,15 @@ void em_ao_pass_draw_covered(const em_ao_targets *t, em_ao_target into)
     em_gl_draw_covered(into.fbo, into.width, into.height, t->empty_vertex_array, background);
 }
 
-void em_ao_pass_mark_coverage(em_ao_pass *pass, const em_ao_targets *t)
+void em_ao_pass_mark_coverage(em_ao_pass *pass, const em_ao_targets *t, float guess_radius)
 {
-    if (!use(pass, &COVERAGE))
+    bool guess = guess_radius > 0.0f;
+    if (!use(pass, &COVERAGE[guess]))
         return;
+    if (guess)
+        glUniform1f(pass->coverage_radius, guess_radius);
     glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
+    glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
     glBindFramebuffer(GL_FRAMEBUFFER, pass->coverage_fbo);
     glViewport(0, 0, pass->low.width, pass->low.height);
     glEnable(GL_DEPTH_TEST);

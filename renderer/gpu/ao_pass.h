@@ -58,10 +58,13 @@ typedef struct {
     GLuint low_depth;          /* DEPTH16 at half size: 0 where the G-buffer's texel 2q is
                                   covered, 1 elsewhere (ao_coverage.frag), attached to
                                   the three low targets so their passes skip the rest */
-    GLuint low_view_depth;     /* R32F at half size: the view depth of the G-buffer's texel
-                                  2q, for GTAO's samples (written by the coverage pass) */
+    GLuint low_view_depth;     /* RG32F at half size: the view depth of the G-buffer's texel
+                                  2q and, for GTAO, the view depth of the back it guesses
+                                  there (0: none), for GTAO's samples (written by the
+                                  coverage pass) */
     GLuint coverage_fbo;       /* low_depth, low_view_depth */
-    GLuint coverage;           /* its program */
+    GLuint coverage[2];        /* its programs: [1] guesses the back */
+    GLint coverage_radius;     /* [1]'s u_radius */
     em_ao_target back;         /* R32F back-face view depth at full size (made on first
                                   use, with its depth buffer) */
     GLuint back_depth_buffer;
@@ -101,8 +104,10 @@ void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *targets,
 
 /* Half size: marks which low texels a surface covers, for the AO pass and the denoise
  * that follow in the frame (they skip the others), and writes their view depth into
- * low_view_depth, which GTAO samples. */
-void em_ao_pass_mark_coverage(em_ao_pass *pass, const em_ao_targets *targets);
+ * low_view_depth, which GTAO samples; with guess_radius, GTAO's radius (0 for the
+ * hemisphere, which needs none), also the back depth it guesses (ao_coverage.frag). */
+void em_ao_pass_mark_coverage(em_ao_pass *pass, const em_ao_targets *targets,
+                              float guess_radius);
 
 /* Draws the bound AO program (gtao, ssao, the denoise) into an AO target, at the pixels
  * a surface covers: the others get the AO of the background, 1 (and view depth 0). */

@@ -318,9 +318,10 @@ static bool ao_gtao(const em_frame_params *params)
  * occupy along each ray; open ones (planes, walls) draw nothing there. A second draw of
  * every mesh, whose cost is llvmpipe's per triangle (the same at half size, and with a
  * position-only vertex shader and an empty fragment shader), about what the geometry
- * pass costs on Sponza: so only GTAO at full size has it. At half size it would take
- * ao-check's sphere crease bias from +0.235 to +0.058, and the Sponza turntable's AO
- * pass from 9 to 30 ms a frame. */
+ * pass costs on Sponza: so only GTAO at full size has it. At half size it took ao-check's
+ * sphere crease bias from +0.235 to +0.058, and the Sponza turntable's AO pass from 9 to
+ * 30 ms a frame; the coverage pass's guess of a ball's back (ao_coverage.frag) gets
+ * +0.066 for 2-5 ms on the demo. */
 static void back_depth_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     begin_surface_pass(p, em_ao_pass_back_target(&p->ao_pass).fbo, 1, ZERO); /* full size */
@@ -343,9 +344,10 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     }
     em_ao_targets targets = ao_targets(p);
     if (ao_half(params))
-        em_ao_pass_mark_coverage(&p->ao_pass, &targets);
+        em_ao_pass_mark_coverage(&p->ao_pass, &targets,
+                                 ao_gtao(params) ? params->ssao_radius : 0.0f);
     if (ao_gtao(params)) {
-        if (!ao_half(params)) /* at half size, the fast path, thickness is assumed */
+        if (!ao_half(params)) /* at half size, the fast path, a ball's back is guessed */
             back_depth_pass(p, in);
         em_ao_pass_gtao(&p->ao_pass, &targets, &in->state->camera, params->ssao_radius,
                         ao_half(params));

@@ -7,7 +7,10 @@
  *  - so does `--ao gtao --ssao-resolution half`, but for the targets it does not meet yet,
  *    reported as TODO (README, the ao-check table);
  *  - an overhang blocks only its own span of angles (shaders/gtao.frag.glsl): the
- *    figure's r at full size stays above what a height field there gives.
+ *    figure's r at full size stays above what a height field there gives;
+ *  - at half size, where no back faces are drawn, a ball's back is guessed from its
+ *    curvature (shaders/ao_coverage.frag.glsl): the sphere's crease bias at half size is
+ *    a hard target (+0.235 without the guess).
  * Low resolution and few rays keep it short; `make ao-check` prints the full table. */
 #include <stdbool.h>
 #include <string.h>
@@ -46,7 +49,6 @@ static void closed_form_matches_reference(void)
 static bool known_half_miss(const char *case_name, const char *metric)
 {
     static const char *const misses[][2] = {
-        {"sphere on a floor", "crease"}, /* +0.235: no back faces at half size */
         {"figure (wuson)", "r"},         /* 0.900, and 0.896 with this test's 100 rays */
         {"demo frame 0", "MAE"},         /* 0.029, and 0.0297 here: at the bound */
     };
