@@ -168,22 +168,34 @@ line_d() {
     echo "$name (d) memory after $MEMORY_FRAMES / after 10 frames ($MEMORY_SIZE): $d ($early kB -> $late kB; $(verdict "$d" 1.05) <= 1.05)"
 }
 
-# ms of the AO of 9 demo frames, --ao $1 --ssao-resolution $2 (default full): the median
-# frame over the median frame with --ssao off (the AO passes, and at half size the
-# upsample the lighting pass does as it reads the term; the lighting pass alone was not
-# a fair baseline: it reads the AO target, and took 14 ms more with AO on at full size
-# though its program was the same)
+# The AO configurations of (e), (e2), (e3) and --ssao off, each "method:resolution".
+AO_CONFIGS="off:full hemisphere:full gtao:full gtao:half hemisphere:half"
+
+# 9 demo frames with each AO configuration, rendered in turn three times (one
+# configuration's runs are not all in one stretch of the shared machine's load, as for
+# (g)); each configuration's frames pooled into $work/ao-METHOD-RESOLUTION.csv
+ao_render() {
+    for round in 1 2 3; do
+        for config in $AO_CONFIGS; do
+            "$EMERALD" render scenes/demo.txt -q -s $SIZE -f 0-8 --no-write --timings-sync \
+                --ao "${config%:*}" --ssao-resolution "${config#*:}" --ssao-samples 16 \
+                --timings "$work/ao-${config%:*}-${config#*:}-$round.csv" -o "$work/ao/f_#.png"
+        done
+    done
+    for config in $AO_CONFIGS; do
+        awk 'FNR > 1 || NR == 1' "$work/ao-${config%:*}-${config#*:}"-[123].csv \
+            >"$work/ao-${config%:*}-${config#*:}.csv"
+    done
+}
+
+# ms of the AO with --ao $1 --ssao-resolution $2 (after ao_render): the median frame over
+# the median frame with --ssao off (the AO passes, and at half size the upsample the
+# lighting pass does as it reads the term; the lighting pass alone was not a fair
+# baseline: it reads the AO target, and took 14 ms more with AO on at full size though
+# its program was the same)
 ao_ms() {
-    csv="$work/ao-$1-${2:-full}.csv"
-    "$EMERALD" render scenes/demo.txt -q -s $SIZE -f 0-8 --no-write --timings-sync \
-        --ao "$1" --ssao-resolution "${2:-full}" --ssao-samples 16 --timings "$csv" \
-        -o "$work/ao/f_#.png"
-    if [ ! -s "$work/ao-off.csv" ]; then
-        "$EMERALD" render scenes/demo.txt -q -s $SIZE -f 0-8 --no-write --timings-sync \
-            --ssao off --timings "$work/ao-off.csv" -o "$work/ao/f_#.png"
-    fi
-    awk -v a="$(median "$csv" total_ms)" -v b="$(median "$work/ao-off.csv" total_ms)" \
-        'BEGIN { printf "%.1f", a - b }'
+    awk -v a="$(median "$work/ao-$1-$2.csv" total_ms)" \
+        -v b="$(median "$work/ao-off-full.csv" total_ms)" 'BEGIN { printf "%.1f", a - b }'
 }
 
 # (g): the median lighting_ms of a scene's frames for each of two --lighting paths, the
@@ -215,8 +227,9 @@ lighting_ratios() {
 
 # (e), (e2), (e3): the AO lines (BENCH_ONLY=e runs only these)
 ao_lines() {
-    hemisphere=$(ao_ms hemisphere)
-    gtao=$(ao_ms gtao)
+    ao_render
+    hemisphere=$(ao_ms hemisphere full)
+    gtao=$(ao_ms gtao full)
     gtao_half=$(ao_ms gtao half)
     hemisphere_half=$(ao_ms hemisphere half)
     e=$(ratio "$gtao" "$hemisphere")

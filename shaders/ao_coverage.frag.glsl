@@ -31,18 +31,23 @@ float step_curvature(vec3 dp, vec3 dn, vec3 n, bool both_covered)
     return dot(dn, dp) / dp2;
 }
 
-// Where the surface curves alike both ways (n, p: the texel's normal and position from
-// the camera; covered: 1 or 0) it is taken for a ball of that radius, which the camera ray
-// leaves 2 radius cos(theta) behind the texel; 0 elsewhere. Every fragment of the quad
-// must come here: the derivatives take the neighbours' values.
+// Where the surface curves alike both ways (n: the texel's normal, 0 on background;
+// covered: 1 or 0) it is taken for a ball of that radius, which the camera ray leaves
+// 2 radius cos(theta) behind the texel; 0 elsewhere. Every fragment of the quad must
+// come here (the derivatives take the neighbours' values); after them the background
+// leaves. The guess costs about 2 ms a frame on the Lantern orbit at 1280x720 on
+// llvmpipe (the AO slot 4.0 -> 6.2 ms), half of it the normal's fetch.
 float guessed_back_depth(vec3 ray, float view_depth, vec3 n, float covered)
 {
     vec3 p = ray * view_depth;
-    float across = step_curvature(dFdx(p), dFdx(n), n, dFdx(covered) == 0.0);
-    float up = step_curvature(dFdy(p), dFdy(n), n, dFdy(covered) == 0.0);
+    vec3 p_across = dFdx(p), n_across = dFdx(n), p_up = dFdy(p), n_up = dFdy(n);
+    bool both_across = dFdx(covered) == 0.0, both_up = dFdy(covered) == 0.0;
+    if (covered == 0.0)
+        return 0.0;
+    float across = step_curvature(p_across, n_across, n, both_across);
+    float up = step_curvature(p_up, n_up, n, both_up);
     float curvature = max(across, up);
-    if (covered == 0.0 ||
-        !(curvature * BALL_MOST * u_radius > 1.0 && min(across, up) > BALL_ALIKE * curvature))
+    if (!(curvature * BALL_MOST * u_radius > 1.0 && min(across, up) > BALL_ALIKE * curvature))
         return 0.0;
     float ray_length = length(ray);
     float cos_theta = max(-dot(n, ray) / ray_length, 0.0);
@@ -59,9 +64,10 @@ void main()
     gl_FragDepth = view_depth == 0.0 ? 1.0 : 0.0;
     float back = 0.0;
 #ifdef AO_COVERAGE_BACK
+    // the background's normal is not read: the differences with it are not used
     float covered = view_depth != 0.0 ? 1.0 : 0.0;
-    back = guessed_back_depth(em_gbuffer_ray(texel), view_depth, em_gbuffer_normal(texel),
-                              covered);
+    vec3 normal = covered != 0.0 ? em_gbuffer_normal(texel) : vec3(0.0);
+    back = guessed_back_depth(em_gbuffer_ray(texel), view_depth, normal, covered);
 #endif
     out_view_depth_back = vec2(view_depth, back);
 }
