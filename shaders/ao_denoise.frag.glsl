@@ -14,19 +14,32 @@ layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 uniform ivec2 u_step;
 uniform int u_scale; // 1, or 2 at half size
 
+// A texel's term and view depth. GTAO's half-size term carries the view depth of the
+// G-buffer's texel 2q (gtao.frag; so does the x pass's output), one fetch for both where
+// the G-buffer's depth is a second fetch, far away in memory.
+vec2 term_and_depth(ivec2 q)
+{
+#ifdef AO_DENOISE_3
+    return texelFetch(u_occlusion, q, 0).rg;
+#else
+    return vec2(texelFetch(u_occlusion, q, 0).r, em_gbuffer_view_depth(q * u_scale));
+#endif
+}
+
 void main()
 {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    float view_depth = em_gbuffer_view_depth(pixel * u_scale);
+    vec2 own = term_and_depth(pixel);
+    float view_depth = own.y;
     if (view_depth == 0.0) {
-        out_occlusion = vec2(texelFetch(u_occlusion, pixel, 0).r, 0.0);
+        out_occlusion = vec2(own.x, 0.0);
         return;
     }
     vec3 world = em_gbuffer_position(pixel * u_scale, view_depth);
     vec3 normal = em_gbuffer_normal(pixel * u_scale);
     float tolerance = EM_GBUFFER_SAME_SURFACE * view_depth;
     ivec2 last = textureSize(u_occlusion, 0) - 1;
-    float sum = texelFetch(u_occlusion, pixel, 0).r, weights = 1.0; // the pixel itself
+    float sum = own.x, weights = 1.0; // the pixel itself
 #ifdef AO_DENOISE_3
     for (int k = 1; k < 3; k++) {
 #else
@@ -34,10 +47,10 @@ void main()
 #endif
         int i = k - 2 + (k >> 1); // -2, -1, 1
         ivec2 q = clamp(pixel + u_step * i, ivec2(0), last);
-        float other = em_gbuffer_view_depth(q * u_scale);
-        float plane = abs(dot(normal, em_gbuffer_position(q * u_scale, other) - world));
-        float w = other == 0.0 ? 0.0 : clamp(1.0 - plane / tolerance, 0.0, 1.0);
-        sum += w * texelFetch(u_occlusion, q, 0).r;
+        vec2 other = term_and_depth(q);
+        float plane = abs(dot(normal, em_gbuffer_position(q * u_scale, other.y) - world));
+        float w = other.y == 0.0 ? 0.0 : clamp(1.0 - plane / tolerance, 0.0, 1.0);
+        sum += w * other.x;
         weights += w;
     }
     out_occlusion = vec2(sum / weights, view_depth);

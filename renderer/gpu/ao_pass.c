@@ -37,7 +37,7 @@ static int create_targets(em_ao_pass *pass, int width, int height, em_error *err
     pass->low_depth = em_gl_texture(GL_DEPTH_COMPONENT16, low_width, low_height);
     if (create_target(&pass->low, GL_RG32F, low_width, low_height, pass->low_depth,
                       "half-size AO", err) ||
-        create_target(&pass->low_between, GL_R16F, low_width, low_height, pass->low_depth,
+        create_target(&pass->low_between, GL_RG32F, low_width, low_height, pass->low_depth,
                       "half-size AO denoise", err) ||
         create_target(&pass->low_denoised, GL_RG32F, low_width, low_height, pass->low_depth,
                       "half-size AO denoised", err))

@@ -53,7 +53,8 @@ typedef struct {
     em_ao_target between;     /* the full-size denoise along x, before the one along y
                                   (made on first use) */
     em_ao_target low;          /* the half-size AO term, RG32F: AO, view depth */
-    em_ao_target low_between;  /* its denoise along x */
+    em_ao_target low_between;  /* its denoise along x, RG32F as low (the y pass reads the
+                                  view depth there) */
     em_ao_target low_denoised; /* RG32F as low */
     GLuint low_depth;          /* DEPTH16 at half size: 0 where the G-buffer's texel 2q is
                                   covered, 1 elsewhere (ao_coverage.frag), attached to
