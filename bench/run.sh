@@ -168,6 +168,11 @@ line_d() {
     echo "$name (d) memory after $MEMORY_FRAMES / after 10 frames ($MEMORY_SIZE): $d ($early kB -> $late kB; $(verdict "$d" 1.05) <= 1.05)"
 }
 
+# Pools the CSV rows of three rounds, $1-1.csv to $1-3.csv, into $1.csv (one header).
+pool_rounds() {
+    awk 'FNR > 1 || NR == 1' "$1"-[123].csv >"$1.csv"
+}
+
 # The AO configurations of (e), (e2), (e3) and --ssao off, each "method:resolution".
 AO_CONFIGS="off:full hemisphere:full gtao:full gtao:half hemisphere:half"
 
@@ -183,8 +188,7 @@ ao_render() {
         done
     done
     for config in $AO_CONFIGS; do
-        awk 'FNR > 1 || NR == 1' "$work/ao-${config%:*}-${config#*:}"-[123].csv \
-            >"$work/ao-${config%:*}-${config#*:}.csv"
+        pool_rounds "$work/ao-${config%:*}-${config#*:}"
     done
 }
 
@@ -212,7 +216,7 @@ lighting_pair() {
         done
     done
     for path in "$a" "$b"; do
-        awk 'FNR > 1 || NR == 1' "$work"/lighting-"$path"-[123].csv >"$work/lighting-$path.csv"
+        pool_rounds "$work/lighting-$path"
         printf '%s ' "$(median "$work/lighting-$path.csv" lighting_ms)"
     done
 }
