@@ -403,7 +403,7 @@ const em_option em_options[] = {
      .scene_key = true,
      .help = "the deferred lighting pass: fragment (full screen, lights in\n"
              "a uniform block) while the lights in view are few, tiled\n"
-             "(compute, per-tile light lists) when many; the same image"},
+             "(per-tile light lists) when many; the same image"},
     {"lights", 0, EM_OPT_INT, RENDERS, O(frame.light_limit), 0, 100000000, .value_name = "N",
      .section = SHADING,
      .help = "shade only the scene's first N lights (free lights first,\n"

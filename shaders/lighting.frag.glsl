@@ -1,10 +1,11 @@
-// lighting.frag: the deferred lighting pass for few lights: a full-screen pass that
-// shades every pixel with every light in view, read from a uniform block. Without tiles
-// there is no depth-range pass, no shared-memory mask and no barriers, which is cheaper
-// while the lights are few (passes.c chooses). A light the tiled pass would skip adds
-// exactly 0 here (em_shade_light cuts it off at its radius), and the rest are added in
-// the same order by the same code, so both passes give the same bytes: keep this main
-// and lighting.comp's per-pixel part alike. Alpha is coverage.
+// lighting.frag: the deferred lighting pass, a full-screen pass in two variants.
+// Untiled (few lights): every pixel is shaded with every light in view, read from a
+// uniform block (light_block.glsl). Tiled (EM_LIGHT_TILES, many lights): with the lights
+// of its tile only, from the bit masks light_cull.comp wrote, read from the storage
+// buffer (light_buffer.glsl); that costs the culling pass, so passes.c chooses. A light
+// the tiles skip would add exactly 0 (em_shade_light cuts it off at its radius), and the
+// rest are added in ascending order by the same code, so both give the same bytes.
+// Alpha is coverage.
 layout(location = 0) out vec4 out_color;
 
 layout(binding = EM_UNIT_ALBEDO) uniform sampler2D g_albedo_specular;
@@ -12,6 +13,41 @@ layout(binding = EM_UNIT_ALBEDO) uniform sampler2D g_albedo_specular;
 layout(binding = EM_UNIT_EMISSION) uniform sampler2D g_emission_occlusion;
 
 uniform vec3 u_background;
+
+// adds the pixel's lights to color one at a time (as the forward pass adds them)
+// add_lights(color, pixel, g, view_direction, albedo_specular, occlusion)
+#ifdef EM_LIGHT_TILES
+layout(std430, binding = EM_TILE_LIGHTS_BINDING) readonly buffer TileLightMasks {
+    uint tile_masks[]; // light_cull.comp.glsl has the layout
+};
+uniform int u_tile_columns;
+
+void add_lights(inout vec3 color, ivec2 pixel, EmGeometry g, vec3 view_direction,
+                vec4 albedo_specular, float occlusion)
+{
+    ivec2 tile = pixel / EM_LIGHT_TILE_SIZE;
+    int words = (u_light_count + 31) / 32;
+    int first_word = (tile.y * u_tile_columns + tile.x) * words;
+    for (int w = 0; w < words; w++) {
+        uint bits = tile_masks[first_word + w];
+        while (bits != 0u) {
+            int b = findLSB(bits);
+            bits &= bits - 1u;
+            color += em_shade_light(w * 32 + b, g.position, g.normal, view_direction,
+                                    albedo_specular.rgb, albedo_specular.a, g.shininess,
+                                    occlusion);
+        }
+    }
+}
+#else
+void add_lights(inout vec3 color, ivec2 pixel, EmGeometry g, vec3 view_direction,
+                vec4 albedo_specular, float occlusion)
+{
+    for (int i = 0; i < u_light_count; i++)
+        color += em_shade_light(i, g.position, g.normal, view_direction, albedo_specular.rgb,
+                                albedo_specular.a, g.shininess, occlusion);
+}
+#endif
 
 void main()
 {
@@ -24,9 +60,8 @@ void main()
     float occlusion = covered ? em_ao_term(pixel, g) * emission_occlusion.a : 1.0;
     vec3 view_direction = normalize(u_camera_position - g.position);
     vec3 color = covered ? em_ambient(albedo_specular.rgb, occlusion) : u_background;
-    for (int i = 0; covered && i < u_light_count; i++)
-        color += em_shade_light(i, g.position, g.normal, view_direction, albedo_specular.rgb,
-                                albedo_specular.a, g.shininess, occlusion);
+    if (covered)
+        add_lights(color, pixel, g, view_direction, albedo_specular, occlusion);
     color += emission_occlusion.rgb; // emission is unlit
     out_color = vec4(color, covered ? 1.0 : 0.0);
 }

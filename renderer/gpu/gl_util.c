@@ -6,7 +6,8 @@
 
 #include "shader_sources.h"
 
-#define EM_MAX_SHADER_LIBRARIES 5
+/* the longest library list of programs.c and ao_pass.c is 6; a longer one is an error */
+#define EM_MAX_SHADER_LIBRARIES 8
 
 static GLuint compile_shader(GLenum type, const char *name, const char *const *libraries,
                              em_error *err)
@@ -14,8 +15,14 @@ static GLuint compile_shader(GLenum type, const char *name, const char *const *l
     const char *parts[5 + EM_MAX_SHADER_LIBRARIES] = {"#version 430 core\n", "shader_shared.h",
                                                       "common.glsl"};
     int count = 3;
-    for (int i = 0; libraries && libraries[i] && i < EM_MAX_SHADER_LIBRARIES; i++)
+    for (int i = 0; libraries && libraries[i]; i++) {
+        if (i == EM_MAX_SHADER_LIBRARIES) {
+            em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0,
+                         "shader %s: more than %d libraries", name, EM_MAX_SHADER_LIBRARIES);
+            return 0;
+        }
         parts[count++] = libraries[i];
+    }
     parts[count++] = "#line 1\n";
     parts[count++] = name;
     for (int i = 1; i < count; i++) {

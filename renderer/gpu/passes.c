@@ -424,18 +424,18 @@ static void hdr_background(const em_frame_params *params, float texel[4])
 }
 
 /* --lighting auto. The fragment pass shades every light in view at every pixel; the
- * tiled pass only the lights reaching a tile, but pays for its depth-range pass and
- * barriers, and on llvmpipe a light it shades costs about 3 times as much per pixel. So
- * the fragment pass takes a frame with at most FRAGMENT_LIGHTING_MAX_LIGHTS lights in
- * view, or with more when their spheres of influence cover on average at least
- * FRAGMENT_LIGHTING_MIN_COVERAGE of the view each (the tiles would cull little).
- * Measured (bench/README.md, "(g)"), lighting pass fragment / tiled at 1280x720:
- * bench/lights.txt --light-cutoff 0.004 (small spheres), CPU ms, by lights in view:
- * 1: 0.41, 8: 0.71, 16: 0.85, 20: 0.98, 24: 1.13, 32: 1.10, 64: 1.75 (mean coverage
- * 0.36), 512: 4.5; lights covering the view (coverage 1), wall ms with --timings-sync:
- * demo (18 lights) 0.35, bench/sponza.txt (33) 0.42, bench/lights.txt at its own
- * cut-off with 64 lights 0.36 and 256 lights 0.28. */
-#define FRAGMENT_LIGHTING_MAX_LIGHTS 20
+ * tiled pass only the lights reaching a tile, but pays for its culling pass, and a light
+ * it shades costs about 1.5 times as much per pixel on llvmpipe (read from a storage
+ * buffer, not a uniform block). So the fragment pass takes a frame with at most
+ * FRAGMENT_LIGHTING_MAX_LIGHTS lights in view, or with more when their spheres of
+ * influence cover on average at least FRAGMENT_LIGHTING_MIN_COVERAGE of the view each
+ * (the tiles would cull little). Measured (bench/README.md, "(g)"), lighting pass
+ * fragment / tiled at 1280x720, wall ms with --timings-sync, by lights in view:
+ * bench/lights.txt --light-cutoff 0.004 (small spheres): 1: 0.73, 4: 0.78, 6: 0.95,
+ * 8: 1.00, 12: 1.3, 16: 1.6, 32: 2.0, 64: 2.8 (mean coverage 0.36), 512: 6.2; lights
+ * covering the view (coverage 1): demo (18 lights) 0.61, bench/sponza.txt (33) 0.63,
+ * bench/lights.txt at its own cut-off with 64 lights 0.66 and 256 lights 0.74. */
+#define FRAGMENT_LIGHTING_MAX_LIGHTS 8
 #define FRAGMENT_LIGHTING_MIN_COVERAGE 0.5f
 _Static_assert(FRAGMENT_LIGHTING_MAX_LIGHTS <= EM_MAX_BLOCK_LIGHTS,
                "the fragment pass holds at most EM_MAX_BLOCK_LIGHTS lights");
@@ -485,24 +485,33 @@ static void bind_lighting_ao(const em_pipeline *p, const em_frame_params *params
         glBindTextureUnit(EM_UNIT_AO, em_ao_pass_half_term(&p->ao_pass, params->ssao_blur));
 }
 
-/* A compute pass over square tiles, writing the HDR target as an image. */
+/* Tiled: a compute pass finds each tile's lights (a bit mask per tile, from the depth
+ * alone), then a full-screen pass into the HDR target shades each pixel with its tile's. */
 static void tiled_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     const em_programs *g = &p->programs;
     const em_frame_params *params = in->params;
-    int v = lighting_variant(params);
+    int columns = em_pipeline_tile_columns(p);
     upload_lights(p, in->state);
+    em_pipeline_need_tile_light_masks(p);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, EM_TILE_LIGHTS_BINDING, p->tile_light_masks);
+    bind_gbuffer(p, params);
+    em_programs_use(&p->programs, EM_PROGRAM_LIGHT_CULL);
+    glUniform1i(g->light_cull_light_count, in->state->light_count);
+    glUniform1i(g->light_cull_cull, params->cull);
+    glUniform1i(g->light_cull_tile_columns, columns);
+    glDispatchCompute((GLuint)columns, (GLuint)em_pipeline_tile_rows(p), 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+
+    int v = lighting_variant(params);
     em_programs_use(&p->programs, v ? EM_PROGRAM_LIGHTING_HALF_AO : EM_PROGRAM_LIGHTING);
     set_shading(&g->lighting_shading[v], in->state, params);
     glUniform3fv(g->lighting_background[v], 1, background_of(params));
-    glUniform1i(g->lighting_cull[v], params->cull);
-    bind_gbuffer(p, params);
+    glUniform1i(g->lighting_tile_columns[v], columns);
     bind_lighting_ao(p, params);
-    glBindImageTexture(0, p->hdr_texture, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-    glDispatchCompute((GLuint)(p->width + EM_LIGHT_TILE_SIZE - 1) / EM_LIGHT_TILE_SIZE,
-                      (GLuint)(p->height + EM_LIGHT_TILE_SIZE - 1) / EM_LIGHT_TILE_SIZE, 1);
-    /* the flat pass draws into the same texture, the resolve pass samples it */
-    glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+    float background[4];
+    hdr_background(params, background);
+    covered_pass(p->hdr_fbo, g->lighting[v], p, background);
 }
 
 /* A full-screen pass into the HDR target (its depth untouched), every light in view from

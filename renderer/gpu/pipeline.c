@@ -129,6 +129,51 @@ void em_pipeline_need_aov_target(em_pipeline *p)
     p->aov_fbo = framebuffer_with(&p->aov_texture, 1, 0);
 }
 
+int em_pipeline_tile_columns(const em_pipeline *p)
+{
+    return (p->width + EM_LIGHT_TILE_SIZE - 1) / EM_LIGHT_TILE_SIZE;
+}
+
+int em_pipeline_tile_rows(const em_pipeline *p)
+{
+    return (p->height + EM_LIGHT_TILE_SIZE - 1) / EM_LIGHT_TILE_SIZE;
+}
+
+/* The tile light masks' size for as many lights as the light buffer holds (each frame's
+ * lights in view are at most those). */
+static GLsizeiptr tile_light_mask_bytes(const em_pipeline *p)
+{
+    GLsizeiptr max_lights = p->light_buffer_capacity / (GLsizeiptr)sizeof(em_light);
+    GLsizeiptr tiles = (GLsizeiptr)em_pipeline_tile_columns(p) * em_pipeline_tile_rows(p);
+    return tiles * ((max_lights + 31) / 32) * (GLsizeiptr)sizeof(GLuint);
+}
+
+/* Refuses, before anything is uploaded, a scene whose lights the tiled pass could not
+ * keep a mask of at this size. */
+static int check_tile_light_masks(const em_pipeline *p, em_error *err)
+{
+    GLint limit = 0;
+    glGetIntegerv(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &limit);
+    GLsizeiptr bytes = tile_light_mask_bytes(p);
+    if (bytes <= limit)
+        return 0;
+    return em_error_set(err, EM_EXIT_USAGE, NULL, 0, 0,
+                        "--size %dx%d: %ld lights need %ld bytes of tile light masks for "
+                        "the tiled lighting pass, over GL_MAX_SHADER_STORAGE_BLOCK_SIZE "
+                        "(%d); render smaller or with fewer lights",
+                        p->out_width, p->out_height,
+                        (long)(p->light_buffer_capacity / (GLsizeiptr)sizeof(em_light)),
+                        (long)bytes, limit);
+}
+
+void em_pipeline_need_tile_light_masks(em_pipeline *p)
+{
+    if (p->tile_light_masks)
+        return;
+    glCreateBuffers(1, &p->tile_light_masks);
+    glNamedBufferStorage(p->tile_light_masks, tile_light_mask_bytes(p), NULL, 0);
+}
+
 static void create_ssao_data(em_pipeline *p, int samples)
 {
     float noise[EM_SSAO_NOISE_SIZE * EM_SSAO_NOISE_SIZE][3];
@@ -178,6 +223,9 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets 
     /* The upload stage: the scene, then the targets. In that order the decoded images,
      * freed as they are uploaded, never coexist with the targets: on Sponza at 1280x720
      * the peak is then that of the finished upload. */
+    p->light_buffer_capacity = (GLsizeiptr)sizeof(em_light) * (max_lights > 0 ? max_lights : 1);
+    if (check_tile_light_masks(p, err))
+        return -1;
     double start = em_wall_seconds();
     if (em_gpu_scene_upload(&p->gpu, assets, !given->keep_cpu_data, err) ||
         em_ao_pass_create(&p->ao_pass, p->width, p->height, &p->programs.book, err) ||
@@ -187,7 +235,6 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets 
     glCreateVertexArrays(1, &p->empty_vertex_array);
     const char *renderer = (const char *)glGetString(GL_RENDERER);
     p->chunks.enabled = renderer && strstr(renderer, "llvmpipe");
-    p->light_buffer_capacity = (GLsizeiptr)sizeof(em_light) * (max_lights > 0 ? max_lights : 1);
     glCreateBuffers(1, &p->light_buffer);
     glCreateBuffers(1, &p->camera_buffer);
     glNamedBufferStorage(p->camera_buffer, sizeof(em_camera_block), NULL, GL_DYNAMIC_STORAGE_BIT);
@@ -308,6 +355,7 @@ void em_pipeline_destroy(em_pipeline *p)
     glDeleteBuffers(1, &p->light_buffer);
     glDeleteBuffers(1, &p->camera_buffer);
     glDeleteBuffers(1, &p->light_block);
+    glDeleteBuffers(1, &p->tile_light_masks);
     glDeleteBuffers(2, p->pack_buffers);
     glDeleteVertexArrays(1, &p->empty_vertex_array);
     glDeleteSync(p->chunks.last);

@@ -102,6 +102,7 @@ typedef struct em_pipeline {
     GLuint light_buffer;
     GLsizeiptr light_buffer_capacity; /* bytes */
     GLuint light_block;               /* EM_MAX_BLOCK_LIGHTS lights, fragment lighting */
+    GLuint tile_light_masks; /* the tiled lighting's: one bit per light per tile */
     em_lighting lit_by; /* the last frame's lighting pass; AUTO where none ran (forward, floor) */
     GLuint empty_vertex_array;        /* full-screen passes take no attributes */
     em_draw_chunks chunks;            /* mesh draws flushed in bounded chunks */
@@ -127,6 +128,11 @@ void em_pipeline_need_id_targets(em_pipeline *pipeline);
 void em_pipeline_need_aov_target(em_pipeline *pipeline);
 void em_pipeline_need_emission_target(em_pipeline *pipeline);
 void em_pipeline_need_full_ao_targets(em_pipeline *pipeline);
+/* The tiled lighting's buffer of light masks (shaders/light_cull.comp.glsl), for as many
+ * lights as the light buffer holds, and its tiles across and down. */
+void em_pipeline_need_tile_light_masks(em_pipeline *pipeline);
+int em_pipeline_tile_columns(const em_pipeline *pipeline);
+int em_pipeline_tile_rows(const em_pipeline *pipeline);
 
 /* Renders one frame by the pass table (passes.h): the beauty image in the HDR target
  * and, resolved, in the output target (or, in EM_MODE_VIEW, the chosen buffer's

@@ -13,14 +13,18 @@ static const char *const GEOMETRY_LIBRARIES[] = {"material.glsl", "gbuffer.glsl"
 static const char *const GEOMETRY_IDS_LIBRARIES[] = {"#define EM_GEOMETRY_IDS\n", "material.glsl",
                                                      "gbuffer.glsl", NULL};
 static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
-/* shading.glsl with the lights in a storage buffer, or in a uniform block */
-static const char *const LIGHTING_LIBRARIES[] = {"shading.glsl", "light_buffer.glsl",
+/* shading.glsl with the lights in a storage buffer, or in a uniform block; the tiled
+ * lighting (lights in the buffer) after the culling pass, which reads only depth */
+#define TILES "#define EM_LIGHT_TILES\n"
+static const char *const LIGHT_CULL_LIBRARIES[] = {"shading.glsl", "light_buffer.glsl",
+                                                   "gbuffer.glsl", NULL};
+static const char *const LIGHTING_LIBRARIES[] = {TILES, "shading.glsl", "light_buffer.glsl",
                                                  "gbuffer.glsl", "ao_term.glsl", NULL};
 static const char *const BLOCK_LIGHTING_LIBRARIES[] = {"shading.glsl", "light_block.glsl",
                                                        "gbuffer.glsl", "ao_term.glsl", NULL};
 /* ... upsampling the half-size AO term (programs.h) */
 #define HALF_AO "#define EM_AO_HALF\n"
-static const char *const LIGHTING_HALF_AO_LIBRARIES[] = {HALF_AO, "shading.glsl",
+static const char *const LIGHTING_HALF_AO_LIBRARIES[] = {HALF_AO, TILES, "shading.glsl",
                                                          "light_buffer.glsl", "gbuffer.glsl",
                                                          "ao_term.glsl", NULL};
 static const char *const BLOCK_LIGHTING_HALF_AO_LIBRARIES[] = {HALF_AO, "shading.glsl",
@@ -124,13 +128,21 @@ static void locate_ssao(void *owner, GLuint program)
     p->ssao_scale = uniform(program, "u_scale");
 }
 
+static void locate_light_cull(void *owner, GLuint program)
+{
+    em_programs *p = owner;
+    p->light_cull_light_count = uniform(program, "u_light_count");
+    p->light_cull_cull = uniform(program, "u_cull");
+    p->light_cull_tile_columns = uniform(program, "u_tile_columns");
+}
+
 static void locate_lighting(void *owner, GLuint program)
 {
     em_programs *p = owner;
     int v = em_program_variant(p->lighting, program);
     shading_uniforms(program, &p->lighting_shading[v]);
     p->lighting_background[v] = uniform(program, "u_background");
-    p->lighting_cull[v] = uniform(program, "u_cull");
+    p->lighting_tile_columns[v] = uniform(program, "u_tile_columns");
 }
 
 static void locate_lighting_fragment(void *owner, GLuint program)
@@ -183,9 +195,11 @@ static const em_program_def PROGRAMS[EM_PROGRAM_COUNT] = {
     [EM_PROGRAM_FLAT] = {AT(flat), "flat.vert.glsl", "flat.frag.glsl", NULL, locate_flat},
     [EM_PROGRAM_SSAO] = {AT(ssao), SCREEN, "ssao.frag.glsl", GBUFFER_LIBRARY, locate_ssao},
     [EM_PROGRAM_BLUR] = {AT(blur), SCREEN, "blur.frag.glsl", NULL, NULL},
-    [EM_PROGRAM_LIGHTING] = {AT(lighting[0]), NULL, "lighting.comp.glsl", LIGHTING_LIBRARIES,
+    [EM_PROGRAM_LIGHT_CULL] = {AT(light_cull), NULL, "light_cull.comp.glsl",
+                               LIGHT_CULL_LIBRARIES, locate_light_cull},
+    [EM_PROGRAM_LIGHTING] = {AT(lighting[0]), SCREEN, "lighting.frag.glsl", LIGHTING_LIBRARIES,
                              locate_lighting},
-    [EM_PROGRAM_LIGHTING_HALF_AO] = {AT(lighting[1]), NULL, "lighting.comp.glsl",
+    [EM_PROGRAM_LIGHTING_HALF_AO] = {AT(lighting[1]), SCREEN, "lighting.frag.glsl",
                                      LIGHTING_HALF_AO_LIBRARIES, locate_lighting},
     [EM_PROGRAM_LIGHTING_FRAGMENT] = {AT(lighting_fragment[0]), SCREEN, "lighting.frag.glsl",
                                       BLOCK_LIGHTING_LIBRARIES, locate_lighting_fragment},

@@ -56,7 +56,7 @@ int em_program_variant(const GLuint slots[2], GLuint program);
 
 typedef enum {
     EM_PROGRAM_GEOMETRY, EM_PROGRAM_GEOMETRY_IDS, EM_PROGRAM_BACK_DEPTH, EM_PROGRAM_FORWARD, EM_PROGRAM_FLAT, EM_PROGRAM_SSAO, EM_PROGRAM_BLUR,
-    EM_PROGRAM_LIGHTING, EM_PROGRAM_LIGHTING_HALF_AO, EM_PROGRAM_LIGHTING_FRAGMENT,
+    EM_PROGRAM_LIGHT_CULL, EM_PROGRAM_LIGHTING, EM_PROGRAM_LIGHTING_HALF_AO, EM_PROGRAM_LIGHTING_FRAGMENT,
     EM_PROGRAM_LIGHTING_FRAGMENT_HALF_AO, EM_PROGRAM_RESOLVE, EM_PROGRAM_FLOOR,
     EM_PROGRAM_BUFFER, EM_PROGRAM_COUNT
 } em_program_id;
@@ -84,11 +84,13 @@ typedef struct {
     /* Each lighting program in two variants: [0] reads the full-size AO term, [1]
      * upsamples the half-size one (shaders/ao_term.glsl, EM_AO_HALF): a uniform branch
      * would cost the full-size frames the upsample too (demo lighting 49 -> 57 ms). */
-    GLuint lighting[2]; /* compute: tiled */
+    GLuint light_cull; /* compute: the tiles' light masks */
+    GLint light_cull_light_count, light_cull_cull, light_cull_tile_columns;
+    GLuint lighting[2]; /* tiled: each pixel its tile's lights, from the storage buffer */
     em_shading_uniforms lighting_shading[2];
-    GLint lighting_background[2], lighting_cull[2];
+    GLint lighting_background[2], lighting_tile_columns[2];
 
-    GLuint lighting_fragment[2]; /* full screen: few lights, in a uniform block */
+    GLuint lighting_fragment[2]; /* untiled: every light in view, in a uniform block */
     em_shading_uniforms lighting_fragment_shading[2];
     GLint lighting_fragment_background[2];
 

@@ -11,6 +11,9 @@
 
 /* Buffer binding of the light list (light_buffer.glsl, gpu/pipeline.c). */
 #define EM_LIGHT_BUFFER_BINDING 0
+/* Buffer binding of the tiles' light masks (light_cull.comp.glsl writes them, the tiled
+ * lighting.frag.glsl reads them). */
+#define EM_TILE_LIGHTS_BINDING 1
 /* The fragment lighting pass's uniform block of lights (light_block.glsl): 512 lights of
  * 32 bytes are 16 KiB, the least GL_MAX_UNIFORM_BLOCK_SIZE GL 4.5 allows, so the block
  * links on every driver (pipeline.c checks the limit anyway). */

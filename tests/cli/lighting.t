@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # lighting.t: the two deferred lighting passes (issue 12, item 1): --lighting
-# fragment (full screen, lights in a uniform block) and tiled (compute, per-tile light
-# lists) give the same bytes; auto takes the fragment pass for few lights in view and the
+# fragment (full screen, lights in a uniform block) and tiled (a compute pass culls the
+# lights per tile, a full-screen pass shades with each tile's) give the same bytes; auto takes the fragment pass for few lights in view and the
 # tiled one for many, as -v says; bad values are errors with their exit status.
 source "$(dirname "$0")/tap.sh"
 
@@ -31,6 +31,11 @@ for frame in 0 7; do
         cmp -s "$tmp/f/demo_$frame.png" "$tmp/t/demo_$frame.png"
     ok $? "demo frame $frame: fragment and tiled give the same bytes"
 done
+# the AO term at half size, upsampled by each pass's own variant
+render "$DEMO" -f 0 --ssao-resolution half --lighting fragment -o "$tmp/f/half_#.png" &&
+    render "$DEMO" -f 0 --ssao-resolution half --lighting tiled -o "$tmp/t/half_#.png" &&
+    cmp -s "$tmp/f/half_0.png" "$tmp/t/half_0.png"
+ok $? "demo, --ssao-resolution half: fragment and tiled give the same bytes"
 render "$DEMO" -f 3 --lighting fragment --exr-float -o "$tmp/f.exr" &&
     render "$DEMO" -f 3 --lighting tiled --exr-float -o "$tmp/t.exr" &&
     "$EMERALD" compare "$tmp/f.exr" "$tmp/t.exr" --fail 0 >"$tmp/cmp.txt"
@@ -42,6 +47,16 @@ for args in "--lights 48" "--lights 48 --transparent" "--lights 200 --no-cull"; 
         cmp -s "$tmp/f/many_2.png" "$tmp/t/many_2.png"
     ok $? "attached lights ($args): fragment and tiled give the same bytes"
 done
+# small spheres, where the tiles cull (each tile keeps a few of the 400): at 640x360 a
+# light missing from a tile it reaches, or from a frame edge's partial tiles, changes bytes
+for frame in 0 9; do
+    "$EMERALD" render "$MANY" -q -s 636x358 -f $frame --lights 400 --light-cutoff 0.004 \
+        --lighting fragment -o "$tmp/f/small_#.png" &&
+        "$EMERALD" render "$MANY" -q -s 636x358 -f $frame --lights 400 --light-cutoff 0.004 \
+            --lighting tiled -o "$tmp/t/small_#.png" &&
+        cmp -s "$tmp/f/small_$frame.png" "$tmp/t/small_$frame.png"
+    ok $? "400 small lights, frame $frame: fragment and tiled give the same bytes"
+done
 
 # Which pass ran, as -v says.
 is "$(passes "$DEMO" -f 0-2)" "fragment in 3 frames, tiled in 0" "auto: the demo's 18 lights, fragment"
@@ -50,8 +65,8 @@ is "$(passes "$MANY" -f 0 --lights 8)" "fragment in 1 frames, tiled in 0" "auto:
 # frames 0-1 of bench/lights.txt see each of its first 64 lights
 # with --light-cutoff 0.004 their spheres are small: the count decides
 SMALL="--light-cutoff 0.004"
-is "$(passes "$MANY" -f 0-1 --lights 20 $SMALL)" "fragment in 2 frames, tiled in 0" "auto: 20 small lights in view, fragment"
-is "$(passes "$MANY" -f 0-1 --lights 21 $SMALL)" "fragment in 0 frames, tiled in 2" "auto: 21 small lights in view, tiled"
+is "$(passes "$MANY" -f 0-1 --lights 8 $SMALL)" "fragment in 2 frames, tiled in 0" "auto: 8 small lights in view, fragment"
+is "$(passes "$MANY" -f 0-1 --lights 9 $SMALL)" "fragment in 0 frames, tiled in 2" "auto: 9 small lights in view, tiled"
 is "$(passes "$MANY" -f 0-1 --lights 64 $SMALL)" "fragment in 0 frames, tiled in 2" \
     "auto: 64 small lights (a third of the view each), tiled"
 # at the default cut-off they reach the whole view, where the tiles cannot cull

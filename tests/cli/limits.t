@@ -18,6 +18,19 @@ is_exit 2 "sweep --set size=12000x12000 is refused the same way" \
     -- "$EMERALD" sweep "$SCENE" --set size=64x36,12000x12000 --repeat 1 --warmup 0
 like "$ERR" '^emerald: error: --size 12000x12000: the driver refuses' "sweep: the message names the size"
 
+# ------------------------------------------------------------------ the tiles' light masks
+# one bit per light per 16x16 tile must fit one storage buffer (llvmpipe: 128 MiB)
+{ cat "$SCENE"; echo "[lights]"
+  for i in $(seq 0 19999); do echo "$((i % 100)) 1 $((i / 100)) | 0.1 0.1 0.1"; done
+} >"$tmp/quad/many-lights.txt"
+is_exit 2 "-s 4096x4096 with 20001 lights (its one and 20000 more): over the storage buffer limit" \
+    -- "$EMERALD" render "$tmp/quad/many-lights.txt" -s 4096x4096 -o "$tmp/lights/f.png"
+like "$ERR" '^emerald: error: --size 4096x4096: 20001 lights need 164102144 bytes of tile light masks for the tiled lighting pass, over GL_MAX_SHADER_STORAGE_BLOCK_SIZE \([0-9]+\); render smaller or with fewer lights$' \
+    "the message names the size, the lights, the bytes and the limit"
+ok $([ ! -e "$tmp/lights" ] && echo 0 || echo 1) "nothing is written"
+is_exit 0 "the same lights at 64x36 render" \
+    -- "$EMERALD" render "$tmp/quad/many-lights.txt" -q -s 64x36 -o "$tmp/lights-small.png"
+
 # ------------------------------------------------------------------ memory
 # 8000x8000 is within every GL limit of llvmpipe but needs about 4.8 GiB
 if { bash -c 'ulimit -v 4000000 && exec "$0" --version' "$EMERALD"; } >/dev/null 2>&1; then
