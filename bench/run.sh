@@ -25,7 +25,9 @@
 #       (--orbit 5, PNG files), the work of Blender's Sponza turntable (4 frames), whose
 #       peak is printed beside it; and bench/sponza.txt (5 frames) for reference
 #   (g) the lighting pass (--timings-sync) of --lighting fragment / tiled on the demo, and
-#       of auto / tiled on bench/lights.txt with 1024 lights (issue 12, item 1)
+#       of auto / tiled on bench/lights.txt with 1024 lights (issue 12, item 1; over 512
+#       lights in view auto takes the tiled pass too, so this one shows that auto costs
+#       nothing, within the noise)
 # at 1280x720 on the demo, bench/spider.txt and bench/sponza.txt (../shared/models) and,
 # for (h) and (i), ../shared/models/lantern (the textured model with normal maps closest
 # to the nanosuit class). Targets (issue 12, item 6): (a) <= 14 on the demo, <= 10 on
@@ -168,9 +170,9 @@ line_d() {
     echo "$name (d) memory after $MEMORY_FRAMES / after 10 frames ($MEMORY_SIZE): $d ($early kB -> $late kB; $(verdict "$d" 1.05) <= 1.05)"
 }
 
-# Pools the CSV rows of three rounds, $1-1.csv to $1-3.csv, into $1.csv (one header).
+# Pools the CSV rows of the rounds, $1-1.csv to $1-9.csv, into $1.csv (one header).
 pool_rounds() {
-    awk 'FNR > 1 || NR == 1' "$1"-[123].csv >"$1.csv"
+    awk 'FNR > 1 || NR == 1' "$1"-[1-9].csv >"$1.csv"
 }
 
 # The AO configurations of (e), (e2), (e3) and --ssao off, each "method:resolution".
@@ -203,13 +205,15 @@ ao_ms() {
 }
 
 # (g): the median lighting_ms of a scene's frames for each of two --lighting paths, the
-# two rendered in turn three times (one path's runs are not all in one stretch of the
-# shared machine's load); prints "MS_A MS_B"
+# two rendered in turn four times, A B, B A, B A, A B (one path's runs are not all in one
+# stretch of the shared machine's load, and each goes first as often); prints "MS_A MS_B"
 lighting_pair() {
     scene=$1 frames=$2 a=$3 b=$4
     shift 4
-    for round in 1 2 3; do
-        for path in "$a" "$b"; do
+    for round in 1 2 3 4; do
+        order="$a $b"
+        case $round in 2 | 3) order="$b $a" ;; esac
+        for path in $order; do
             "$EMERALD" render "$scene" -q -s $SIZE -f "$frames" --no-write --timings-sync \
                 --lighting "$path" "$@" --timings "$work/lighting-$path-$round.csv" \
                 -o "$work/lighting/f_#.png"

@@ -11,8 +11,11 @@
 // lighting alone), so this pass only reads depth.
 layout(local_size_x = EM_LIGHT_TILE_SIZE) in;
 
-// the tile at (x, y) of a row of u_tile_columns tiles has (u_light_count + 31) / 32 words
-// from ((y * u_tile_columns) + x) * that
+// The tile at (x, y) of a row of u_tile_columns tiles has its stretch of the buffer from
+// (y * u_tile_columns + x) * stride, with words = (u_light_count + 31) / 32, summaries =
+// (words + 31) / 32 and stride = summaries + words: first the summaries, a bit for each
+// word that has a light in it (which the shading loop skips to), then the words, a bit
+// for each light.
 layout(std430, binding = EM_TILE_LIGHTS_BINDING) writeonly buffer TileLightMasks {
     uint tile_masks[];
 };
@@ -93,8 +96,9 @@ void main()
                         -ordered_float(s_max_depth));
     vec3 box_high = vec3(ordered_float(s_max_xy[0]), ordered_float(s_max_xy[1]),
                          -ordered_float(s_min_depth));
-    int words = (u_light_count + 31) / 32;
-    int first_word = (int(gl_WorkGroupID.y) * u_tile_columns + int(gl_WorkGroupID.x)) * words;
+    int words = (u_light_count + 31) / 32, summaries = (words + 31) / 32;
+    int first = (int(gl_WorkGroupID.y) * u_tile_columns + int(gl_WorkGroupID.x)) *
+                (summaries + words);
 
     for (int base = 0; base < u_light_count; base += CHUNK) {
         int count = min(CHUNK, u_light_count - base);
@@ -105,8 +109,15 @@ void main()
             if (light_reaches_box(base + i, box_low, box_high))
                 atomicOr(s_mask[i >> 5], 1u << uint(i & 31));
         barrier();
-        for (int w = int(local); w < (count + 31) / 32; w += EM_LIGHT_TILE_SIZE)
-            tile_masks[first_word + base / 32 + w] = s_mask[w];
+        int chunk_words = (count + 31) / 32;
+        for (int w = int(local); w < chunk_words; w += EM_LIGHT_TILE_SIZE)
+            tile_masks[first + summaries + base / 32 + w] = s_mask[w];
+        for (int j = int(local); j < (chunk_words + 31) / 32; j += EM_LIGHT_TILE_SIZE) {
+            uint used = 0u;
+            for (int k = 0; k < 32 && j * 32 + k < chunk_words; k++)
+                used |= s_mask[j * 32 + k] != 0u ? 1u << uint(k) : 0u;
+            tile_masks[first + base / 1024 + j] = used;
+        }
         barrier();
     }
 }

@@ -26,16 +26,21 @@ void add_lights(inout vec3 color, ivec2 pixel, EmGeometry g, vec3 view_direction
                 vec4 albedo_specular, float occlusion)
 {
     ivec2 tile = pixel / EM_LIGHT_TILE_SIZE;
-    int words = (u_light_count + 31) / 32;
-    int first_word = (tile.y * u_tile_columns + tile.x) * words;
-    for (int w = 0; w < words; w++) {
-        uint bits = tile_masks[first_word + w];
-        while (bits != 0u) {
-            int b = findLSB(bits);
-            bits &= bits - 1u;
-            color += em_shade_light(w * 32 + b, g.position, g.normal, view_direction,
-                                    albedo_specular.rgb, albedo_specular.a, g.shininess,
-                                    occlusion);
+    int words = (u_light_count + 31) / 32, summaries = (words + 31) / 32;
+    int first = (tile.y * u_tile_columns + tile.x) * (summaries + words);
+    for (int j = 0; j < summaries; j++) {
+        uint used = tile_masks[first + j];
+        while (used != 0u) {
+            int w = j * 32 + findLSB(used);
+            used &= used - 1u;
+            uint bits = tile_masks[first + summaries + w];
+            while (bits != 0u) {
+                int b = findLSB(bits);
+                bits &= bits - 1u;
+                color += em_shade_light(w * 32 + b, g.position, g.normal, view_direction,
+                                        albedo_specular.rgb, albedo_specular.a,
+                                        g.shininess, occlusion);
+            }
         }
     }
 }

@@ -145,7 +145,8 @@ static GLsizeiptr tile_light_mask_bytes(const em_pipeline *p)
 {
     GLsizeiptr max_lights = p->light_buffer_capacity / (GLsizeiptr)sizeof(em_light);
     GLsizeiptr tiles = (GLsizeiptr)em_pipeline_tile_columns(p) * em_pipeline_tile_rows(p);
-    return tiles * ((max_lights + 31) / 32) * (GLsizeiptr)sizeof(GLuint);
+    GLsizeiptr words = (max_lights + 31) / 32, summaries = (words + 31) / 32;
+    return tiles * (summaries + words) * (GLsizeiptr)sizeof(GLuint);
 }
 
 /* Refuses, before anything is uploaded, a scene whose lights the tiled pass could not

@@ -58,6 +58,29 @@ for frame in 0 9; do
     ok $? "400 small lights, frame $frame: fragment and tiled give the same bytes"
 done
 
+# More lights than the fragment pass holds, in more than one of the culling pass's chunks
+# (4096 lights) and summary words (1024): culled tiles against --no-cull, which keeps
+# every light in every tile. 5000 dim lights on a grid just in front of a quad, all in
+# view, each reaching about 0.3 units with this falloff (about 50 at a pixel, none
+# saturating it).
+write_quad_scene "$tmp/quad"
+{ printf '[render]\nattenuation 1 0 20\n[camera]\nposition 0 0 4\nlook_at 0 0 0\n'
+  printf '[models]\nquad.obj 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n[lights]\n'
+  awk 'BEGIN { for (i = 0; i < 5000; i++)
+      printf "%.3f %.3f 0.1 | %.3f 0.01 %.3f\n", -3.5 + (i % 100) * 0.07,
+          -1.75 + int(i / 100) * 0.07, (i % 7) * 0.002, (i % 3) * 0.005 }'
+} >"$tmp/quad/lights.txt"
+render "$tmp/quad/lights.txt" --light-cutoff 0.004 -o "$tmp/t/quad.png" &&
+    render "$tmp/quad/lights.txt" --light-cutoff 0.004 --no-cull -o "$tmp/t/quad-all.png" &&
+    cmp -s "$tmp/t/quad.png" "$tmp/t/quad-all.png"
+ok $? "5000 small lights: culled tiles and --no-cull give the same bytes"
+"$EMERALD" render "$tmp/quad/lights.txt" --light-cutoff 0.004 -q -s 160x90 --no-write \
+    --timings "$tmp/quad.csv" -o "$tmp/q.png" &&
+    [ "$(cut -d, -f17 "$tmp/quad.csv" | tail -1)" = 5000 ]
+ok $? "5000 small lights: all in view (lights_shaded)"
+is "$(passes "$tmp/quad/lights.txt" --light-cutoff 0.004)" "fragment in 0 frames, tiled in 1" \
+    "5000 small lights: the tiled pass"
+
 # Which pass ran, as -v says.
 is "$(passes "$DEMO" -f 0-2)" "fragment in 3 frames, tiled in 0" "auto: the demo's 18 lights, fragment"
 is "$(passes "$MANY" -f 0-1)" "fragment in 0 frames, tiled in 2" "auto: 1024 lights in view, tiled"

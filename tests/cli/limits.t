@@ -25,7 +25,7 @@ like "$ERR" '^emerald: error: --size 12000x12000: the driver refuses' "sweep: th
 } >"$tmp/quad/many-lights.txt"
 is_exit 2 "-s 4096x4096 with 20001 lights (its one and 20000 more): over the storage buffer limit" \
     -- "$EMERALD" render "$tmp/quad/many-lights.txt" -s 4096x4096 -o "$tmp/lights/f.png"
-like "$ERR" '^emerald: error: --size 4096x4096: 20001 lights need 164102144 bytes of tile light masks for the tiled lighting pass, over GL_MAX_SHADER_STORAGE_BLOCK_SIZE \([0-9]+\); render smaller or with fewer lights$' \
+like "$ERR" '^emerald: error: --size 4096x4096: 20001 lights need 169345024 bytes of tile light masks for the tiled lighting pass, over GL_MAX_SHADER_STORAGE_BLOCK_SIZE \([0-9]+\); render smaller or with fewer lights$' \
     "the message names the size, the lights, the bytes and the limit"
 ok $([ ! -e "$tmp/lights" ] && echo 0 || echo 1) "nothing is written"
 is_exit 0 "the same lights at 64x36 render" \
