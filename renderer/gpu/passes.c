@@ -424,19 +424,20 @@ static void hdr_background(const em_frame_params *params, float texel[4])
 }
 
 /* --lighting auto. The fragment pass shades every light in view at every pixel; the
- * tiled pass only the lights reaching a tile, but pays for its culling pass, and a light
- * it shades costs about 1.5 times as much per pixel on llvmpipe (read from a storage
- * buffer, not a uniform block). So the fragment pass takes a frame with at most
+ * tiled pass only the lights reaching a tile, but pays for its culling pass and its loop
+ * over the tile's masks. So the fragment pass takes a frame with at most
  * FRAGMENT_LIGHTING_MAX_LIGHTS lights in view, or with more when their spheres of
  * influence cover on average at least FRAGMENT_LIGHTING_MIN_COVERAGE of the view each
  * (the tiles would cull little). Measured (bench/README.md, "(g)"), lighting pass
  * fragment / tiled at 1280x720, wall ms with --timings-sync, by lights in view:
- * bench/lights.txt --light-cutoff 0.004 (small spheres): 1: 0.73, 4: 0.78, 6: 0.95,
- * 8: 1.00, 12: 1.3, 16: 1.6, 32: 2.0, 64: 2.8 (mean coverage 0.36), 512: 6.2; lights
- * covering the view (coverage 1): demo (18 lights) 0.61, bench/sponza.txt (33) 0.63,
- * bench/lights.txt at its own cut-off with 64 lights 0.66 and 256 lights 0.74. */
+ * bench/lights.txt --light-cutoff 0.004 (small spheres): 1: 0.56, 2: 0.67, 4: 0.78,
+ * 6: 0.83, 8: 1.05, 12: 1.3, 16: 1.5, 32: 2.1, 64: 3.2 (mean coverage 0.36), 512: 9.5;
+ * 64 lights by their mean coverage (the cut-off 0.004 to 0.0005): 0.36: 3.2, 0.65: 2.4,
+ * 0.87: 1.7, 1: 1.3; lights covering the view at the default cut-off (coverage 1): demo
+ * (18 lights) 0.76, bench/sponza.txt (33) 0.84, bench/lights.txt with 64 lights 0.92
+ * and 256 lights 1.0. Below full coverage the tiles still win. */
 #define FRAGMENT_LIGHTING_MAX_LIGHTS 8
-#define FRAGMENT_LIGHTING_MIN_COVERAGE 0.5f
+#define FRAGMENT_LIGHTING_MIN_COVERAGE 0.95f
 _Static_assert(FRAGMENT_LIGHTING_MAX_LIGHTS <= EM_MAX_BLOCK_LIGHTS,
                "the fragment pass holds at most EM_MAX_BLOCK_LIGHTS lights");
 
@@ -485,53 +486,70 @@ static void bind_lighting_ao(const em_pipeline *p, const em_frame_params *params
         glBindTextureUnit(EM_UNIT_AO, em_ao_pass_half_term(&p->ao_pass, params->ssao_blur));
 }
 
-/* Tiled: a compute pass finds each tile's lights (a bit mask per tile, from the depth
- * alone), then a full-screen pass into the HDR target shades each pixel with its tile's. */
-static void tiled_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
+/* The lights in view into the uniform block the lighting programs read while they fit
+ * (on llvmpipe uniform reads cost less than buffer reads: the tiled pass's shading with
+ * 256 small lights 48 -> 39 ms); false where they do not (the tiled pass's buffer then). */
+static bool upload_light_block(em_pipeline *p, const em_frame_state *state)
 {
-    const em_programs *g = &p->programs;
-    const em_frame_params *params = in->params;
-    int columns = em_pipeline_tile_columns(p);
-    upload_lights(p, in->state);
-    em_pipeline_need_tile_light_masks(p);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, EM_TILE_LIGHTS_BINDING, p->tile_light_masks);
-    bind_gbuffer(p, params);
-    em_programs_use(&p->programs, EM_PROGRAM_LIGHT_CULL);
-    glUniform1i(g->light_cull_light_count, in->state->light_count);
-    glUniform1i(g->light_cull_cull, params->cull);
-    glUniform1i(g->light_cull_tile_columns, columns);
-    glDispatchCompute((GLuint)columns, (GLuint)em_pipeline_tile_rows(p), 1);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-
-    int v = lighting_variant(params);
-    em_programs_use(&p->programs, v ? EM_PROGRAM_LIGHTING_HALF_AO : EM_PROGRAM_LIGHTING);
-    set_shading(&g->lighting_shading[v], in->state, params);
-    glUniform3fv(g->lighting_background[v], 1, background_of(params));
-    glUniform1i(g->lighting_tile_columns[v], columns);
-    bind_lighting_ao(p, params);
-    float background[4];
-    hdr_background(params, background);
-    covered_pass(p->hdr_fbo, g->lighting[v], p, background);
-}
-
-/* A full-screen pass into the HDR target (its depth untouched), every light in view from
- * a uniform block. */
-static void fragment_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
-{
-    const em_programs *g = &p->programs;
-    const em_frame_state *state = in->state;
+    if (state->light_count > EM_MAX_BLOCK_LIGHTS)
+        return false;
     upload_lights_to(p->light_block, (GLsizeiptr)sizeof(em_light) * EM_MAX_BLOCK_LIGHTS,
                      GL_UNIFORM_BUFFER, EM_LIGHT_BLOCK_BINDING, state);
+    return true;
+}
+
+/* A full-screen pass into the HDR target (its depth untouched) by the lighting program
+ * pair at `first` (the variant lighting_variant picks) with its uniforms u[2];
+ * tile_columns for the tiled ones. */
+static void shade_full_screen(em_pipeline *p, const em_pass_inputs *in, em_program_id first,
+                              const em_lighting_uniforms u[2], int tile_columns)
+{
     int v = lighting_variant(in->params);
-    em_programs_use(&p->programs,
-                    v ? EM_PROGRAM_LIGHTING_FRAGMENT_HALF_AO : EM_PROGRAM_LIGHTING_FRAGMENT);
-    set_shading(&g->lighting_fragment_shading[v], state, in->params);
-    glUniform3fv(g->lighting_fragment_background[v], 1, background_of(in->params));
+    GLuint program = em_programs_use(&p->programs, (em_program_id)(first + v));
+    set_shading(&u[v].shading, in->state, in->params);
+    glUniform3fv(u[v].background, 1, background_of(in->params));
+    glUniform1i(u[v].tile_columns, tile_columns);
     bind_gbuffer(p, in->params);
     bind_lighting_ao(p, in->params);
     float background[4];
     hdr_background(in->params, background);
-    covered_pass(p->hdr_fbo, g->lighting_fragment[v], p, background);
+    covered_pass(p->hdr_fbo, program, p, background);
+}
+
+_Static_assert(EM_PROGRAM_LIGHTING_HALF_AO == EM_PROGRAM_LIGHTING + 1 &&
+                   EM_PROGRAM_LIGHTING_BUFFER_HALF_AO == EM_PROGRAM_LIGHTING_BUFFER + 1 &&
+                   EM_PROGRAM_LIGHTING_FRAGMENT_HALF_AO == EM_PROGRAM_LIGHTING_FRAGMENT + 1,
+               "each lighting program's half-AO variant follows it");
+
+/* Tiled: a compute pass finds each tile's lights (a bit mask per tile, from the depth
+ * alone), then a full-screen pass shades each pixel with its tile's. */
+static void tiled_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    const em_programs *g = &p->programs;
+    int columns = em_pipeline_tile_columns(p);
+    upload_lights(p, in->state);
+    em_pipeline_need_tile_light_masks(p);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, EM_TILE_LIGHTS_BINDING, p->tile_light_masks);
+    bind_gbuffer(p, in->params);
+    em_programs_use(&p->programs, EM_PROGRAM_LIGHT_CULL);
+    glUniform1i(g->light_cull_light_count, in->state->light_count);
+    glUniform1i(g->light_cull_cull, in->params->cull);
+    glUniform1i(g->light_cull_tile_columns, columns);
+    glDispatchCompute((GLuint)columns, (GLuint)em_pipeline_tile_rows(p), 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    if (upload_light_block(p, in->state))
+        shade_full_screen(p, in, EM_PROGRAM_LIGHTING, g->lighting_uniforms, columns);
+    else
+        shade_full_screen(p, in, EM_PROGRAM_LIGHTING_BUFFER, g->lighting_buffer_uniforms,
+                          columns);
+}
+
+/* Untiled: every light in view at every pixel, from the uniform block. */
+static void fragment_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
+{
+    upload_light_block(p, in->state); /* lighting_path: at most EM_MAX_BLOCK_LIGHTS */
+    shade_full_screen(p, in, EM_PROGRAM_LIGHTING_FRAGMENT,
+                      p->programs.lighting_fragment_uniforms, -1);
 }
 
 /* Both passes give the same bytes; one timer slot ("lighting") for either. */

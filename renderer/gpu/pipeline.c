@@ -221,12 +221,12 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets 
     p->height = desc.height * p->ssaa;
     p->bit_depth = desc.bit_depth;
     em_programs_init(&p->programs); /* each program is built when a frame first uses it */
-    /* The upload stage: the scene, then the targets. In that order the decoded images,
-     * freed as they are uploaded, never coexist with the targets: on Sponza at 1280x720
-     * the peak is then that of the finished upload. */
     p->light_buffer_capacity = (GLsizeiptr)sizeof(em_light) * (max_lights > 0 ? max_lights : 1);
     if (check_tile_light_masks(p, err))
         return -1;
+    /* The upload stage: the scene, then the targets. In that order the decoded images,
+     * freed as they are uploaded, never coexist with the targets: on Sponza at 1280x720
+     * the peak is then that of the finished upload. */
     double start = em_wall_seconds();
     if (em_gpu_scene_upload(&p->gpu, assets, !given->keep_cpu_data, err) ||
         em_ao_pass_create(&p->ao_pass, p->width, p->height, &p->programs.book, err) ||

@@ -13,23 +13,22 @@ static const char *const GEOMETRY_LIBRARIES[] = {"material.glsl", "gbuffer.glsl"
 static const char *const GEOMETRY_IDS_LIBRARIES[] = {"#define EM_GEOMETRY_IDS\n", "material.glsl",
                                                      "gbuffer.glsl", NULL};
 static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
-/* shading.glsl with the lights in a storage buffer, or in a uniform block; the tiled
- * lighting (lights in the buffer) after the culling pass, which reads only depth */
+/* The culling pass of the tiled lighting reads the lights from the storage buffer and
+ * the G-buffer's depth. The lighting programs (lighting.frag.glsl) are shading.glsl with
+ * the lights in a uniform block or in the storage buffer, untiled or (TILES) reading the
+ * culling pass's masks, and (HALF_AO) upsampling the half-size AO term (programs.h). */
 #define TILES "#define EM_LIGHT_TILES\n"
+#define HALF_AO "#define EM_AO_HALF\n"
+#define BLOCK "shading.glsl", "light_block.glsl", "gbuffer.glsl", "ao_term.glsl", NULL
+#define BUFFER "shading.glsl", "light_buffer.glsl", "gbuffer.glsl", "ao_term.glsl", NULL
 static const char *const LIGHT_CULL_LIBRARIES[] = {"shading.glsl", "light_buffer.glsl",
                                                    "gbuffer.glsl", NULL};
-static const char *const LIGHTING_LIBRARIES[] = {TILES, "shading.glsl", "light_buffer.glsl",
-                                                 "gbuffer.glsl", "ao_term.glsl", NULL};
-static const char *const BLOCK_LIGHTING_LIBRARIES[] = {"shading.glsl", "light_block.glsl",
-                                                       "gbuffer.glsl", "ao_term.glsl", NULL};
-/* ... upsampling the half-size AO term (programs.h) */
-#define HALF_AO "#define EM_AO_HALF\n"
-static const char *const LIGHTING_HALF_AO_LIBRARIES[] = {HALF_AO, TILES, "shading.glsl",
-                                                         "light_buffer.glsl", "gbuffer.glsl",
-                                                         "ao_term.glsl", NULL};
-static const char *const BLOCK_LIGHTING_HALF_AO_LIBRARIES[] = {HALF_AO, "shading.glsl",
-                                                               "light_block.glsl", "gbuffer.glsl",
-                                                               "ao_term.glsl", NULL};
+static const char *const TILED_BLOCK_LIBRARIES[] = {TILES, BLOCK};
+static const char *const TILED_BLOCK_HALF_AO_LIBRARIES[] = {HALF_AO, TILES, BLOCK};
+static const char *const TILED_BUFFER_LIBRARIES[] = {TILES, BUFFER};
+static const char *const TILED_BUFFER_HALF_AO_LIBRARIES[] = {HALF_AO, TILES, BUFFER};
+static const char *const BLOCK_LIBRARIES[] = {BLOCK};
+static const char *const BLOCK_HALF_AO_LIBRARIES[] = {HALF_AO, BLOCK};
 static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl",
                                                 "light_buffer.glsl", NULL};
 
@@ -136,21 +135,31 @@ static void locate_light_cull(void *owner, GLuint program)
     p->light_cull_tile_columns = uniform(program, "u_tile_columns");
 }
 
+/* slots' variant of program, its uniforms into u[variant] */
+static void lighting_uniforms(const GLuint slots[2], GLuint program, em_lighting_uniforms u[2])
+{
+    em_lighting_uniforms *mine = &u[em_program_variant(slots, program)];
+    shading_uniforms(program, &mine->shading);
+    mine->background = uniform(program, "u_background");
+    mine->tile_columns = uniform(program, "u_tile_columns");
+}
+
 static void locate_lighting(void *owner, GLuint program)
 {
     em_programs *p = owner;
-    int v = em_program_variant(p->lighting, program);
-    shading_uniforms(program, &p->lighting_shading[v]);
-    p->lighting_background[v] = uniform(program, "u_background");
-    p->lighting_tile_columns[v] = uniform(program, "u_tile_columns");
+    lighting_uniforms(p->lighting, program, p->lighting_uniforms);
+}
+
+static void locate_lighting_buffer(void *owner, GLuint program)
+{
+    em_programs *p = owner;
+    lighting_uniforms(p->lighting_buffer, program, p->lighting_buffer_uniforms);
 }
 
 static void locate_lighting_fragment(void *owner, GLuint program)
 {
     em_programs *p = owner;
-    int v = em_program_variant(p->lighting_fragment, program);
-    shading_uniforms(program, &p->lighting_fragment_shading[v]);
-    p->lighting_fragment_background[v] = uniform(program, "u_background");
+    lighting_uniforms(p->lighting_fragment, program, p->lighting_fragment_uniforms);
 }
 
 static void locate_resolve(void *owner, GLuint program)
@@ -197,15 +206,20 @@ static const em_program_def PROGRAMS[EM_PROGRAM_COUNT] = {
     [EM_PROGRAM_BLUR] = {AT(blur), SCREEN, "blur.frag.glsl", NULL, NULL},
     [EM_PROGRAM_LIGHT_CULL] = {AT(light_cull), NULL, "light_cull.comp.glsl",
                                LIGHT_CULL_LIBRARIES, locate_light_cull},
-    [EM_PROGRAM_LIGHTING] = {AT(lighting[0]), SCREEN, "lighting.frag.glsl", LIGHTING_LIBRARIES,
-                             locate_lighting},
+    [EM_PROGRAM_LIGHTING] = {AT(lighting[0]), SCREEN, "lighting.frag.glsl",
+                             TILED_BLOCK_LIBRARIES, locate_lighting},
     [EM_PROGRAM_LIGHTING_HALF_AO] = {AT(lighting[1]), SCREEN, "lighting.frag.glsl",
-                                     LIGHTING_HALF_AO_LIBRARIES, locate_lighting},
+                                     TILED_BLOCK_HALF_AO_LIBRARIES, locate_lighting},
+    [EM_PROGRAM_LIGHTING_BUFFER] = {AT(lighting_buffer[0]), SCREEN, "lighting.frag.glsl",
+                                    TILED_BUFFER_LIBRARIES, locate_lighting_buffer},
+    [EM_PROGRAM_LIGHTING_BUFFER_HALF_AO] = {AT(lighting_buffer[1]), SCREEN,
+                                            "lighting.frag.glsl",
+                                            TILED_BUFFER_HALF_AO_LIBRARIES,
+                                            locate_lighting_buffer},
     [EM_PROGRAM_LIGHTING_FRAGMENT] = {AT(lighting_fragment[0]), SCREEN, "lighting.frag.glsl",
-                                      BLOCK_LIGHTING_LIBRARIES, locate_lighting_fragment},
+                                      BLOCK_LIBRARIES, locate_lighting_fragment},
     [EM_PROGRAM_LIGHTING_FRAGMENT_HALF_AO] = {AT(lighting_fragment[1]), SCREEN,
-                                              "lighting.frag.glsl",
-                                              BLOCK_LIGHTING_HALF_AO_LIBRARIES,
+                                              "lighting.frag.glsl", BLOCK_HALF_AO_LIBRARIES,
                                               locate_lighting_fragment},
     [EM_PROGRAM_RESOLVE] = {AT(resolve), SCREEN, "resolve.frag.glsl", NULL, locate_resolve},
     [EM_PROGRAM_FLOOR] = {AT(floor), SCREEN, "floor.frag.glsl", GBUFFER_LIBRARY, NULL},

@@ -28,6 +28,13 @@ typedef struct {
     GLint light_count, camera_position, attenuation, ambient;
 } em_shading_uniforms;
 
+/* The uniforms of a lighting program (shaders/lighting.frag.glsl); tile_columns is -1 in
+ * the untiled ones (setting it is then ignored). */
+typedef struct {
+    em_shading_uniforms shading;
+    GLint background, tile_columns;
+} em_lighting_uniforms;
+
 /* Compile time and the first failure of the programs built so far. */
 typedef struct {
     double seconds;     /* in all */
@@ -56,7 +63,8 @@ int em_program_variant(const GLuint slots[2], GLuint program);
 
 typedef enum {
     EM_PROGRAM_GEOMETRY, EM_PROGRAM_GEOMETRY_IDS, EM_PROGRAM_BACK_DEPTH, EM_PROGRAM_FORWARD, EM_PROGRAM_FLAT, EM_PROGRAM_SSAO, EM_PROGRAM_BLUR,
-    EM_PROGRAM_LIGHT_CULL, EM_PROGRAM_LIGHTING, EM_PROGRAM_LIGHTING_HALF_AO, EM_PROGRAM_LIGHTING_FRAGMENT,
+    EM_PROGRAM_LIGHT_CULL, EM_PROGRAM_LIGHTING, EM_PROGRAM_LIGHTING_HALF_AO,
+    EM_PROGRAM_LIGHTING_BUFFER, EM_PROGRAM_LIGHTING_BUFFER_HALF_AO, EM_PROGRAM_LIGHTING_FRAGMENT,
     EM_PROGRAM_LIGHTING_FRAGMENT_HALF_AO, EM_PROGRAM_RESOLVE, EM_PROGRAM_FLOOR,
     EM_PROGRAM_BUFFER, EM_PROGRAM_COUNT
 } em_program_id;
@@ -81,18 +89,18 @@ typedef struct {
 
     GLuint blur;
 
+    GLuint light_cull; /* compute: the tiles' light masks, before the tiled lighting */
+    GLint light_cull_light_count, light_cull_cull, light_cull_tile_columns;
+
     /* Each lighting program in two variants: [0] reads the full-size AO term, [1]
      * upsamples the half-size one (shaders/ao_term.glsl, EM_AO_HALF): a uniform branch
      * would cost the full-size frames the upsample too (demo lighting 49 -> 57 ms). */
-    GLuint light_cull; /* compute: the tiles' light masks */
-    GLint light_cull_light_count, light_cull_cull, light_cull_tile_columns;
-    GLuint lighting[2]; /* tiled: each pixel its tile's lights, from the storage buffer */
-    em_shading_uniforms lighting_shading[2];
-    GLint lighting_background[2], lighting_tile_columns[2];
-
-    GLuint lighting_fragment[2]; /* untiled: every light in view, in a uniform block */
-    em_shading_uniforms lighting_fragment_shading[2];
-    GLint lighting_fragment_background[2];
+    GLuint lighting[2]; /* tiled: each pixel its tile's lights, from the uniform block */
+    em_lighting_uniforms lighting_uniforms[2];
+    GLuint lighting_buffer[2]; /* the same from the storage buffer (more than the block holds) */
+    em_lighting_uniforms lighting_buffer_uniforms[2];
+    GLuint lighting_fragment[2]; /* untiled: every light in view, from the uniform block */
+    em_lighting_uniforms lighting_fragment_uniforms[2];
 
     GLuint flat;
     GLint flat_model, flat_view_projection, flat_color;

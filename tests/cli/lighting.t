@@ -70,10 +70,13 @@ write_quad_scene "$tmp/quad"
       printf "%.3f %.3f 0.1 | %.3f 0.01 %.3f\n", -3.5 + (i % 100) * 0.07,
           -1.75 + int(i / 100) * 0.07, (i % 7) * 0.002, (i % 3) * 0.005 }'
 } >"$tmp/quad/lights.txt"
-render "$tmp/quad/lights.txt" --light-cutoff 0.004 -o "$tmp/t/quad.png" &&
-    render "$tmp/quad/lights.txt" --light-cutoff 0.004 --no-cull -o "$tmp/t/quad-all.png" &&
-    cmp -s "$tmp/t/quad.png" "$tmp/t/quad-all.png"
-ok $? "5000 small lights: culled tiles and --no-cull give the same bytes"
+for res in full half; do
+    render "$tmp/quad/lights.txt" --light-cutoff 0.004 --ssao-resolution $res -o "$tmp/t/quad.png" &&
+        render "$tmp/quad/lights.txt" --light-cutoff 0.004 --ssao-resolution $res --no-cull \
+            -o "$tmp/t/quad-all.png" &&
+        cmp -s "$tmp/t/quad.png" "$tmp/t/quad-all.png"
+    ok $? "5000 small lights, AO at $res size: culled tiles and --no-cull give the same bytes"
+done
 "$EMERALD" render "$tmp/quad/lights.txt" --light-cutoff 0.004 -q -s 160x90 --no-write \
     --timings "$tmp/quad.csv" -o "$tmp/q.png" &&
     [ "$(cut -d, -f17 "$tmp/quad.csv" | tail -1)" = 5000 ]
@@ -92,6 +95,8 @@ is "$(passes "$MANY" -f 0-1 --lights 8 $SMALL)" "fragment in 2 frames, tiled in 
 is "$(passes "$MANY" -f 0-1 --lights 9 $SMALL)" "fragment in 0 frames, tiled in 2" "auto: 9 small lights in view, tiled"
 is "$(passes "$MANY" -f 0-1 --lights 64 $SMALL)" "fragment in 0 frames, tiled in 2" \
     "auto: 64 small lights (a third of the view each), tiled"
+is "$(passes "$MANY" -f 0-1 --lights 64 --light-cutoff 0.001)" "fragment in 0 frames, tiled in 2" \
+    "auto: 64 lights reaching 0.87 of the view each, tiled"
 # at the default cut-off they reach the whole view, where the tiles cannot cull
 is "$(passes "$MANY" -f 0-1 --lights 300)" "fragment in 2 frames, tiled in 0" \
     "auto: 300 lights that cover the view, fragment"
