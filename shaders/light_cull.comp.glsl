@@ -11,19 +11,14 @@
 // lighting alone), so this pass only reads depth.
 layout(local_size_x = EM_LIGHT_TILE_SIZE) in;
 
-// The tile at (x, y) of a row of u_tile_columns tiles has its stretch of the buffer from
-// (y * u_tile_columns + x) * stride, with words = (u_light_count + 31) / 32, summaries =
-// (words + 31) / 32 and stride = summaries + words: first the summaries, a bit for each
-// word that has a light in it (which the shading loop skips to), then the words, a bit
-// for each light.
-layout(std430, binding = EM_TILE_LIGHTS_BINDING) writeonly buffer TileLightMasks {
-    uint tile_masks[];
-};
-
+// (the masks' layout: tile_lights.glsl)
 uniform bool u_cull;   // false: every light is kept in every tile (--no-cull)
-uniform int u_tile_columns;
 
+// lights tested a round, each round's masks built in shared memory; whole summary words
 #define CHUNK 4096
+#if CHUNK % 1024 != 0
+#error "a chunk must fill whole summary words"
+#endif
 shared uint s_min_depth;
 shared uint s_max_depth;
 shared uint s_min_xy[2]; // view-space x and y of the tile's points, as ordered_bits
@@ -96,9 +91,8 @@ void main()
                         -ordered_float(s_max_depth));
     vec3 box_high = vec3(ordered_float(s_max_xy[0]), ordered_float(s_max_xy[1]),
                          -ordered_float(s_min_depth));
-    int words = (u_light_count + 31) / 32, summaries = (words + 31) / 32;
-    int first = (int(gl_WorkGroupID.y) * u_tile_columns + int(gl_WorkGroupID.x)) *
-                (summaries + words);
+    int summaries = em_tile_summaries();
+    int first = em_tile_first_word(ivec2(gl_WorkGroupID.xy));
 
     for (int base = 0; base < u_light_count; base += CHUNK) {
         int count = min(CHUNK, u_light_count - base);

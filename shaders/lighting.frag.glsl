@@ -16,18 +16,12 @@ uniform vec3 u_background;
 
 // adds the pixel's lights to color one at a time (as the forward pass adds them)
 // add_lights(color, pixel, g, view_direction, albedo_specular, occlusion)
-#ifdef EM_LIGHT_TILES
-layout(std430, binding = EM_TILE_LIGHTS_BINDING) readonly buffer TileLightMasks {
-    uint tile_masks[]; // light_cull.comp.glsl has the layout
-};
-uniform int u_tile_columns;
-
+#ifdef EM_LIGHT_TILES // with tile_lights.glsl
 void add_lights(inout vec3 color, ivec2 pixel, EmGeometry g, vec3 view_direction,
                 vec4 albedo_specular, float occlusion)
 {
-    ivec2 tile = pixel / EM_LIGHT_TILE_SIZE;
-    int words = (u_light_count + 31) / 32, summaries = (words + 31) / 32;
-    int first = (tile.y * u_tile_columns + tile.x) * (summaries + words);
+    int summaries = em_tile_summaries();
+    int first = em_tile_first_word(pixel / EM_LIGHT_TILE_SIZE);
     for (int j = 0; j < summaries; j++) {
         uint used = tile_masks[first + j];
         while (used != 0u) {

@@ -6,7 +6,7 @@
 
 #include "shader_sources.h"
 
-/* the longest library list of programs.c and ao_pass.c is 6; a longer one is an error */
+/* the longest library list of programs.c and ao_pass.c is 7; a longer one is an error */
 #define EM_MAX_SHADER_LIBRARIES 8
 
 static GLuint compile_shader(GLenum type, const char *name, const char *const *libraries,

@@ -139,8 +139,8 @@ int em_pipeline_tile_rows(const em_pipeline *p)
     return (p->height + EM_LIGHT_TILE_SIZE - 1) / EM_LIGHT_TILE_SIZE;
 }
 
-/* The tile light masks' size for as many lights as the light buffer holds (each frame's
- * lights in view are at most those). */
+/* The tile light masks' size (the layout: shaders/tile_lights.glsl) for as many lights as
+ * the light buffer holds (each frame's lights in view are at most those). */
 static GLsizeiptr tile_light_mask_bytes(const em_pipeline *p)
 {
     GLsizeiptr max_lights = p->light_buffer_capacity / (GLsizeiptr)sizeof(em_light);

@@ -14,21 +14,23 @@ static const char *const GEOMETRY_IDS_LIBRARIES[] = {"#define EM_GEOMETRY_IDS\n"
                                                      "gbuffer.glsl", NULL};
 static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
 /* The culling pass of the tiled lighting reads the lights from the storage buffer and
- * the G-buffer's depth. The lighting programs (lighting.frag.glsl) are shading.glsl with
- * the lights in a uniform block or in the storage buffer, untiled or (TILES) reading the
- * culling pass's masks, and (HALF_AO) upsampling the half-size AO term (programs.h). */
+ * the G-buffer's depth, and writes the masks (MASKS: their layout). The lighting programs
+ * (lighting.frag.glsl) are shading.glsl with the lights in a uniform block or in the
+ * storage buffer, untiled or (TILES) reading the masks, and (HALF_AO) upsampling the
+ * half-size AO term (programs.h). */
 #define TILES "#define EM_LIGHT_TILES\n"
 #define HALF_AO "#define EM_AO_HALF\n"
-#define BLOCK "shading.glsl", "light_block.glsl", "gbuffer.glsl", "ao_term.glsl", NULL
-#define BUFFER "shading.glsl", "light_buffer.glsl", "gbuffer.glsl", "ao_term.glsl", NULL
+#define BLOCK "shading.glsl", "light_block.glsl", "gbuffer.glsl", "ao_term.glsl"
+#define BUFFER "shading.glsl", "light_buffer.glsl", "gbuffer.glsl", "ao_term.glsl"
+#define MASKS "tile_lights.glsl", NULL
 static const char *const LIGHT_CULL_LIBRARIES[] = {"shading.glsl", "light_buffer.glsl",
-                                                   "gbuffer.glsl", NULL};
-static const char *const TILED_BLOCK_LIBRARIES[] = {TILES, BLOCK};
-static const char *const TILED_BLOCK_HALF_AO_LIBRARIES[] = {HALF_AO, TILES, BLOCK};
-static const char *const TILED_BUFFER_LIBRARIES[] = {TILES, BUFFER};
-static const char *const TILED_BUFFER_HALF_AO_LIBRARIES[] = {HALF_AO, TILES, BUFFER};
-static const char *const BLOCK_LIBRARIES[] = {BLOCK};
-static const char *const BLOCK_HALF_AO_LIBRARIES[] = {HALF_AO, BLOCK};
+                                                   "gbuffer.glsl", MASKS};
+static const char *const TILED_BLOCK_LIBRARIES[] = {TILES, BLOCK, MASKS};
+static const char *const TILED_BLOCK_HALF_AO_LIBRARIES[] = {HALF_AO, TILES, BLOCK, MASKS};
+static const char *const TILED_BUFFER_LIBRARIES[] = {TILES, BUFFER, MASKS};
+static const char *const TILED_BUFFER_HALF_AO_LIBRARIES[] = {HALF_AO, TILES, BUFFER, MASKS};
+static const char *const BLOCK_LIBRARIES[] = {BLOCK, NULL};
+static const char *const BLOCK_HALF_AO_LIBRARIES[] = {HALF_AO, BLOCK, NULL};
 static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl",
                                                 "light_buffer.glsl", NULL};
 

@@ -25,16 +25,22 @@ ok $? "no output file after the errors"
 
 # Same bytes: PNG files byte for byte (same scene path, so the same metadata), and the
 # HDR image (32-bit float EXR) value for value.
+# both_paths_alike SIZE SCENE ARGS...: one frame (ARGS name it) rendered at SIZE with
+# --lighting fragment and with tiled; true where the two PNG files are the same bytes
+both_paths_alike() {
+    local size=$1
+    shift
+    rm -f "$tmp/f/x.png" "$tmp/t/x.png"
+    "$EMERALD" render "$@" -q -s "$size" --lighting fragment -o "$tmp/f/x.png" &&
+        "$EMERALD" render "$@" -q -s "$size" --lighting tiled -o "$tmp/t/x.png" &&
+        cmp -s "$tmp/f/x.png" "$tmp/t/x.png"
+}
 for frame in 0 7; do
-    render "$DEMO" -f $frame --lighting fragment -o "$tmp/f/demo_#.png" &&
-        render "$DEMO" -f $frame --lighting tiled -o "$tmp/t/demo_#.png" &&
-        cmp -s "$tmp/f/demo_$frame.png" "$tmp/t/demo_$frame.png"
+    both_paths_alike 160x90 "$DEMO" -f $frame
     ok $? "demo frame $frame: fragment and tiled give the same bytes"
 done
 # the AO term at half size, upsampled by each pass's own variant
-render "$DEMO" -f 0 --ssao-resolution half --lighting fragment -o "$tmp/f/half_#.png" &&
-    render "$DEMO" -f 0 --ssao-resolution half --lighting tiled -o "$tmp/t/half_#.png" &&
-    cmp -s "$tmp/f/half_0.png" "$tmp/t/half_0.png"
+both_paths_alike 160x90 "$DEMO" -f 0 --ssao-resolution half
 ok $? "demo, --ssao-resolution half: fragment and tiled give the same bytes"
 render "$DEMO" -f 3 --lighting fragment --exr-float -o "$tmp/f.exr" &&
     render "$DEMO" -f 3 --lighting tiled --exr-float -o "$tmp/t.exr" &&
@@ -42,19 +48,13 @@ render "$DEMO" -f 3 --lighting fragment --exr-float -o "$tmp/f.exr" &&
 ok $? "demo HDR (EXR float): fragment and tiled give the same values"
 like "$tmp/cmp.txt" '^max abs error[[:space:]]+0[[:space:]]*$' "demo HDR: max abs error 0"
 for args in "--lights 48" "--lights 48 --transparent" "--lights 200 --no-cull"; do
-    render "$MANY" -f 2 $args --lighting fragment -o "$tmp/f/many_#.png" &&
-        render "$MANY" -f 2 $args --lighting tiled -o "$tmp/t/many_#.png" &&
-        cmp -s "$tmp/f/many_2.png" "$tmp/t/many_2.png"
+    both_paths_alike 160x90 "$MANY" -f 2 $args
     ok $? "attached lights ($args): fragment and tiled give the same bytes"
 done
-# small spheres, where the tiles cull (each tile keeps a few of the 400): at 640x360 a
-# light missing from a tile it reaches, or from a frame edge's partial tiles, changes bytes
+# small spheres, where the tiles cull (each tile keeps a few of the 400); at 636x358 the
+# right and bottom tiles are partial: a light missing from a tile it reaches changes bytes
 for frame in 0 9; do
-    "$EMERALD" render "$MANY" -q -s 636x358 -f $frame --lights 400 --light-cutoff 0.004 \
-        --lighting fragment -o "$tmp/f/small_#.png" &&
-        "$EMERALD" render "$MANY" -q -s 636x358 -f $frame --lights 400 --light-cutoff 0.004 \
-            --lighting tiled -o "$tmp/t/small_#.png" &&
-        cmp -s "$tmp/f/small_$frame.png" "$tmp/t/small_$frame.png"
+    both_paths_alike 636x358 "$MANY" -f $frame --lights 400 --light-cutoff 0.004
     ok $? "400 small lights, frame $frame: fragment and tiled give the same bytes"
 done
 
@@ -79,7 +79,8 @@ for res in full half; do
 done
 "$EMERALD" render "$tmp/quad/lights.txt" --light-cutoff 0.004 -q -s 160x90 --no-write \
     --timings "$tmp/quad.csv" -o "$tmp/q.png" &&
-    [ "$(cut -d, -f17 "$tmp/quad.csv" | tail -1)" = 5000 ]
+    [ "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "lights_shaded") c = i }
+                 NR == 2 { print $c }' "$tmp/quad.csv")" = 5000 ]
 ok $? "5000 small lights: all in view (lights_shaded)"
 is "$(passes "$tmp/quad/lights.txt" --light-cutoff 0.004)" "fragment in 0 frames, tiled in 1" \
     "5000 small lights: the tiled pass"

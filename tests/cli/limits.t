@@ -19,9 +19,11 @@ is_exit 2 "sweep --set size=12000x12000 is refused the same way" \
 like "$ERR" '^emerald: error: --size 12000x12000: the driver refuses' "sweep: the message names the size"
 
 # ------------------------------------------------------------------ the tiles' light masks
-# one bit per light per 16x16 tile must fit one storage buffer (llvmpipe: 128 MiB)
+# one bit per light per 16x16 tile must fit one storage buffer (llvmpipe: 128 MiB), for
+# every light of the scene, checked before any frame: these are far out of view, so that
+# the render would be short should the refusal ever be lost
 { cat "$SCENE"; echo "[lights]"
-  for i in $(seq 0 19999); do echo "$((i % 100)) 1 $((i / 100)) | 0.1 0.1 0.1"; done
+  for i in $(seq 0 19999); do echo "$((i % 100)) 100000 $((i / 100)) | 0.1 0.1 0.1"; done
 } >"$tmp/quad/many-lights.txt"
 is_exit 2 "-s 4096x4096 with 20001 lights (its one and 20000 more): over the storage buffer limit" \
     -- "$EMERALD" render "$tmp/quad/many-lights.txt" -s 4096x4096 -o "$tmp/lights/f.png"
