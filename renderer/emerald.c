@@ -125,9 +125,10 @@ int em_renderer_create(em_device *device, em_world *world, const em_renderer_des
 static em_pass_inputs inputs_of(const em_world *world, const em_frame_params *params,
                                 bool need_gbuffer)
 {
-    /* the API's callers may read any AOV: the id and motion targets are always filled */
+    /* the API's callers may read any target: the id and motion targets are always filled,
+     * and the HDR image kept */
     return (em_pass_inputs){&world->scene, &world->assets, &world->state, params, need_gbuffer,
-                            true};
+                            true, true};
 }
 
 void em_renderer_render(em_renderer *renderer, const em_world *world,

@@ -5,7 +5,9 @@
 // the lights from the uniform block (light_block.glsl) while they fit, the tiled one from
 // the storage buffer (light_buffer.glsl) beyond. A light the tiles skip would add exactly
 // 0 (em_shade_light cuts it off at its radius), and the rest are added in ascending order
-// by the same code, so both give the same bytes. Alpha is coverage.
+// by the same code, so both give the same bytes. Alpha is coverage. EM_LIGHTING_RESOLVES
+// (with tonemap.glsl): the pixel tone-mapped into the output target instead, where the
+// frame keeps no HDR image (passes.c, lighting_resolves).
 layout(location = 0) out vec4 out_color;
 
 layout(binding = EM_UNIT_ALBEDO) uniform sampler2D g_albedo_specular;
@@ -62,5 +64,9 @@ void main()
     if (covered)
         add_lights(color, pixel, g, view_direction, albedo_specular, occlusion);
     color += emission_occlusion.rgb; // emission is unlit
+#ifdef EM_LIGHTING_RESOLVES
+    out_color = em_resolved(color); // only covered pixels pass the depth test
+#else
     out_color = vec4(color, covered ? 1.0 : 0.0);
+#endif
 }

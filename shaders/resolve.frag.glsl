@@ -1,28 +1,15 @@
-// resolve.frag: the linear HDR image to the output image: exposure, tone mapping
-// (none = clamp, Reinhard, or the ACES filmic fit of K. Narkowicz), then the transfer
-// function (sRGB or linear) of the file. With --ssaa N the HDR image is N times the
-// output's size per axis: each output pixel is the mean of its N x N samples, in linear
-// light, before exposure and tone mapping (u_raw: that mean alone, for EXR files).
+// resolve.frag: the linear HDR image to the output image (tonemap.glsl). With --ssaa N
+// the HDR image is N times the output's size per axis: each output pixel is the mean of
+// its N x N samples, in linear light, before exposure and tone mapping (u_raw: that mean
+// alone, for EXR files).
 in vec2 v_uv;
 layout(location = 0) out vec4 out_color;
 
 layout(binding = EM_UNIT_HDR) uniform sampler2D u_hdr;
 
-uniform float u_exposure_scale; // 2^exposure
-uniform int u_tonemap;          // EM_TONEMAP_*
-uniform bool u_srgb;
 uniform bool u_keep_alpha;      // --transparent: alpha is the coverage, else opaque
 uniform int u_ssaa; // samples per axis
 uniform bool u_raw;
-
-vec3 tonemap(vec3 c)
-{
-    if (u_tonemap == EM_TONEMAP_REINHARD)
-        return c / (1.0 + c);
-    if (u_tonemap == EM_TONEMAP_ACES)
-        return clamp((c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
-    return clamp(c, 0.0, 1.0);
-}
 
 vec4 box_filtered()
 {
@@ -43,6 +30,5 @@ void main()
         out_color = hdr;
         return;
     }
-    vec3 linear = tonemap(max(hdr.rgb, 0.0) * u_exposure_scale);
-    out_color = vec4(u_srgb ? em_linear_to_srgb(linear) : linear, u_keep_alpha ? hdr.a : 1.0);
+    out_color = vec4(em_tone_mapped(hdr.rgb), u_keep_alpha ? hdr.a : 1.0);
 }

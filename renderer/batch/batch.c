@@ -137,7 +137,7 @@ int em_batch_render(em_batch *b, em_world *world, long frame, em_frame_info *inf
         *info = shown;
     em_timer_begin_frame(timer, frame, world->state.time);
     em_pass_inputs inputs = {&world->scene, &world->assets, &world->state, &b->options.frame,
-                             b->need_gbuffer, b->need_ids};
+                             b->need_gbuffer, b->need_ids, b->output.request.exr};
     em_pipeline_render(&b->renderer->pipeline, &inputs, timer);
     if (info)
         info->lighting = b->renderer->pipeline.lit_by;

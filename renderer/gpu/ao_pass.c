@@ -54,7 +54,7 @@ static int create_targets(em_ao_pass *pass, int width, int height, em_error *err
 static void locate_gtao(void *owner, GLuint program)
 {
     em_ao_pass *pass = owner;
-    int v = em_program_variant(pass->gtao, program);
+    int v = em_program_variant(pass->gtao, 2, program);
     pass->gtao_radius[v] = glGetUniformLocation(program, "u_radius");
     pass->gtao_pixel_scale[v] = glGetUniformLocation(program, "u_pixel_scale");
     pass->gtao_scale[v] = glGetUniformLocation(program, "u_scale");
@@ -63,7 +63,7 @@ static void locate_gtao(void *owner, GLuint program)
 static void locate_denoise(void *owner, GLuint program)
 {
     em_ao_pass *pass = owner;
-    int v = em_program_variant(pass->denoise, program);
+    int v = em_program_variant(pass->denoise, 2, program);
     pass->denoise_step[v] = glGetUniformLocation(program, "u_step");
     pass->denoise_scale[v] = glGetUniformLocation(program, "u_scale");
 }

@@ -498,28 +498,45 @@ static bool upload_light_block(em_pipeline *p, const em_frame_state *state)
     return true;
 }
 
-/* A full-screen pass into the HDR target (its depth untouched) by the lighting program
- * pair at `first` (the variant lighting_variant picks) with its uniforms u[2];
- * tile_columns for the tiled ones. */
-static void shade_full_screen(em_pipeline *p, const em_pass_inputs *in, em_program_id first,
-                              const em_lighting_uniforms u[2], int tile_columns)
+/* How the driver rounds a float that a shader writes to an RGBA16F target (the HDR
+ * target): the lighting and flat passes round the same way where they resolve. */
+enum { HDR_ROUNDING_UNKNOWN, HDR_ROUNDS_TO_NEAREST, HDR_TRUNCATES, HDR_ROUNDING_OTHER };
+
+static void set_tonemap(const em_pipeline *p, const em_tonemap_uniforms *u,
+                        const em_frame_params *params)
 {
-    int v = lighting_variant(in->params);
+    glUniform1f(u->exposure_scale, exp2f(params->exposure));
+    glUniform1i(u->tonemap, (int)params->tonemap);
+    glUniform1i(u->srgb, params->srgb);
+    glUniform1i(u->hdr_truncates, p->hdr_rounding == HDR_TRUNCATES);
+}
+
+static const float *resolved_background(em_pipeline *p, const em_pass_inputs *in);
+
+/* A full-screen pass by the lighting program family at `first` (the variant for the
+ * frame's AO size and p->lighting_resolved) with its uniforms u; tile_columns for the
+ * tiled ones. It shades the covered pixels into the HDR target, or tone-mapped into the
+ * output target, the rest set to the background (the depth is left as it is). */
+static void shade_full_screen(em_pipeline *p, const em_pass_inputs *in, em_program_id first,
+                              const em_lighting_uniforms u[EM_LIGHTING_VARIANTS],
+                              int tile_columns)
+{
+    bool resolves = p->lighting_resolved;
+    float background[4];
+    hdr_background(in->params, background);
+    /* before the lighting program is bound: it is found with the resolve program */
+    const float *outside = resolves ? resolved_background(p, in) : background;
+    int v = (lighting_variant(in->params) ? EM_LIGHTING_HALF_AO_VARIANT : 0) +
+            (resolves ? EM_LIGHTING_RESOLVES_VARIANT : 0);
     GLuint program = em_programs_use(&p->programs, (em_program_id)(first + v));
     set_shading(&u[v].shading, in->state, in->params);
+    set_tonemap(p, &u[v].tonemap, in->params);
     glUniform3fv(u[v].background, 1, background_of(in->params));
     glUniform1i(u[v].tile_columns, tile_columns);
     bind_gbuffer(p, in->params);
     bind_lighting_ao(p, in->params);
-    float background[4];
-    hdr_background(in->params, background);
-    covered_pass(p->hdr_fbo, program, p, background);
+    covered_pass(resolves ? p->output_fbo : p->hdr_fbo, program, p, outside);
 }
-
-_Static_assert(EM_PROGRAM_LIGHTING_HALF_AO == EM_PROGRAM_LIGHTING + 1 &&
-                   EM_PROGRAM_LIGHTING_BUFFER_HALF_AO == EM_PROGRAM_LIGHTING_BUFFER + 1 &&
-                   EM_PROGRAM_LIGHTING_FRAGMENT_HALF_AO == EM_PROGRAM_LIGHTING_FRAGMENT + 1,
-               "each lighting program's half-AO variant follows it");
 
 /* Tiled: a compute pass finds each tile's lights (a bit mask per tile, from the depth
  * alone), then a full-screen pass shades each pixel with its tile's. */
@@ -552,9 +569,49 @@ static void fragment_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
                       p->programs.lighting_fragment_uniforms, -1);
 }
 
+static void set_resolve(em_pipeline *p, const em_pass_inputs *in, bool raw);
+
+/* Copies 1 + 0.75 * 2^-10 (between two half floats, nearer the upper) from a float
+ * texture by the resolve program (raw, as it filters for EXR files) into the 1 x 1
+ * RGBA16F target of the resolved background, cleared before each of its uses, and reads
+ * it back. */
+static int probe_hdr_rounding(em_pipeline *p, const em_pass_inputs *in)
+{
+    const float probe = 1.0f + 0.75f / 1024.0f, texel[4] = {probe, probe, probe, 1.0f};
+    GLuint source = em_gl_texture(GL_RGBA32F, 1, 1);
+    glTextureSubImage2D(source, 0, 0, 0, 1, 1, GL_RGBA, GL_FLOAT, texel);
+    set_resolve(p, in, true);
+    glBindTextureUnit(EM_UNIT_HDR, source);
+    fullscreen_pass_into(p->resolved_background.hdr_fbo, p->programs.resolve, p, 1, 1);
+    float stored[4] = {0};
+    glGetTextureImage(p->resolved_background.hdr_texture, 0, GL_RGBA, GL_FLOAT, sizeof stored,
+                      stored);
+    glDeleteTextures(1, &source);
+    if (stored[0] == 1.0f)
+        return HDR_TRUNCATES;
+    return stored[0] == 1.0f + 1.0f / 1024.0f ? HDR_ROUNDS_TO_NEAREST : HDR_ROUNDING_OTHER;
+}
+
+/* Where nothing reads the frame's HDR image (PNG frames: no EXR beauty, no API caller)
+ * and the output is its size (no --ssaa), the lighting and flat passes tone-map into the
+ * output target themselves and the resolve pass is skipped: the demo at 1280x720,
+ * lighting, flat and resolve 60.9 -> 57.3 ms (bench/README.md). The same bytes: they
+ * round each value as the HDR target would store it (shaders/tonemap.glsl), which an
+ * unknown rounding (HDR_ROUNDING_OTHER) would not promise, so there the resolve pass
+ * stays. */
+static bool lighting_resolves(em_pipeline *p, const em_pass_inputs *in)
+{
+    if (in->need_hdr || p->ssaa != 1)
+        return false;
+    if (p->hdr_rounding == HDR_ROUNDING_UNKNOWN)
+        p->hdr_rounding = probe_hdr_rounding(p, in);
+    return p->hdr_rounding != HDR_ROUNDING_OTHER;
+}
+
 /* Both passes give the same bytes; one timer slot ("lighting") for either. */
 static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 {
+    p->lighting_resolved = lighting_resolves(p, in);
     p->lit_by = lighting_path(in->params->lighting, in->state);
     if (p->lit_by == EM_LIGHTING_FRAGMENT)
         fragment_lighting_pass(p, in);
@@ -585,17 +642,20 @@ static void flat_pass(em_pipeline *p, const em_pass_inputs *in)
     const em_frame_state *state = in->state;
     if (state->flat_draw_count == 0)
         return;
-    glBindFramebuffer(GL_FRAMEBUFFER, p->hdr_fbo);
+    int v = p->lighting_resolved; /* into the output target, as the lighting pass */
+    glBindFramebuffer(GL_FRAMEBUFFER, v ? p->output_fbo : p->hdr_fbo);
     glEnable(GL_DEPTH_TEST);
     glDepthMask(GL_TRUE);
-    em_programs_use(&p->programs, EM_PROGRAM_FLAT);
-    glUniformMatrix4fv(p->programs.flat_view_projection, 1, GL_FALSE,
+    em_programs_use(&p->programs, v ? EM_PROGRAM_FLAT_RESOLVES : EM_PROGRAM_FLAT);
+    const em_flat_uniforms *u = &p->programs.flat_uniforms[v];
+    set_tonemap(p, &u->tonemap, in->params);
+    glUniformMatrix4fv(u->view_projection, 1, GL_FALSE,
                        (const float *)state->camera.view_projection);
     for (int d = 0; d < state->flat_draw_count; d++) {
         em_draw_item item = state->flat_draws[d];
-        glUniformMatrix4fv(p->programs.flat_model, 1, GL_FALSE,
+        glUniformMatrix4fv(u->model, 1, GL_FALSE,
                            (const float *)state->instance_matrices[item.instance]);
-        glUniform3fv(p->programs.flat_color, 1, flat_color(&in->scene->instances[item.instance]));
+        glUniform3fv(u->color, 1, flat_color(&in->scene->instances[item.instance]));
         draw_mesh(p, in->assets->instance_model[item.instance], item.mesh);
     }
 }
@@ -604,9 +664,7 @@ static void set_resolve(em_pipeline *p, const em_pass_inputs *in, bool raw)
 {
     const em_programs *g = &p->programs;
     em_programs_use(&p->programs, EM_PROGRAM_RESOLVE);
-    glUniform1f(g->resolve_exposure_scale, exp2f(in->params->exposure));
-    glUniform1i(g->resolve_tonemap, (int)in->params->tonemap);
-    glUniform1i(g->resolve_srgb, in->params->srgb);
+    set_tonemap(p, &g->resolve_tonemap, in->params);
     glUniform1i(g->resolve_ssaa, p->ssaa);
     glUniform1i(g->resolve_raw, raw);
     glUniform1i(g->resolve_keep_alpha, in->params->transparent);
@@ -663,6 +721,8 @@ static void filter_hdr(em_pipeline *p, const em_pass_inputs *in)
  * forward or flat) are resolved, the rest set to the resolved background. */
 static void resolve_pass(em_pipeline *p, const em_pass_inputs *in)
 {
+    if (p->lighting_resolved)
+        return;
     filter_hdr(p, in);
     if (p->ssaa > 1) {
         resolve_into(p, in, false);

@@ -24,6 +24,8 @@ typedef struct {
     const em_frame_params *params;
     bool need_gbuffer; /* forward mode fills the G-buffer too (AOVs) */
     bool need_ids;     /* the geometry pass fills the id and motion targets too */
+    bool need_hdr;     /* the HDR image is read after the frame (EXR files, the API); else
+                        * the lighting pass may tone-map into the output itself (passes.c) */
 } em_pass_inputs;
 
 typedef struct {

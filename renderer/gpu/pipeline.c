@@ -256,6 +256,7 @@ void em_pipeline_render(em_pipeline *p, const em_pass_inputs *in, em_timer *time
     int count;
     const em_pass *passes = em_passes(&count);
     p->lit_by = EM_LIGHTING_AUTO; /* set by the lighting pass, where it runs */
+    p->lighting_resolved = false;
     em_gbuffer_upload_camera(p->camera_buffer, &in->state->camera, p->width, p->height);
     for (int i = 0; i < count; i++) {
         if (passes[i].runs(in))

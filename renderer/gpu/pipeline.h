@@ -13,7 +13,8 @@
  *   depth     DEPTH32F shared by the geometry/forward, lighting and flat passes
  *   ao, ao_blurred R16F  SSAO before and after the 4x4 blur (made for full-size AO,
  *                      --ssao off, and at half size for the AO AOVs)
- *   hdr       RGBA16F  linear lit image, alpha = coverage
+ *   hdr       RGBA16F  linear lit image, alpha = coverage (unwritten in frames whose
+ *                      lighting pass tone-maps into output itself: passes.c)
  *   output    RGBA8 or RGBA16 (--bit-depth): the image a PNG file gets
  *   aov       RGBA32F  raw values of one G-buffer quantity, for EXR files (made when
  *                      first drawn)
@@ -104,6 +105,9 @@ typedef struct em_pipeline {
     GLuint light_block;               /* EM_MAX_BLOCK_LIGHTS lights, fragment lighting */
     GLuint tile_light_masks; /* the tiled lighting's: one bit per light per tile */
     em_lighting lit_by; /* the last frame's lighting pass; AUTO where none ran (forward, floor) */
+    bool lighting_resolved; /* the last frame's lighting pass wrote the output target (passes.c,
+                             * lighting_resolves): its HDR target holds nothing of it */
+    int hdr_rounding;       /* how the driver stores floats in RGBA16F (passes.c); 0: not probed */
     GLuint empty_vertex_array;        /* full-screen passes take no attributes */
     em_draw_chunks chunks;            /* mesh draws flushed in bounded chunks */
     em_resolved_background resolved_background;

@@ -16,21 +16,29 @@ static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
 /* The culling pass of the tiled lighting reads the lights from the storage buffer and
  * the G-buffer's depth, and writes the masks (MASKS: their layout). The lighting programs
  * (lighting.frag.glsl) are shading.glsl with the lights in a uniform block or in the
- * storage buffer, untiled or (TILES) reading the masks, and (HALF_AO) upsampling the
- * half-size AO term (programs.h). */
+ * storage buffer, untiled or (TILES) reading the masks, (HALF_AO) upsampling the
+ * half-size AO term, and (RESOLVES) tone-mapping into the output target (programs.h). */
 #define TILES "#define EM_LIGHT_TILES\n"
 #define HALF_AO "#define EM_AO_HALF\n"
+#define RESOLVES "#define EM_LIGHTING_RESOLVES\n", "tonemap.glsl"
 #define BLOCK "shading.glsl", "light_block.glsl", "gbuffer.glsl", "ao_term.glsl"
 #define BUFFER "shading.glsl", "light_buffer.glsl", "gbuffer.glsl", "ao_term.glsl"
 #define MASKS "tile_lights.glsl", NULL
 static const char *const LIGHT_CULL_LIBRARIES[] = {"shading.glsl", "light_buffer.glsl",
                                                    "gbuffer.glsl", MASKS};
-static const char *const TILED_BLOCK_LIBRARIES[] = {TILES, BLOCK, MASKS};
-static const char *const TILED_BLOCK_HALF_AO_LIBRARIES[] = {HALF_AO, TILES, BLOCK, MASKS};
-static const char *const TILED_BUFFER_LIBRARIES[] = {TILES, BUFFER, MASKS};
-static const char *const TILED_BUFFER_HALF_AO_LIBRARIES[] = {HALF_AO, TILES, BUFFER, MASKS};
-static const char *const BLOCK_LIBRARIES[] = {BLOCK, NULL};
-static const char *const BLOCK_HALF_AO_LIBRARIES[] = {HALF_AO, BLOCK, NULL};
+static const char *const TILED_BLOCK_LIBRARIES[][12] = {
+    {TILES, BLOCK, MASKS}, {HALF_AO, TILES, BLOCK, MASKS},
+    {RESOLVES, TILES, BLOCK, MASKS}, {RESOLVES, HALF_AO, TILES, BLOCK, MASKS}};
+static const char *const TILED_BUFFER_LIBRARIES[][12] = {
+    {TILES, BUFFER, MASKS}, {HALF_AO, TILES, BUFFER, MASKS},
+    {RESOLVES, TILES, BUFFER, MASKS}, {RESOLVES, HALF_AO, TILES, BUFFER, MASKS}};
+static const char *const BLOCK_LIBRARIES[][12] = {
+    {BLOCK, NULL}, {HALF_AO, BLOCK, NULL}, {RESOLVES, BLOCK, NULL}, {RESOLVES, HALF_AO, BLOCK, NULL}};
+_Static_assert(EM_LIGHTING_HALF_AO_VARIANT == 1 && EM_LIGHTING_RESOLVES_VARIANT == 2 &&
+                   EM_LIGHTING_VARIANTS == 4,
+               "the library lists above and LIGHTING below are in the variants' order");
+static const char *const FLAT_RESOLVES_LIBRARIES[] = {RESOLVES, NULL};
+static const char *const RESOLVE_LIBRARIES[] = {"tonemap.glsl", NULL};
 static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl",
                                                 "light_buffer.glsl", NULL};
 
@@ -86,15 +94,26 @@ static void shading_uniforms(GLuint program, em_shading_uniforms *u)
 
 /* ---------------------------------------------------------------- look-ups */
 
-int em_program_variant(const GLuint slots[2], GLuint program)
+int em_program_variant(const GLuint *slots, int count, GLuint program)
 {
-    return program == slots[1];
+    for (int v = 1; v < count; v++)
+        if (slots[v] == program)
+            return v;
+    return 0;
+}
+
+static void tonemap_uniforms(GLuint program, em_tonemap_uniforms *u)
+{
+    u->exposure_scale = uniform(program, "u_exposure_scale");
+    u->tonemap = uniform(program, "u_tonemap");
+    u->srgb = uniform(program, "u_srgb");
+    u->hdr_truncates = uniform(program, "u_hdr_truncates");
 }
 
 static void locate_geometry(void *owner, GLuint program)
 {
     em_programs *p = owner;
-    material_uniforms(program, &p->geometry_material[em_program_variant(p->geometry, program)]);
+    material_uniforms(program, &p->geometry_material[em_program_variant(p->geometry, 2, program)]);
 }
 
 static void locate_back_depth(void *owner, GLuint program)
@@ -113,9 +132,11 @@ static void locate_forward(void *owner, GLuint program)
 static void locate_flat(void *owner, GLuint program)
 {
     em_programs *p = owner;
-    p->flat_model = uniform(program, "u_model");
-    p->flat_view_projection = uniform(program, "u_view_projection");
-    p->flat_color = uniform(program, "u_color");
+    em_flat_uniforms *u = &p->flat_uniforms[em_program_variant(p->flat, 2, program)];
+    u->model = uniform(program, "u_model");
+    u->view_projection = uniform(program, "u_view_projection");
+    u->color = uniform(program, "u_color");
+    tonemap_uniforms(program, &u->tonemap);
 }
 
 static void locate_ssao(void *owner, GLuint program)
@@ -138,10 +159,12 @@ static void locate_light_cull(void *owner, GLuint program)
 }
 
 /* slots' variant of program, its uniforms into u[variant] */
-static void lighting_uniforms(const GLuint slots[2], GLuint program, em_lighting_uniforms u[2])
+static void lighting_uniforms(const GLuint slots[EM_LIGHTING_VARIANTS], GLuint program,
+                              em_lighting_uniforms u[EM_LIGHTING_VARIANTS])
 {
-    em_lighting_uniforms *mine = &u[em_program_variant(slots, program)];
+    em_lighting_uniforms *mine = &u[em_program_variant(slots, EM_LIGHTING_VARIANTS, program)];
     shading_uniforms(program, &mine->shading);
+    tonemap_uniforms(program, &mine->tonemap);
     mine->background = uniform(program, "u_background");
     mine->tile_columns = uniform(program, "u_tile_columns");
 }
@@ -167,9 +190,7 @@ static void locate_lighting_fragment(void *owner, GLuint program)
 static void locate_resolve(void *owner, GLuint program)
 {
     em_programs *p = owner;
-    p->resolve_exposure_scale = uniform(program, "u_exposure_scale");
-    p->resolve_tonemap = uniform(program, "u_tonemap");
-    p->resolve_srgb = uniform(program, "u_srgb");
+    tonemap_uniforms(program, &p->resolve_tonemap);
     p->resolve_ssaa = uniform(program, "u_ssaa");
     p->resolve_raw = uniform(program, "u_raw");
     p->resolve_keep_alpha = uniform(program, "u_keep_alpha");
@@ -203,27 +224,25 @@ static const em_program_def PROGRAMS[EM_PROGRAM_COUNT] = {
                                GEOMETRY_LIBRARIES, locate_back_depth},
     [EM_PROGRAM_FORWARD] = {AT(forward), "geometry.vert.glsl", "forward.frag.glsl",
                             FORWARD_LIBRARIES, locate_forward},
-    [EM_PROGRAM_FLAT] = {AT(flat), "flat.vert.glsl", "flat.frag.glsl", NULL, locate_flat},
+    [EM_PROGRAM_FLAT] = {AT(flat[0]), "flat.vert.glsl", "flat.frag.glsl", NULL, locate_flat},
+    [EM_PROGRAM_FLAT_RESOLVES] = {AT(flat[1]), "flat.vert.glsl", "flat.frag.glsl",
+                                  FLAT_RESOLVES_LIBRARIES, locate_flat},
     [EM_PROGRAM_SSAO] = {AT(ssao), SCREEN, "ssao.frag.glsl", GBUFFER_LIBRARY, locate_ssao},
     [EM_PROGRAM_BLUR] = {AT(blur), SCREEN, "blur.frag.glsl", NULL, NULL},
     [EM_PROGRAM_LIGHT_CULL] = {AT(light_cull), NULL, "light_cull.comp.glsl",
                                LIGHT_CULL_LIBRARIES, locate_light_cull},
-    [EM_PROGRAM_LIGHTING] = {AT(lighting[0]), SCREEN, "lighting.frag.glsl",
-                             TILED_BLOCK_LIBRARIES, locate_lighting},
-    [EM_PROGRAM_LIGHTING_HALF_AO] = {AT(lighting[1]), SCREEN, "lighting.frag.glsl",
-                                     TILED_BLOCK_HALF_AO_LIBRARIES, locate_lighting},
-    [EM_PROGRAM_LIGHTING_BUFFER] = {AT(lighting_buffer[0]), SCREEN, "lighting.frag.glsl",
-                                    TILED_BUFFER_LIBRARIES, locate_lighting_buffer},
-    [EM_PROGRAM_LIGHTING_BUFFER_HALF_AO] = {AT(lighting_buffer[1]), SCREEN,
-                                            "lighting.frag.glsl",
-                                            TILED_BUFFER_HALF_AO_LIBRARIES,
-                                            locate_lighting_buffer},
-    [EM_PROGRAM_LIGHTING_FRAGMENT] = {AT(lighting_fragment[0]), SCREEN, "lighting.frag.glsl",
-                                      BLOCK_LIBRARIES, locate_lighting_fragment},
-    [EM_PROGRAM_LIGHTING_FRAGMENT_HALF_AO] = {AT(lighting_fragment[1]), SCREEN,
-                                              "lighting.frag.glsl", BLOCK_HALF_AO_LIBRARIES,
-                                              locate_lighting_fragment},
-    [EM_PROGRAM_RESOLVE] = {AT(resolve), SCREEN, "resolve.frag.glsl", NULL, locate_resolve},
+#define LIGHTING(id, slots, libraries, locate)                                             \
+    [id] = {AT(slots[0]), SCREEN, "lighting.frag.glsl", libraries[0], locate},                \
+    [id + 1] = {AT(slots[1]), SCREEN, "lighting.frag.glsl", libraries[1], locate},            \
+    [id + 2] = {AT(slots[2]), SCREEN, "lighting.frag.glsl", libraries[2], locate},            \
+    [id + 3] = {AT(slots[3]), SCREEN, "lighting.frag.glsl", libraries[3], locate}
+    LIGHTING(EM_PROGRAM_LIGHTING, lighting, TILED_BLOCK_LIBRARIES, locate_lighting),
+    LIGHTING(EM_PROGRAM_LIGHTING_BUFFER, lighting_buffer, TILED_BUFFER_LIBRARIES,
+             locate_lighting_buffer),
+    LIGHTING(EM_PROGRAM_LIGHTING_FRAGMENT, lighting_fragment, BLOCK_LIBRARIES,
+             locate_lighting_fragment),
+    [EM_PROGRAM_RESOLVE] = {AT(resolve), SCREEN, "resolve.frag.glsl", RESOLVE_LIBRARIES,
+                            locate_resolve},
     [EM_PROGRAM_FLOOR] = {AT(floor), SCREEN, "floor.frag.glsl", GBUFFER_LIBRARY, NULL},
     [EM_PROGRAM_BUFFER] = {AT(buffer), SCREEN, "buffer.frag.glsl", GBUFFER_LIBRARY,
                            locate_buffer},

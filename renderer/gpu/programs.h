@@ -28,12 +28,25 @@ typedef struct {
     GLint light_count, camera_position, attenuation, ambient;
 } em_shading_uniforms;
 
+/* Tone mapping uniforms (shaders/tonemap.glsl): the resolve program's, and those of the
+ * lighting and flat variants that write the output target themselves (-1 elsewhere:
+ * setting them is then ignored). */
+typedef struct {
+    GLint exposure_scale, tonemap, srgb, hdr_truncates;
+} em_tonemap_uniforms;
+
 /* The uniforms of a lighting program (shaders/lighting.frag.glsl); tile_columns is -1 in
- * the untiled ones (setting it is then ignored). */
+ * the untiled ones. */
 typedef struct {
     em_shading_uniforms shading;
+    em_tonemap_uniforms tonemap;
     GLint background, tile_columns;
 } em_lighting_uniforms;
+
+typedef struct {
+    GLint model, view_projection, color;
+    em_tonemap_uniforms tonemap;
+} em_flat_uniforms;
 
 /* Compile time and the first failure of the programs built so far. */
 typedef struct {
@@ -57,15 +70,22 @@ typedef struct {
 /* Builds def's program into owner unless it is there (or failed before); the time and
  * a failure go to book. Returns the program, 0 on a failure. */
 GLuint em_program_need(em_program_book *book, void *owner, const em_program_def *def);
-/* For a look-up shared by a program's two variants, held in slots[0] and slots[1]: which
- * one `program` is (em_program_need puts it in its slot before the look-up). */
-int em_program_variant(const GLuint slots[2], GLuint program);
+/* For a look-up shared by a program's variants, held in slots[0 .. count-1]: which one
+ * `program` is (em_program_need puts it in its slot before the look-up). */
+int em_program_variant(const GLuint *slots, int count, GLuint program);
+
+/* A lighting program's variants (lighting.frag.glsl), in this order after its id: the
+ * full-size AO term or the half-size one upsampled (EM_AO_HALF), each writing the HDR
+ * target or tone-mapping into the output target (EM_LIGHTING_RESOLVES). */
+enum { EM_LIGHTING_HALF_AO_VARIANT = 1, EM_LIGHTING_RESOLVES_VARIANT = 2, EM_LIGHTING_VARIANTS = 4 };
 
 typedef enum {
-    EM_PROGRAM_GEOMETRY, EM_PROGRAM_GEOMETRY_IDS, EM_PROGRAM_BACK_DEPTH, EM_PROGRAM_FORWARD, EM_PROGRAM_FLAT, EM_PROGRAM_SSAO, EM_PROGRAM_BLUR,
-    EM_PROGRAM_LIGHT_CULL, EM_PROGRAM_LIGHTING, EM_PROGRAM_LIGHTING_HALF_AO,
-    EM_PROGRAM_LIGHTING_BUFFER, EM_PROGRAM_LIGHTING_BUFFER_HALF_AO, EM_PROGRAM_LIGHTING_FRAGMENT,
-    EM_PROGRAM_LIGHTING_FRAGMENT_HALF_AO, EM_PROGRAM_RESOLVE, EM_PROGRAM_FLOOR,
+    EM_PROGRAM_GEOMETRY, EM_PROGRAM_GEOMETRY_IDS, EM_PROGRAM_BACK_DEPTH, EM_PROGRAM_FORWARD, EM_PROGRAM_FLAT, EM_PROGRAM_FLAT_RESOLVES, EM_PROGRAM_SSAO, EM_PROGRAM_BLUR,
+    EM_PROGRAM_LIGHT_CULL,
+    EM_PROGRAM_LIGHTING, /* + EM_LIGHTING_VARIANTS - 1 variants */
+    EM_PROGRAM_LIGHTING_BUFFER = EM_PROGRAM_LIGHTING + EM_LIGHTING_VARIANTS,
+    EM_PROGRAM_LIGHTING_FRAGMENT = EM_PROGRAM_LIGHTING_BUFFER + EM_LIGHTING_VARIANTS,
+    EM_PROGRAM_RESOLVE = EM_PROGRAM_LIGHTING_FRAGMENT + EM_LIGHTING_VARIANTS, EM_PROGRAM_FLOOR,
     EM_PROGRAM_BUFFER, EM_PROGRAM_COUNT
 } em_program_id;
 
@@ -92,22 +112,23 @@ typedef struct {
     GLuint light_cull; /* compute: the tiles' light masks, before the tiled lighting */
     GLint light_cull_light_count, light_cull_cull, light_cull_tile_columns;
 
-    /* Each lighting program in two variants: [0] reads the full-size AO term, [1]
-     * upsamples the half-size one (shaders/ao_term.glsl, EM_AO_HALF): a uniform branch
-     * would cost the full-size frames the upsample too (demo lighting 49 -> 57 ms). */
-    GLuint lighting[2]; /* tiled: each pixel its tile's lights, from the uniform block */
-    em_lighting_uniforms lighting_uniforms[2];
-    GLuint lighting_buffer[2]; /* the same from the storage buffer (more than the block holds) */
-    em_lighting_uniforms lighting_buffer_uniforms[2];
-    GLuint lighting_fragment[2]; /* untiled: every light in view, from the uniform block */
-    em_lighting_uniforms lighting_fragment_uniforms[2];
+    /* Each lighting program in EM_LIGHTING_VARIANTS variants, by compile-time switches:
+     * a uniform branch would cost the full-size frames the half-size upsample too (demo
+     * lighting 49 -> 57 ms). */
+    GLuint lighting[EM_LIGHTING_VARIANTS]; /* tiled: a pixel its tile's lights, from the block */
+    em_lighting_uniforms lighting_uniforms[EM_LIGHTING_VARIANTS];
+    GLuint lighting_buffer[EM_LIGHTING_VARIANTS]; /* the same from the storage buffer (more
+                                                   * than the block holds) */
+    em_lighting_uniforms lighting_buffer_uniforms[EM_LIGHTING_VARIANTS];
+    GLuint lighting_fragment[EM_LIGHTING_VARIANTS]; /* untiled: every light in view, block */
+    em_lighting_uniforms lighting_fragment_uniforms[EM_LIGHTING_VARIANTS];
 
-    GLuint flat;
-    GLint flat_model, flat_view_projection, flat_color;
+    GLuint flat[2]; /* [1]: tone-mapped into the output target (EM_LIGHTING_RESOLVES) */
+    em_flat_uniforms flat_uniforms[2];
 
     GLuint resolve;
-    GLint resolve_exposure_scale, resolve_tonemap, resolve_srgb, resolve_keep_alpha, resolve_ssaa,
-        resolve_raw;
+    em_tonemap_uniforms resolve_tonemap;
+    GLint resolve_keep_alpha, resolve_ssaa, resolve_raw;
 
     GLuint floor; /* --mode floor, the benchmark's reference */
 
