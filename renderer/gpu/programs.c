@@ -26,13 +26,15 @@ static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
 #define MASKS "tile_lights.glsl", NULL
 static const char *const LIGHT_CULL_LIBRARIES[] = {"shading.glsl", "light_buffer.glsl",
                                                    "gbuffer.glsl", MASKS};
-static const char *const TILED_BLOCK_LIBRARIES[][12] = {
+/* each family's lists, one per variant (programs.h), NULL-padded to VARIANT_LIST */
+enum { VARIANT_LIST = 12 };
+static const char *const TILED_BLOCK_LIBRARIES[][VARIANT_LIST] = {
     {TILES, BLOCK, MASKS}, {HALF_AO, TILES, BLOCK, MASKS},
     {RESOLVES, TILES, BLOCK, MASKS}, {RESOLVES, HALF_AO, TILES, BLOCK, MASKS}};
-static const char *const TILED_BUFFER_LIBRARIES[][12] = {
+static const char *const TILED_BUFFER_LIBRARIES[][VARIANT_LIST] = {
     {TILES, BUFFER, MASKS}, {HALF_AO, TILES, BUFFER, MASKS},
     {RESOLVES, TILES, BUFFER, MASKS}, {RESOLVES, HALF_AO, TILES, BUFFER, MASKS}};
-static const char *const BLOCK_LIBRARIES[][12] = {
+static const char *const BLOCK_LIBRARIES[][VARIANT_LIST] = {
     {BLOCK, NULL}, {HALF_AO, BLOCK, NULL}, {RESOLVES, BLOCK, NULL}, {RESOLVES, HALF_AO, BLOCK, NULL}};
 _Static_assert(EM_LIGHTING_HALF_AO_VARIANT == 1 && EM_LIGHTING_RESOLVES_VARIANT == 2 &&
                    EM_LIGHTING_VARIANTS == 4,
