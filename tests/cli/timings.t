@@ -23,6 +23,22 @@ ok $([ -n "$meshes" ] && [ -n "$triangles" ] && [ -n "$lights" ] && echo 0 || ec
 like "$tmp/log/t.csv" "^5,.*,$meshes,0,$triangles,$lights,[1-9][0-9]*\$" \
     "frame 5: every mesh drawn, none culled, every triangle and light of the scene"
 
+# The resolve pass runs only where the HDR image is kept: PNG frames are tone-mapped by
+# the lighting pass itself (man emerald(1), RENDERING, Resolve), EXR and --ssaa frames
+# by the resolve pass
+resolve_column() { # the resolve_ms values of a CSV's frame rows, one line
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "resolve_ms") c = i }
+             NR > 1 { printf "%s ", ($c > 0.0005) ? "ran" : "0" }' "$1"
+}
+"$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 -o "$tmp/r/f_#.png" --timings "$tmp/r-png.csv" &&
+    "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 -o "$tmp/r/f_#.exr" --timings "$tmp/r-exr.csv" &&
+    "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 --ssaa 2 -o "$tmp/r/s_#.png" \
+        --timings "$tmp/r-ssaa.csv"
+ok $? "PNG, EXR and --ssaa frames with --timings"
+is "$(resolve_column "$tmp/r-png.csv")" "0 0 0 " "PNG frames: resolve_ms 0 (the lighting pass resolves)"
+is "$(resolve_column "$tmp/r-exr.csv")" "ran ran ran " "EXR frames: the resolve pass runs"
+is "$(resolve_column "$tmp/r-ssaa.csv")" "ran ran ran " "--ssaa frames: the resolve pass runs"
+
 is_exit 0 "--timings FILE.jsonl --timings-sync --trace" \
     -- "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 -o "$tmp/b/f_#.png" --timings "$tmp/t.jsonl" \
     --timings-sync --trace "$tmp/trace.json"
