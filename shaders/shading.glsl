@@ -23,15 +23,17 @@ vec3 em_shade_light(int i, vec3 position, vec3 normal, vec3 view_direction, vec3
     Light light = em_light(i);
     vec3 to_light = light.position.xyz - position;
     float distance = length(to_light);
-    if (distance > light.position.w)
-        return vec3(0.0);
     vec3 light_direction = to_light / max(distance, 1e-6);
     float attenuation = 1.0 / (u_attenuation.x + u_attenuation.y * distance +
                                u_attenuation.z * distance * distance);
     float diffuse = max(dot(normal, light_direction), 0.0);
     vec3 reflected = reflect(-light_direction, normal);
     float highlight = specular * pow(max(dot(view_direction, reflected), 0.0), shininess);
-    return attenuation * (occlusion * diffuse + highlight) * light.color.rgb * albedo;
+    vec3 lit = attenuation * (occlusion * diffuse + highlight) * light.color.rgb * albedo;
+    // cut off by a select, not an early return: SIMD lanes shade every light anyway, and
+    // the return's masks cost more (the demo's lighting 51.6 -> 50.0 ms, bench/lights.txt
+    // the same)
+    return distance > light.position.w ? vec3(0.0) : lit;
 }
 
 vec3 em_ambient(vec3 albedo, float occlusion)

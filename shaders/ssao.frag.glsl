@@ -39,11 +39,12 @@ void main()
         // clip.xy = focal * xy and clip.w = -z: the rest of the matrix multiplies zeros
         vec2 screen = focal * sample_position.xy / -sample_position.z * 0.5 + 0.5;
         float hit_view_depth = em_gbuffer_view_depth(screen);
-        if (hit_view_depth == 0.0)
-            continue; // background never occludes
         float hit_depth = -hit_view_depth; // view-space z
         float range = smoothstep(0.0, 1.0, u_radius / abs(position.z - hit_depth));
-        occlusion += (hit_depth >= sample_position.z + u_bias ? 1.0 : 0.0) * range;
+        float occluded = (hit_depth >= sample_position.z + u_bias ? 1.0 : 0.0) * range;
+        // Background never occludes. A select, not a `continue`: on llvmpipe the loop's
+        // exit masks cost more than the sample (the demo's SSAO 40.5 -> 33.2 ms).
+        occlusion += hit_view_depth == 0.0 ? 0.0 : occluded;
     }
     out_occlusion = vec2(1.0 - occlusion / float(u_sample_count), view_depth);
 }
