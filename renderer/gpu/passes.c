@@ -474,16 +474,24 @@ static em_lighting lighting_path(em_lighting setting, const em_frame_state *stat
 }
 
 /* The AO the lighting passes read (shaders/ao_term.glsl): the full-size term bound by
- * bind_gbuffer, or at half size the half-size one, which their variant 1 upsamples. */
-static int lighting_variant(const em_frame_params *params)
+ * bind_gbuffer, or at half size the half-size one, which their EM_AO_HALF variants
+ * upsample. */
+static bool lighting_upsamples_ao(const em_frame_params *params)
 {
     return params->ssao && ao_half(params);
 }
 
 static void bind_lighting_ao(const em_pipeline *p, const em_frame_params *params)
 {
-    if (lighting_variant(params))
+    if (lighting_upsamples_ao(params))
         glBindTextureUnit(EM_UNIT_AO, em_ao_pass_half_term(&p->ao_pass, params->ssao_blur));
+}
+
+/* The frame's variant of a lighting program family (programs.h). */
+static int lighting_variant(const em_pipeline *p, const em_frame_params *params)
+{
+    return (lighting_upsamples_ao(params) ? EM_LIGHTING_HALF_AO_VARIANT : 0) +
+           (p->lighting_resolved ? EM_LIGHTING_RESOLVES_VARIANT : 0);
 }
 
 /* The lights in view into the uniform block the lighting programs read while they fit
@@ -513,8 +521,8 @@ static void set_tonemap(const em_pipeline *p, const em_tonemap_uniforms *u,
 
 static const float *resolved_background(em_pipeline *p, const em_pass_inputs *in);
 
-/* A full-screen pass by the lighting program family at `first` (the variant for the
- * frame's AO size and p->lighting_resolved) with its uniforms u; tile_columns for the
+/* A full-screen pass by the lighting program family at `first` (the frame's variant,
+ * lighting_variant) with its uniforms u; tile_columns for the
  * tiled ones. It shades the covered pixels into the HDR target, or tone-mapped into the
  * output target, the rest set to the background (the depth is left as it is). */
 static void shade_full_screen(em_pipeline *p, const em_pass_inputs *in, em_program_id first,
@@ -526,8 +534,7 @@ static void shade_full_screen(em_pipeline *p, const em_pass_inputs *in, em_progr
     hdr_background(in->params, background);
     /* before the lighting program is bound: it is found with the resolve program */
     const float *outside = resolves ? resolved_background(p, in) : background;
-    int v = (lighting_variant(in->params) ? EM_LIGHTING_HALF_AO_VARIANT : 0) +
-            (resolves ? EM_LIGHTING_RESOLVES_VARIANT : 0);
+    int v = lighting_variant(p, in->params);
     GLuint program = em_programs_use(&p->programs, (em_program_id)(first + v));
     set_shading(&u[v].shading, in->state, in->params);
     set_tonemap(p, &u[v].tonemap, in->params);

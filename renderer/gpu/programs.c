@@ -26,19 +26,20 @@ static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
 #define MASKS "tile_lights.glsl", NULL
 static const char *const LIGHT_CULL_LIBRARIES[] = {"shading.glsl", "light_buffer.glsl",
                                                    "gbuffer.glsl", MASKS};
-/* each family's lists, one per variant (programs.h), NULL-padded to VARIANT_LIST */
+/* A family's library lists, one per variant in the variants' order (programs.h), each
+ * NULL-padded to VARIANT_LIST entries; `...` is the family's own, NULL-terminated. */
 enum { VARIANT_LIST = 12 };
-static const char *const TILED_BLOCK_LIBRARIES[][VARIANT_LIST] = {
-    {TILES, BLOCK, MASKS}, {HALF_AO, TILES, BLOCK, MASKS},
-    {RESOLVES, TILES, BLOCK, MASKS}, {RESOLVES, HALF_AO, TILES, BLOCK, MASKS}};
-static const char *const TILED_BUFFER_LIBRARIES[][VARIANT_LIST] = {
-    {TILES, BUFFER, MASKS}, {HALF_AO, TILES, BUFFER, MASKS},
-    {RESOLVES, TILES, BUFFER, MASKS}, {RESOLVES, HALF_AO, TILES, BUFFER, MASKS}};
-static const char *const BLOCK_LIBRARIES[][VARIANT_LIST] = {
-    {BLOCK, NULL}, {HALF_AO, BLOCK, NULL}, {RESOLVES, BLOCK, NULL}, {RESOLVES, HALF_AO, BLOCK, NULL}};
+#define VARIANT_LISTS(...)                                                                 \
+    {{__VA_ARGS__}, {HALF_AO, __VA_ARGS__}, {RESOLVES, __VA_ARGS__},                          \
+     {RESOLVES, HALF_AO, __VA_ARGS__}}
 _Static_assert(EM_LIGHTING_HALF_AO_VARIANT == 1 && EM_LIGHTING_RESOLVES_VARIANT == 2 &&
                    EM_LIGHTING_VARIANTS == 4,
-               "the library lists above and LIGHTING below are in the variants' order");
+               "VARIANT_LISTS and LIGHTING below are in the variants' order");
+static const char *const TILED_BLOCK_LIBRARIES[][VARIANT_LIST] =
+    VARIANT_LISTS(TILES, BLOCK, MASKS);
+static const char *const TILED_BUFFER_LIBRARIES[][VARIANT_LIST] =
+    VARIANT_LISTS(TILES, BUFFER, MASKS);
+static const char *const BLOCK_LIBRARIES[][VARIANT_LIST] = VARIANT_LISTS(BLOCK, NULL);
 static const char *const FLAT_RESOLVES_LIBRARIES[] = {RESOLVES, NULL};
 static const char *const RESOLVE_LIBRARIES[] = {"tonemap.glsl", NULL};
 static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl",

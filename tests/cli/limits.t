@@ -8,12 +8,21 @@ source "$(dirname "$0")/tap.sh"
 write_quad_scene "$tmp/quad"
 SCENE="$tmp/quad/scene.txt"
 
+# refused FOLDER DESCRIPTION MESSAGE_REGEX MESSAGE_DESCRIPTION -- COMMAND...: exit 2, the
+# message, and nothing written under FOLDER
+refused() {
+    local folder=$1 description=$2 regex=$3 what=$4
+    shift 4
+    is_exit 2 "$description" "$@"
+    like "$ERR" "$regex" "$what"
+    ok $([ ! -e "$folder" ] && echo 0 || echo 1) "nothing is written"
+}
+
 # ------------------------------------------------------------------ the driver's limit
-is_exit 2 "-s 12000x12000: over what llvmpipe takes for one RGBA32F texture" \
+refused "$tmp/big" "-s 12000x12000: over what llvmpipe takes for one RGBA32F texture" \
+    '^emerald: error: --size 12000x12000: the driver refuses a 12000x12000 GL_RGBA32F .*target \([0-9.]+ GiB\); at this width it takes at most 12000x[0-9]+$' \
+    "the message names the size and the largest one the driver takes" \
     -- "$EMERALD" render "$SCENE" -s 12000x12000 -o "$tmp/big/f.png"
-like "$ERR" '^emerald: error: --size 12000x12000: the driver refuses a 12000x12000 GL_RGBA32F .*target \([0-9.]+ GiB\); at this width it takes at most 12000x[0-9]+$' \
-    "the message names the size and the largest one the driver takes"
-ok $([ ! -e "$tmp/big" ] && echo 0 || echo 1) "nothing is written"
 is_exit 2 "sweep --set size=12000x12000 is refused the same way" \
     -- "$EMERALD" sweep "$SCENE" --set size=64x36,12000x12000 --repeat 1 --warmup 0
 like "$ERR" '^emerald: error: --size 12000x12000: the driver refuses' "sweep: the message names the size"
@@ -25,23 +34,22 @@ like "$ERR" '^emerald: error: --size 12000x12000: the driver refuses' "sweep: th
 { cat "$SCENE"; echo "[lights]"
   for i in $(seq 0 19999); do echo "$((i % 100)) 100000 $((i / 100)) | 0.1 0.1 0.1"; done
 } >"$tmp/quad/many-lights.txt"
-is_exit 2 "-s 4096x4096 with 20001 lights (its one and 20000 more): over the storage buffer limit" \
+refused "$tmp/lights" \
+    "-s 4096x4096 with 20001 lights (its one and 20000 more): over the storage buffer limit" \
+    '^emerald: error: --size 4096x4096: 20001 lights need 169345024 bytes of tile light masks for the tiled lighting pass, over GL_MAX_SHADER_STORAGE_BLOCK_SIZE \([0-9]+\); render smaller or with fewer lights$' \
+    "the message names the size, the lights, the bytes and the limit" \
     -- "$EMERALD" render "$tmp/quad/many-lights.txt" -s 4096x4096 -o "$tmp/lights/f.png"
-like "$ERR" '^emerald: error: --size 4096x4096: 20001 lights need 169345024 bytes of tile light masks for the tiled lighting pass, over GL_MAX_SHADER_STORAGE_BLOCK_SIZE \([0-9]+\); render smaller or with fewer lights$' \
-    "the message names the size, the lights, the bytes and the limit"
-ok $([ ! -e "$tmp/lights" ] && echo 0 || echo 1) "nothing is written"
 is_exit 0 "the same lights at 64x36 render" \
     -- "$EMERALD" render "$tmp/quad/many-lights.txt" -q -s 64x36 -o "$tmp/lights-small.png"
 
 # ------------------------------------------------------------------ memory
 # 8000x8000 is within every GL limit of llvmpipe but needs about 4.8 GiB
 if { bash -c 'ulimit -v 4000000 && exec "$0" --version' "$EMERALD"; } >/dev/null 2>&1; then
-    is_exit 2 "-s 8000x8000 under ulimit -v 4000000: not enough memory" \
+    refused "$tmp/mem" "-s 8000x8000 under ulimit -v 4000000: not enough memory" \
+        '^emerald: error: --size 8000x8000: the render targets and frame buffers need about 4\.[0-9]+ GiB, but [0-3]\.[0-9]+ GiB of memory is available \(left under ulimit -v\)$' \
+        "the message names both numbers and where the limit comes from" \
         -- bash -c 'ulimit -v 4000000 && exec "$0" render "$1" -s 8000x8000 -o "$2"' \
         "$EMERALD" "$SCENE" "$tmp/mem/f.png"
-    like "$ERR" '^emerald: error: --size 8000x8000: the render targets and frame buffers need about 4\.[0-9]+ GiB, but [0-3]\.[0-9]+ GiB of memory is available \(left under ulimit -v\)$' \
-        "the message names both numbers and where the limit comes from"
-    ok $([ ! -e "$tmp/mem" ] && echo 0 || echo 1) "nothing is written"
     is_exit 0 "a small frame under the same ulimit -v renders" \
         -- bash -c 'ulimit -v 4000000 && exec "$0" render "$1" -q -s 64x36 -o "$2"' \
         "$EMERALD" "$SCENE" "$tmp/small/f.png"
