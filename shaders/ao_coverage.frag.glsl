@@ -4,8 +4,12 @@
 // size then skip (gpu/gl_util.h, em_gl_draw_covered). Its colour is that texel's view
 // depth (0: background), which half-size GTAO samples instead of the G-buffer, and for
 // GTAO (AO_COVERAGE_BACK) the view depth of the back it guesses behind the texel, where
-// the back faces are not drawn (0: none guessed).
-layout(location = 0) out vec2 out_view_depth_back;
+// the back faces are not drawn (0: none guessed), and the texel's octahedral normal as
+// the G-buffer stores it (decoded, it is the G-buffer's normal bit for bit). One fetch
+// of this texel then gives GTAO and its denoise all they read of a sample: the demo's
+// AO pass 40.0 -> 33.8 ms and its denoise 5.8 -> 5.1 at 1280x720 on llvmpipe, the same
+// bytes (bench/README.md).
+layout(location = 0) out vec4 out_low_geometry;
 
 #ifdef AO_COVERAGE_BACK
 uniform float u_radius; // GTAO's
@@ -63,11 +67,13 @@ void main()
     float view_depth = em_gbuffer_view_depth(texel);
     gl_FragDepth = view_depth == 0.0 ? 1.0 : 0.0;
     float back = 0.0;
+    vec2 octahedral = vec2(0.0);
 #ifdef AO_COVERAGE_BACK
-    // the background's normal is not read: the differences with it are not used
+    octahedral = texelFetch(g_octahedral_normal, texel, 0).rg;
+    // the background's normal is not decoded: the differences with it are not used
     float covered = view_depth != 0.0 ? 1.0 : 0.0;
-    vec3 normal = covered != 0.0 ? em_gbuffer_normal(texel) : vec3(0.0);
+    vec3 normal = covered != 0.0 ? em_gbuffer_decode_normal(octahedral) : vec3(0.0);
     back = guessed_back_depth(em_gbuffer_ray(texel), view_depth, normal, covered);
 #endif
-    out_view_depth_back = vec2(view_depth, back);
+    out_low_geometry = vec4(view_depth, back, octahedral);
 }

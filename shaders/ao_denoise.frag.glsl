@@ -11,6 +11,11 @@ layout(location = 0) out vec2 out_occlusion;
 
 layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 
+#ifdef AO_DENOISE_3
+// GTAO's half-size texels' normals (ao_coverage.frag), near in memory where the
+// G-buffer's are not
+layout(binding = EM_UNIT_LOW_GEOMETRY) uniform sampler2D u_low_geometry;
+#endif
 uniform ivec2 u_step;
 uniform int u_scale; // 1, or 2 at half size
 
@@ -36,7 +41,11 @@ void main()
         return;
     }
     vec3 world = em_gbuffer_position(pixel * u_scale, view_depth);
+#ifdef AO_DENOISE_3
+    vec3 normal = em_gbuffer_decode_normal(texelFetch(u_low_geometry, pixel, 0).ba);
+#else
     vec3 normal = em_gbuffer_normal(pixel * u_scale);
+#endif
     float tolerance = EM_GBUFFER_SAME_SURFACE * view_depth;
     ivec2 last = textureSize(u_occlusion, 0) - 1;
     float sum = own.x, weights = 1.0; // the pixel itself

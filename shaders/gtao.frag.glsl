@@ -17,7 +17,8 @@
 // G-buffer's: a quarter of the texels, an eighth of the bytes, which took the demo's AO
 // pass from 37 to 26 ms at 1280x720 on llvmpipe (the same pixels' fetches, from memory
 // that stays in the cache). The same fetch brings the back the coverage pass guessed
-// where a surface is a ball, as the back faces are not drawn at half size.
+// where a surface is a ball, as the back faces are not drawn at half size, and the
+// texel's normal (the pixel's own depth and normal are read there too).
 in vec2 v_uv;
 // AO, and the view depth (0: background) that the half-size upsample tests texels by; a
 // full-size target keeps only the AO
@@ -25,8 +26,8 @@ layout(location = 0) out vec2 out_occlusion;
 
 uniform float u_radius;
 #ifdef GTAO_HALF
-// RG32F: view depth, guessed back depth (ao_coverage.frag)
-layout(binding = EM_UNIT_LOW_VIEW_DEPTH) uniform sampler2D u_low_view_depth;
+// RGBA32F: view depth, guessed back depth, octahedral normal (ao_coverage.frag)
+layout(binding = EM_UNIT_LOW_GEOMETRY) uniform sampler2D u_low_geometry;
 #else
 layout(binding = EM_UNIT_BACK_DEPTH) uniform sampler2D u_back_depth; // back_depth.frag
 #endif
@@ -166,13 +167,15 @@ vec2 sample_blocks(vec2 at, vec3 ray, float facing, Pixel px, float low)
 #ifdef GTAO_HALF
     ivec2 low_at = ivec2(floor(at * 0.5)), texel_at = low_at * 2;
     if (any(lessThan(low_at, ivec2(0))) ||
-        any(greaterThanEqual(low_at, textureSize(u_low_view_depth, 0))))
+        any(greaterThanEqual(low_at, textureSize(u_low_geometry, 0))))
         return BLOCKS_NOTHING;
-    vec2 depth_back = texelFetch(u_low_view_depth, low_at, 0).rg;
+    vec4 low_texel = texelFetch(u_low_geometry, low_at, 0);
+    vec2 depth_back = low_texel.rg;
     float texel_depth = depth_back.x;
 #else
     ivec2 texel_at = ivec2(floor(at));
     vec2 depth_back = vec2(0.0);
+    vec4 low_texel = vec4(0.0);
     if (any(lessThan(texel_at, ivec2(0))) || any(greaterThanEqual(texel_at, ivec2(em_gbuffer_size()))))
         return BLOCKS_NOTHING;
     float texel_depth = em_gbuffer_view_depth(texel_at);
@@ -204,7 +207,12 @@ vec2 sample_blocks(vec2 at, vec3 ray, float facing, Pixel px, float low)
     float thickness = measured ? (back - texel_depth) * ray_length : GTAO_THICKNESS * u_radius;
     if (b >= 0.0 || b * b < c || entry > thickness)
         return BLOCKS_NOTHING;
-    bool faces_away = dot(em_gbuffer_normal(texel_at), delta) > 0.0;
+#ifdef GTAO_HALF
+    vec3 texel_normal = em_gbuffer_decode_normal(low_texel.ba);
+#else
+    vec3 texel_normal = em_gbuffer_normal(texel_at);
+#endif
+    bool faces_away = dot(texel_normal, delta) > 0.0;
     // Far in front, only a surface that faces the pixel hides an underside near it (an
     // overhang), or one whose back faces reach back to about the pixel's depth; any
     // other facing away is the front of something standing between the pixel and the
@@ -266,14 +274,24 @@ void main()
     // pass's own pixels, so that the denoise's taps cover it once at either size.
     ivec2 own = ivec2(gl_FragCoord.xy), pixel = own * u_scale;
     vec2 centre = vec2(pixel) + 0.5;
+#ifdef GTAO_HALF
+    // the pixel's own depth and normal from its texel there too, near the samples'
+    vec4 own_texel = texelFetch(u_low_geometry, own, 0);
+    float view_depth = own_texel.r;
+#else
     float view_depth = em_gbuffer_view_depth(pixel);
+#endif
     if (view_depth == 0.0) {
         out_occlusion = vec2(1.0, 0.0);
         return;
     }
     vec3 centre_ray = em_gbuffer_ray(pixel);
     vec3 p_offset = centre_ray * view_depth;
+#ifdef GTAO_HALF
+    vec3 normal = em_gbuffer_decode_normal(own_texel.ba);
+#else
     vec3 normal = em_gbuffer_normal(pixel);
+#endif
     vec3 v = normalize(-p_offset);
     Pixel px = Pixel(centre_ray, view_depth, p_offset, normal, em_gbuffer_normal_ndc(normal),
                      dot(normal, p_offset), v);

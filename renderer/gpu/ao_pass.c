@@ -42,10 +42,10 @@ static int create_targets(em_ao_pass *pass, int width, int height, em_error *err
         create_target(&pass->low_denoised, GL_RG32F, low_width, low_height, pass->low_depth,
                       "half-size AO denoised", err))
         return -1;
-    pass->low_view_depth = em_gl_texture(GL_RG32F, low_width, low_height);
+    pass->low_geometry = em_gl_texture(GL_RGBA32F, low_width, low_height);
     glCreateFramebuffers(1, &pass->coverage_fbo);
     glNamedFramebufferTexture(pass->coverage_fbo, GL_DEPTH_ATTACHMENT, pass->low_depth, 0);
-    glNamedFramebufferTexture(pass->coverage_fbo, GL_COLOR_ATTACHMENT0, pass->low_view_depth, 0);
+    glNamedFramebufferTexture(pass->coverage_fbo, GL_COLOR_ATTACHMENT0, pass->low_geometry, 0);
     return em_gl_check_framebuffer(pass->coverage_fbo, "half-size AO coverage", err);
 }
 
@@ -127,7 +127,7 @@ void em_ao_pass_destroy(em_ao_pass *pass)
     glDeleteProgram(pass->coverage[1]);
     glDeleteFramebuffers(1, &pass->coverage_fbo);
     glDeleteTextures(1, &pass->low_depth);
-    glDeleteTextures(1, &pass->low_view_depth);
+    glDeleteTextures(1, &pass->low_geometry);
     destroy_target(&pass->between);
     destroy_target(&pass->low);
     destroy_target(&pass->low_between);
@@ -227,7 +227,7 @@ void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *t, const em_camera *
     glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
     if (half)
-        glBindTextureUnit(EM_UNIT_LOW_VIEW_DEPTH, pass->low_view_depth);
+        glBindTextureUnit(EM_UNIT_LOW_GEOMETRY, pass->low_geometry);
     else
         glBindTextureUnit(EM_UNIT_BACK_DEPTH, em_ao_pass_back_target(pass).texture);
     em_ao_pass_draw_covered(t, em_ao_pass_output(pass, t, half));
@@ -256,6 +256,8 @@ void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *t, bool half, boo
     glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
     glBindTextureUnit(EM_UNIT_AO, half ? pass->low.texture : t->raw_texture);
+    if (v)
+        glBindTextureUnit(EM_UNIT_LOW_GEOMETRY, pass->low_geometry);
     em_ao_pass_draw_covered(t, between);
     glUniform2i(pass->denoise_step[v], 0, 1);
     glBindTextureUnit(EM_UNIT_AO, between.texture);

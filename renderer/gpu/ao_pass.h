@@ -59,11 +59,12 @@ typedef struct {
     GLuint low_depth;          /* DEPTH16 at half size: 0 where the G-buffer's texel 2q is
                                   covered, 1 elsewhere (ao_coverage.frag), attached to
                                   the three low targets so their passes skip the rest */
-    GLuint low_view_depth;     /* RG32F at half size: the view depth of the G-buffer's texel
-                                  2q and, for GTAO, the view depth of the back it guesses
-                                  there (0: none), for GTAO's samples (written by the
-                                  coverage pass) */
-    GLuint coverage_fbo;       /* low_depth, low_view_depth */
+    GLuint low_geometry;       /* RGBA32F at half size, written by the coverage pass: the
+                                  view depth of the G-buffer's texel 2q and, for GTAO, the
+                                  view depth of the back it guesses there (0: none) and
+                                  its octahedral normal (as stored), which GTAO and its
+                                  denoise read instead of the G-buffer */
+    GLuint coverage_fbo;       /* low_depth, low_geometry */
     GLuint coverage[2];        /* its programs: [1] guesses the back */
     GLint coverage_radius;     /* [1]'s u_radius */
     em_ao_target back;         /* R32F back-face view depth at full size (made on first
@@ -105,7 +106,7 @@ void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *targets,
 
 /* Half size: marks which low texels a surface covers, for the AO pass and the denoise
  * that follow in the frame (they skip the others), and writes their view depth into
- * low_view_depth, which GTAO samples; with guess_radius, GTAO's radius (0 for the
+ * low_geometry, which GTAO samples; for GTAO also their normal; with guess_radius, GTAO's radius (0 for the
  * hemisphere, which needs none), also the back depth it guesses (ao_coverage.frag). */
 void em_ao_pass_mark_coverage(em_ao_pass *pass, const em_ao_targets *targets,
                               float guess_radius);

@@ -28,7 +28,7 @@
 #define EM_UNIT_ALBEDO 2
 #define EM_UNIT_BACK_DEPTH 2 /* the GTAO pass's: the back faces' view depth */
 #define EM_UNIT_AO 3
-#define EM_UNIT_LOW_VIEW_DEPTH 3 /* the half-size GTAO pass's: view depth at half size */
+#define EM_UNIT_LOW_GEOMETRY 2 /* half-size GTAO and its denoise: the coverage pass's texels */
 #define EM_UNIT_NOISE 4
 #define EM_UNIT_DIFFUSE_MAP 5
 #define EM_UNIT_SPECULAR_MAP 6
