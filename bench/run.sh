@@ -4,7 +4,7 @@
 # with a description of the machine.
 #   (a) render-only frame time (deferred + SSAO, nothing written) / the floor pass
 #       (one trivial full-screen pass into the same G-buffer targets, same size)
-#   (b) frame time writing PNG files / render-only (wall time of 20 frames each)
+#   (b) frame time writing PNG files / render-only (wall time of 20 frames each, median of 3)
 #   (c) 1024 lights / 1 light (bench/lights.txt, --light-cutoff 0.004)
 #   (d) resident memory after 1000 frames / after 10
 #   (e) the AO's cost (the frame's time over its time with --ssao off, --timings-sync)
@@ -153,11 +153,18 @@ line_a() {
 line_b() {
     scene=$1
     name=$2
-    # wall time of the whole frame loop (-v), the writer thread's last frame included
-    render_only=$(loop_seconds "$scene" --no-write -o "$work/$name/f_##.png")
-    with_png=$(loop_seconds "$scene" -o "$work/$name/f_##.png")
+    # wall time of the whole frame loop (-v), the writer thread's last frame included; the
+    # median of 3 rounds, each taken in turn (one 20-frame loop read 1.10 to 1.20 on the
+    # demo in three runs in a row)
+    render_only_runs= with_png_runs=
+    for round in 1 2 3; do
+        render_only_runs="$render_only_runs $(loop_seconds "$scene" --no-write -o "$work/$name/f_##.png")"
+        with_png_runs="$with_png_runs $(loop_seconds "$scene" -o "$work/$name/f_##.png")"
+    done
+    render_only=$(median_of $render_only_runs)
+    with_png=$(median_of $with_png_runs)
     b=$(ratio "$with_png" "$render_only")
-    echo "$name (b) with PNG files / render-only: $b ($(verdict "$b" 1.15) <= 1.15)"
+    echo "$name (b) with PNG files / render-only: $b ($with_png s / $render_only s, median of 3; $(verdict "$b" 1.15) <= 1.15)"
 }
 line_d() {
     scene=$1
