@@ -106,8 +106,9 @@ void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *targets,
 
 /* Half size: marks which low texels a surface covers, for the AO pass and the denoise
  * that follow in the frame (they skip the others), and writes their view depth into
- * low_geometry, which GTAO samples; for GTAO also their normal; with guess_radius, GTAO's radius (0 for the
- * hemisphere, which needs none), also the back depth it guesses (ao_coverage.frag). */
+ * low_geometry, which GTAO samples; with guess_radius, GTAO's radius (0 for the
+ * hemisphere, which needs none), also the back depth it guesses and their normal
+ * (ao_coverage.frag). */
 void em_ao_pass_mark_coverage(em_ao_pass *pass, const em_ao_targets *targets,
                               float guess_radius);
 
