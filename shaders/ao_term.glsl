@@ -53,12 +53,10 @@ layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 float em_ao_term(ivec2 pixel, EmGeometry g)
 {
 #ifdef EM_AO_HALF
-    // rounded to the nearest half float, as a GPU's full-size R16F target stores it
-    // (ao_upsample.frag, the ssao AOV's). llvmpipe truncates there (tonemap.glsl,
-    // em_as_stored_hdr), so on llvmpipe the term a pixel is lit with and its ssao AOV can
-    // differ by one half-float step, 1/2048 of the value at most.
-    float ao = em_ao_upsample(u_occlusion, pixel, g.view_depth, g.position, g.normal);
-    return unpackHalf2x16(packHalf2x16(vec2(ao, 0.0))).x;
+    // rounded as the full-size R16F target of ao_upsample.frag stores it (half_store.glsl),
+    // so that the term a pixel is lit with is its ssao AOV's, bit for bit
+    return em_as_stored_half(em_ao_upsample(u_occlusion, pixel, g.view_depth, g.position,
+                                            g.normal));
 #else
     return texelFetch(u_occlusion, pixel, 0).r;
 #endif

@@ -6,8 +6,8 @@
 
 #include "shader_sources.h"
 
-/* the longest library list of programs.c and ao_pass.c is 9; a longer one is an error */
-#define EM_MAX_SHADER_LIBRARIES 10
+/* the longest library list of programs.c and ao_pass.c is 11; a longer one is an error */
+#define EM_MAX_SHADER_LIBRARIES 12
 
 static GLuint compile_shader(GLenum type, const char *name, const char *const *libraries,
                              em_error *err)

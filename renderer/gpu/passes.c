@@ -258,7 +258,7 @@ static bool needs_emission(const em_pipeline *p, const em_pass_inputs *in)
     return p->gpu.has_emission || in->need_gbuffer || in->params->mode == EM_MODE_VIEW;
 }
 
-static void geometry_pass(em_pipeline *p, const em_pass_inputs *in)
+static bool geometry_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     if (needs_emission(p, in))
         em_pipeline_need_emission_target(p);
@@ -274,10 +274,11 @@ static void geometry_pass(em_pipeline *p, const em_pass_inputs *in)
     em_programs_use(&p->programs, in->need_ids ? EM_PROGRAM_GEOMETRY_IDS : EM_PROGRAM_GEOMETRY);
     draw_lit_meshes(p, &p->programs.geometry_material[in->need_ids], in->assets, in->state,
                     FACES_OF_MATERIAL);
+    return true;
 }
 
 /* The benchmark's floor: a full-screen pass into the G-buffer targets. */
-static void floor_pass(em_pipeline *p, const em_pass_inputs *in)
+static bool floor_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     (void)in;
     begin_surface_pass(p, p->gbuffer_fbo, 3, ZERO);
@@ -286,13 +287,15 @@ static void floor_pass(em_pipeline *p, const em_pass_inputs *in)
     glBindVertexArray(p->empty_vertex_array);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDepthFunc(GL_LESS);
+    return true;
 }
 
 /* ... and the output target cleared, so that read-back has its usual work. */
-static void floor_output_pass(em_pipeline *p, const em_pass_inputs *in)
+static bool floor_output_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     (void)in;
     glClearNamedFramebufferfv(p->output_fbo, GL_COLOR, 0, ZERO);
+    return true;
 }
 
 /* What the GTAO passes read and write (gpu/ao_pass.h); the full-size AO targets are 0
@@ -332,7 +335,7 @@ static void back_depth_pass(em_pipeline *p, const em_pass_inputs *in)
     glDisable(GL_CULL_FACE);
 }
 
-static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
+static bool ssao_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     const em_frame_params *params = in->params;
     if (!params->ssao || !ao_half(params))
@@ -340,7 +343,7 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     if (!params->ssao) {
         glClearNamedFramebufferfv(p->ao_fbo, GL_COLOR, 0, OPEN);
         glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, OPEN);
-        return;
+        return true;
     }
     em_ao_targets targets = ao_targets(p);
     if (ao_half(params))
@@ -351,7 +354,7 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
             back_depth_pass(p, in);
         em_ao_pass_gtao(&p->ao_pass, &targets, &in->state->camera, params->ssao_radius,
                         ao_half(params));
-        return;
+        return true;
     }
     em_ao_target into = em_ao_pass_output(&p->ao_pass, &targets, ao_half(params));
     const em_programs *g = &p->programs;
@@ -367,6 +370,7 @@ static void ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     glBindTextureUnit(EM_UNIT_NORMAL, p->normal_texture);
     glBindTextureUnit(EM_UNIT_NOISE, p->noise_texture);
     em_ao_pass_draw_covered(&targets, into);
+    return true;
 }
 
 /* Whether a frame shows the blurred AO at the background: the ssao AOV and view do
@@ -379,23 +383,24 @@ static bool shows_ao_background(const em_pass_inputs *in)
 
 /* At half size the term stays at half size: the lighting pass upsamples it as it reads
  * it (lighting_ao). */
-static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
+static bool blur_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     if (ao_half(in->params)) {
+        if (!in->params->ssao_blur)
+            return false; /* the lighting pass upsamples the raw term */
         em_ao_targets targets = ao_targets(p);
-        if (in->params->ssao_blur)
-            em_ao_pass_denoise(&p->ao_pass, &targets, true, ao_gtao(in->params));
-        return;
+        em_ao_pass_denoise(&p->ao_pass, &targets, true, ao_gtao(in->params));
+        return true;
     }
     em_pipeline_need_full_ao_targets(p);
     em_ao_targets targets = ao_targets(p);
     if (!in->params->ssao_blur) {
         glClearNamedFramebufferfv(p->blur_fbo, GL_COLOR, 0, OPEN);
-        return;
+        return true;
     }
     if (ao_gtao(in->params)) {
         em_ao_pass_denoise(&p->ao_pass, &targets, false, true);
-        return;
+        return true;
     }
     glBindTextureUnit(EM_UNIT_AO, p->ao_texture);
     em_programs_need(&p->programs, EM_PROGRAM_BLUR);
@@ -403,6 +408,7 @@ static void blur_pass(em_pipeline *p, const em_pass_inputs *in)
         fullscreen_pass(p->blur_fbo, p->programs.blur, p);
     else
         covered_pass(p->blur_fbo, p->programs.blur, p, OPEN);
+    return true;
 }
 
 /* What uncovered pixels show: the background colour, or 0 in a transparent frame (so
@@ -506,8 +512,10 @@ static bool upload_light_block(em_pipeline *p, const em_frame_state *state)
     return true;
 }
 
-/* How the driver rounds a float that a shader writes to an RGBA16F target (the HDR
- * target): the lighting and flat passes round the same way where they resolve. */
+/* How the driver rounds a float that a shader writes to a half-float target (the RGBA16F
+ * HDR target, the R16F AO terms): the lighting and flat passes round the same way where
+ * they resolve, and the lighting pass the half-size AO term it upsamples
+ * (shaders/half_store.glsl). */
 enum { HDR_ROUNDING_UNKNOWN, HDR_ROUNDS_TO_NEAREST, HDR_TRUNCATES, HDR_ROUNDING_OTHER };
 
 static void set_tonemap(const em_pipeline *p, const em_tonemap_uniforms *u,
@@ -516,7 +524,7 @@ static void set_tonemap(const em_pipeline *p, const em_tonemap_uniforms *u,
     glUniform1f(u->exposure_scale, exp2f(params->exposure));
     glUniform1i(u->tonemap, (int)params->tonemap);
     glUniform1i(u->srgb, params->srgb);
-    glUniform1i(u->hdr_truncates, p->hdr_rounding == HDR_TRUNCATES);
+    glUniform1i(u->half_truncates, p->hdr_rounding == HDR_TRUNCATES);
 }
 
 static const float *resolved_background(em_pipeline *p, const em_pass_inputs *in);
@@ -606,27 +614,35 @@ static int probe_hdr_rounding(em_pipeline *p, const em_pass_inputs *in)
  * round each value as the HDR target would store it (shaders/tonemap.glsl), which an
  * unknown rounding (HDR_ROUNDING_OTHER) would not promise, so there the resolve pass
  * stays. */
+static int hdr_rounding(em_pipeline *p, const em_pass_inputs *in)
+{
+    if (p->hdr_rounding == HDR_ROUNDING_UNKNOWN)
+        p->hdr_rounding = probe_hdr_rounding(p, in);
+    return p->hdr_rounding;
+}
+
 static bool lighting_resolves(em_pipeline *p, const em_pass_inputs *in)
 {
     if (in->need_hdr || p->ssaa != 1)
         return false;
-    if (p->hdr_rounding == HDR_ROUNDING_UNKNOWN)
-        p->hdr_rounding = probe_hdr_rounding(p, in);
-    return p->hdr_rounding != HDR_ROUNDING_OTHER;
+    return hdr_rounding(p, in) != HDR_ROUNDING_OTHER;
 }
 
 /* Both passes give the same bytes; one timer slot ("lighting") for either. */
-static void lighting_pass(em_pipeline *p, const em_pass_inputs *in)
+static bool lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     p->lighting_resolved = lighting_resolves(p, in);
+    if (lighting_upsamples_ao(in->params))
+        hdr_rounding(p, in); /* the term is rounded as its R16F target would store it */
     p->lit_by = lighting_path(in->params->lighting, in->state);
     if (p->lit_by == EM_LIGHTING_FRAGMENT)
         fragment_lighting_pass(p, in);
     else
         tiled_lighting_pass(p, in);
+    return true;
 }
 
-static void forward_pass(em_pipeline *p, const em_pass_inputs *in)
+static bool forward_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     float background[4];
     hdr_background(in->params, background);
@@ -635,6 +651,7 @@ static void forward_pass(em_pipeline *p, const em_pass_inputs *in)
     em_programs_use(&p->programs, EM_PROGRAM_FORWARD);
     set_shading(&p->programs.forward_shading, in->state, in->params);
     draw_lit_meshes(p, &p->programs.forward_material, in->assets, in->state, FACES_OF_MATERIAL);
+    return true;
 }
 
 /* A [flat] instance shows the colour of its first attached light, or white. */
@@ -644,11 +661,11 @@ static const float *flat_color(const em_instance_def *instance)
     return instance->light_count > 0 ? instance->lights[0].color : white;
 }
 
-static void flat_pass(em_pipeline *p, const em_pass_inputs *in)
+static bool flat_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     const em_frame_state *state = in->state;
     if (state->flat_draw_count == 0)
-        return;
+        return false;
     int v = p->lighting_resolved; /* into the output target, as the lighting pass */
     glBindFramebuffer(GL_FRAMEBUFFER, v ? p->output_fbo : p->hdr_fbo);
     glEnable(GL_DEPTH_TEST);
@@ -665,6 +682,7 @@ static void flat_pass(em_pipeline *p, const em_pass_inputs *in)
         glUniform3fv(u->color, 1, flat_color(&in->scene->instances[item.instance]));
         draw_mesh(p, in->assets->instance_model[item.instance], item.mesh);
     }
+    return true;
 }
 
 static void set_resolve(em_pipeline *p, const em_pass_inputs *in, bool raw)
@@ -726,19 +744,20 @@ static void filter_hdr(em_pipeline *p, const em_pass_inputs *in)
 
 /* Without --ssaa the output target has the G-buffer's depth: only covered pixels (lit,
  * forward or flat) are resolved, the rest set to the resolved background. */
-static void resolve_pass(em_pipeline *p, const em_pass_inputs *in)
+static bool resolve_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     if (p->lighting_resolved)
-        return;
+        return false; /* nothing to do: its slot is timed 0 */
     filter_hdr(p, in);
     if (p->ssaa > 1) {
         resolve_into(p, in, false);
-        return;
+        return true;
     }
     const float *outside = resolved_background(p, in);
     set_resolve(p, in, false);
     glBindTextureUnit(EM_UNIT_HDR, p->hdr_texture);
     em_gl_draw_covered(p->output_fbo, p->width, p->height, p->empty_vertex_array, outside);
+    return true;
 }
 
 /* At half size the full-size AO targets are filled only for the AO AOVs: the raw term,
@@ -782,10 +801,11 @@ void em_pass_draw_aov(em_pipeline *p, em_aov aov, bool visualise, const em_frame
 }
 
 /* --mode position|normal|...: the buffer's picture is the frame. */
-static void view_pass(em_pipeline *p, const em_pass_inputs *in)
+static bool view_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     filter_hdr(p, in);
     em_pass_draw_aov(p, in->params->view_aov, true, in->state, in->params);
+    return true;
 }
 
 /* ---------------------------------------------------------------- when they run */

@@ -32,7 +32,9 @@ typedef struct {
     const char *name;
     int slot;
     bool (*runs)(const em_pass_inputs *in);
-    void (*run)(struct em_pipeline *p, const em_pass_inputs *in);
+    /* false where it found nothing to draw (no markers; the resolve of a frame the
+     * lighting pass resolved): a slot none of whose passes drew is timed 0 */
+    bool (*run)(struct em_pipeline *p, const em_pass_inputs *in);
 } em_pass;
 
 /* The table, in frame order; entries sharing a slot are next to each other. */

@@ -258,12 +258,15 @@ void em_pipeline_render(em_pipeline *p, const em_pass_inputs *in, em_timer *time
     p->lit_by = EM_LIGHTING_AUTO; /* set by the lighting pass, where it runs */
     p->lighting_resolved = false;
     em_gbuffer_upload_camera(p->camera_buffer, &in->state->camera, p->width, p->height);
+    bool drew = false; /* in the current slot */
     for (int i = 0; i < count; i++) {
         if (passes[i].runs(in))
-            passes[i].run(p, in);
+            drew = passes[i].run(p, in) || drew;
         /* a slot ends with the last of its passes; skipped ones keep the rows aligned */
-        if (i + 1 == count || passes[i + 1].slot != passes[i].slot)
-            em_timer_mark(timer, passes[i].slot);
+        if (i + 1 == count || passes[i + 1].slot != passes[i].slot) {
+            em_timer_mark(timer, passes[i].slot, drew);
+            drew = false;
+        }
     }
 }
 

@@ -19,8 +19,8 @@ static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
  * storage buffer, untiled or (TILES) reading the masks, (HALF_AO) upsampling the
  * half-size AO term, and (RESOLVES) tone-mapping into the output target (programs.h). */
 #define TILES "#define EM_LIGHT_TILES\n"
-#define HALF_AO "#define EM_AO_HALF\n"
-#define RESOLVES "#define EM_LIGHTING_RESOLVES\n", "tonemap.glsl"
+#define HALF_AO "#define EM_AO_HALF\n", "half_store.glsl"
+#define RESOLVES "#define EM_LIGHTING_RESOLVES\n", "half_store.glsl", "tonemap.glsl"
 #define BLOCK "shading.glsl", "light_block.glsl", "gbuffer.glsl", "ao_term.glsl"
 #define BUFFER "shading.glsl", "light_buffer.glsl", "gbuffer.glsl", "ao_term.glsl"
 #define MASKS "tile_lights.glsl", NULL
@@ -41,7 +41,7 @@ static const char *const TILED_BUFFER_LIBRARIES[][VARIANT_LIST] =
     VARIANT_LISTS(TILES, BUFFER, MASKS);
 static const char *const BLOCK_LIBRARIES[][VARIANT_LIST] = VARIANT_LISTS(BLOCK, NULL);
 static const char *const FLAT_RESOLVES_LIBRARIES[] = {RESOLVES, NULL};
-static const char *const RESOLVE_LIBRARIES[] = {"tonemap.glsl", NULL};
+static const char *const RESOLVE_LIBRARIES[] = {"half_store.glsl", "tonemap.glsl", NULL};
 static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl",
                                                 "light_buffer.glsl", NULL};
 
@@ -110,7 +110,7 @@ static void tonemap_uniforms(GLuint program, em_tonemap_uniforms *u)
     u->exposure_scale = uniform(program, "u_exposure_scale");
     u->tonemap = uniform(program, "u_tonemap");
     u->srgb = uniform(program, "u_srgb");
-    u->hdr_truncates = uniform(program, "u_hdr_truncates");
+    u->half_truncates = uniform(program, "u_half_truncates");
 }
 
 static void locate_geometry(void *owner, GLuint program)

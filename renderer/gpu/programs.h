@@ -32,7 +32,8 @@ typedef struct {
  * lighting and flat variants that write the output target themselves (-1 elsewhere:
  * setting them is then ignored). */
 typedef struct {
-    GLint exposure_scale, tonemap, srgb, hdr_truncates;
+    GLint exposure_scale, tonemap, srgb;
+    GLint half_truncates; /* half_store.glsl: resolving, and the half-size AO term */
 } em_tonemap_uniforms;
 
 /* The uniforms of a lighting program (shaders/lighting.frag.glsl); tile_columns is -1 in

@@ -48,6 +48,7 @@ void em_timer_begin_frame(em_timer *timer, long frame, double time)
     timer->written[timer->current_slot] = false;
     em_frame_timing *row = &timer->pending[timer->current_slot];
     memset(row, 0, sizeof *row);
+    memset(timer->idle[timer->current_slot], 0, sizeof timer->idle[timer->current_slot]);
     row->frame = frame;
     row->time = time;
     if (timer->sync)
@@ -58,17 +59,19 @@ void em_timer_begin_frame(em_timer *timer, long frame, double time)
         glQueryCounter(timer->queries[timer->current_slot][0], GL_TIMESTAMP);
 }
 
-void em_timer_mark(em_timer *timer, int gpu_slot)
+void em_timer_mark(em_timer *timer, int gpu_slot, bool drew)
 {
     if (!timer || !timer->enabled)
         return;
+    timer->idle[timer->current_slot][gpu_slot] = !drew;
     if (!timer->sync) {
         glQueryCounter(timer->queries[timer->current_slot][gpu_slot + 1], GL_TIMESTAMP);
         return;
     }
     glFinish();
     double now = em_wall_seconds();
-    timer->pending[timer->current_slot].pass_ms[gpu_slot] += (now - timer->mark_seconds) * 1e3;
+    if (drew)
+        timer->pending[timer->current_slot].pass_ms[gpu_slot] += (now - timer->mark_seconds) * 1e3;
     timer->mark_seconds = now;
 }
 
@@ -87,7 +90,8 @@ static void read_gpu_times(em_timer *timer, int slot)
     for (int i = 0; i <= count; i++)
         glGetQueryObjectui64v(timer->queries[slot][i], GL_QUERY_RESULT, &stamps[i]);
     for (int p = 0; p < count; p++)
-        timer->pending[slot].pass_ms[p] = (double)(stamps[p + 1] - stamps[p]) * 1e-6;
+        timer->pending[slot].pass_ms[p] =
+            timer->idle[slot][p] ? 0.0 : (double)(stamps[p + 1] - stamps[p]) * 1e-6;
 }
 
 static int log_slot(em_timer *timer, int slot, em_timing_log *log, em_error *err)

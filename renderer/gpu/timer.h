@@ -28,6 +28,7 @@ typedef struct {
     double origin;  /* wall clock when the render began */
     em_timing_columns columns;
     GLuint queries[EM_TIMER_SLOTS][EM_MAX_GPU_SLOTS + 1];
+    bool idle[EM_TIMER_SLOTS][EM_MAX_GPU_SLOTS]; /* a slot in which nothing drew: 0 ms */
     em_frame_timing pending[EM_TIMER_SLOTS];
     bool written[EM_TIMER_SLOTS]; /* its files are written (or there are none) */
     long frames_begun; /* frames whose GPU passes were recorded */
@@ -44,10 +45,11 @@ void em_timer_destroy(em_timer *timer);
 
 /* Frame boundaries (a NULL or disabled timer ignores them): begin before the first GPU
  * pass of a frame; mark after each pass with its GPU slot, in slot order (a slot marked
- * twice, by two passes sharing it, ends at the second mark); after the GPU passes, the
+ * twice, by two passes sharing it, ends at the second mark), and whether it drew (a slot
+ * that did not is timed 0, not the time between two marks); after the GPU passes, the
  * frame's CPU work is added with em_timer_add_cpu. */
 void em_timer_begin_frame(em_timer *timer, long frame, double time);
-void em_timer_mark(em_timer *timer, int gpu_slot);
+void em_timer_mark(em_timer *timer, int gpu_slot, bool drew);
 void em_timer_add_cpu(em_timer *timer, em_cpu_stage stage, double seconds);
 
 /* The row index the frame being rendered will get. */

@@ -339,8 +339,9 @@ int ao_gbuffer_read(const char *exr_path, ao_gbuffer *g)
     g->ao = malloc(n * sizeof(float));
     g->ao_raw = malloc(n * sizeof(float));
     g->covered = malloc(n * sizeof(bool));
+    g->lit = malloc(n * sizeof(float));
     static const char *const axes[3] = {"X", "Y", "Z"};
-    bool ok = g->position && g->normal && g->depth && g->ao && g->ao_raw && g->covered;
+    bool ok = g->position && g->normal && g->depth && g->ao && g->ao_raw && g->covered && g->lit;
     for (int a = 0; ok && a < 3; a++) {
         char name[8];
         snprintf(name, sizeof name, "P.%s", axes[a]);
@@ -350,10 +351,11 @@ int ao_gbuffer_read(const char *exr_path, ao_gbuffer *g)
     }
     ok = ok && copy_channel(&image, "Z", 1, 0, g->depth) &&
          copy_channel(&image, "AO.Y", 1, 0, g->ao) &&
-         copy_channel(&image, "AO_raw.Y", 1, 0, g->ao_raw);
+         copy_channel(&image, "AO_raw.Y", 1, 0, g->ao_raw) &&
+         copy_channel(&image, "R", 1, 0, g->lit);
     em_image_free(&image);
     if (!ok) {
-        fprintf(stderr, "ao_reference: %s lacks P, N, Z, AO or AO_raw\n", exr_path);
+        fprintf(stderr, "ao_reference: %s lacks P, N, Z, AO, AO_raw or R\n", exr_path);
         ao_gbuffer_free(g);
         return -1;
     }
@@ -376,6 +378,7 @@ void ao_gbuffer_free(ao_gbuffer *g)
     free(g->covered);
     free(g->ao);
     free(g->ao_raw);
+    free(g->lit);
     memset(g, 0, sizeof *g);
 }
 

@@ -46,9 +46,10 @@ typedef struct {
     float *depth;             /* view distance along -z */
     bool *covered;
     float *ao, *ao_raw;
+    float *lit; /* the beauty image's red (linear HDR) */
 } ao_gbuffer;
 
-/* Reads P, N, Z, AO and AO_raw of an EXR file written with --exr-float
+/* Reads P, N, Z, AO, AO_raw and R of an EXR file written with --exr-float
  * --aov position,normal,depth,ssao,ssao-raw. 0 or -1 (message printed). */
 int ao_gbuffer_read(const char *exr_path, ao_gbuffer *g);
 void ao_gbuffer_free(ao_gbuffer *g);

@@ -25,10 +25,11 @@ like "$tmp/log/t.csv" "^5,.*,$meshes,0,$triangles,$lights,[1-9][0-9]*\$" \
 
 # The resolve pass runs only where the HDR image is kept: PNG frames are tone-mapped by
 # the lighting pass itself (man emerald(1), RENDERING, Resolve), EXR and --ssaa frames
-# by the resolve pass
+# by the resolve pass. A slot in which nothing drew is 0 exactly, not the time between
+# two timestamps (which a loaded machine can stretch past any threshold).
 resolve_column() { # the resolve_ms values of a CSV's frame rows, one line
     awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "resolve_ms") c = i }
-             NR > 1 { printf "%s ", ($c > 0.0005) ? "ran" : "0" }' "$1"
+             NR > 1 { printf "%s ", ($c + 0 > 0) ? "ran" : "0" }' "$1"
 }
 "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 -o "$tmp/r/f_#.png" --timings "$tmp/r-png.csv" &&
     "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 -o "$tmp/r/f_#.exr" --timings "$tmp/r-exr.csv" &&

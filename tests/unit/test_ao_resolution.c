@@ -5,7 +5,10 @@
  *  - no halo: pixels beside a nearer silhouette (tests/ao's definition) keep full's value,
  *    mean abs difference <= HALO_BOUND, since the upsample takes no texel off the pixel's
  *    own surface;
- *  - an open flat floor (nothing on it) stays 1 at half: no darkening from the upsample.
+ *  - an open flat floor (nothing on it) stays 1 at half: no darkening from the upsample;
+ *  - at half the term a pixel is lit with (the lighting pass upsamples it itself) is the
+ *    ssao AOV's (a full-size target's) bit for bit: on tests/ao/white.txt, white and lit
+ *    by ambient 1 alone, a covered pixel's red is its term.
  * No ray tracing: full resolution is the answer here; test_ao and make ao-check measure
  * both against the ray-traced reference. */
 #include <math.h>
@@ -133,6 +136,32 @@ static void open_floor_stays_open(const char *method, const char *folder)
     ao_gbuffer_free(&half);
 }
 
+/* Covered pixels whose lit red differs from the ssao AOV, and those below open. */
+static int lit_off_the_aov(const ao_gbuffer *g, int *occluded)
+{
+    int differing = 0;
+    *occluded = 0;
+    for (int i = 0; i < g->width * g->height; i++)
+        if (g->covered[i]) {
+            differing += g->lit[i] != g->ao[i];
+            *occluded += g->ao[i] < OPEN_ABOVE;
+        }
+    return differing;
+}
+
+static void lit_term_is_the_aov(const char *method, const char *folder)
+{
+    static const ao_case white = {"white box", "tests/ao/white.txt", 0, 0.5f};
+    ao_gbuffer half;
+    int occluded = 0, differing = -1;
+    if (ao_case_render_at(&white, method, "half", WIDTH, HEIGHT, folder, &half) == 0)
+        differing = lit_off_the_aov(&half, &occluded);
+    TAP_OK(differing == 0 && occluded > 500,
+           "white box, %s at half: the term each pixel is lit with is the ssao AOV's, bit for "
+           "bit (%d pixels differ; %d below %g)", method, differing, occluded, OPEN_ABOVE);
+    ao_gbuffer_free(&half);
+}
+
 int main(void)
 {
     char *folder = make_temp_folder();
@@ -145,6 +174,7 @@ int main(void)
             if (strcmp(AO_CASES[c].name, "figure (wuson)") != 0) /* the slowest to load */
                 half_near_full(&AO_CASES[c], methods[m], folder);
         open_floor_stays_open(methods[m], folder);
+        lit_term_is_the_aov(methods[m], folder);
     }
     remove_temp_folder(folder);
     return tap_done();
