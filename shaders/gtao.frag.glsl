@@ -99,6 +99,31 @@ float back_face_depth(ivec2 texel_at, vec2 depth_back, float ray_length)
 #endif
 }
 
+// What the samples (and the pixel itself) read of texel q: its view depth (0:
+// background) and, at half size, the back the coverage pass guessed there and its
+// octahedral normal as the G-buffer stores it, all in one fetch of the coverage pass's
+// texel (ao_coverage.frag), near the other samples' in memory. At full size the
+// G-buffer's view depth alone: texel_normal fetches the normal where a sample gets that
+// far.
+vec4 geometry_texel(ivec2 q)
+{
+#ifdef GTAO_HALF
+    return texelFetch(u_low_geometry, q, 0);
+#else
+    return vec4(em_gbuffer_view_depth(q), 0.0, 0.0, 0.0);
+#endif
+}
+
+// The unit normal of G-buffer texel texel_at, whose geometry_texel is texel.
+vec3 texel_normal(ivec2 texel_at, vec4 texel)
+{
+#ifdef GTAO_HALF
+    return em_gbuffer_decode_normal(texel.ba);
+#else
+    return em_gbuffer_normal(texel_at);
+#endif
+}
+
 // What every sample of a pixel needs.
 struct Pixel {
     vec3 centre_ray;  // camera ray through the pixel, forward component 1
@@ -165,21 +190,14 @@ bool is_span(vec2 b)
 vec2 sample_blocks(vec2 at, vec3 ray, float facing, Pixel px, float low)
 {
 #ifdef GTAO_HALF
-    ivec2 low_at = ivec2(floor(at * 0.5)), texel_at = low_at * 2;
-    if (any(lessThan(low_at, ivec2(0))) ||
-        any(greaterThanEqual(low_at, textureSize(u_low_geometry, 0))))
-        return BLOCKS_NOTHING;
-    vec4 low_texel = texelFetch(u_low_geometry, low_at, 0);
-    vec2 depth_back = low_texel.rg;
-    float texel_depth = depth_back.x;
+    ivec2 q = ivec2(floor(at * 0.5)), texel_at = q * 2, bounds = textureSize(u_low_geometry, 0);
 #else
-    ivec2 texel_at = ivec2(floor(at));
-    vec2 depth_back = vec2(0.0);
-    vec4 low_texel = vec4(0.0);
-    if (any(lessThan(texel_at, ivec2(0))) || any(greaterThanEqual(texel_at, ivec2(em_gbuffer_size()))))
-        return BLOCKS_NOTHING;
-    float texel_depth = em_gbuffer_view_depth(texel_at);
+    ivec2 q = ivec2(floor(at)), texel_at = q, bounds = ivec2(em_gbuffer_size());
 #endif
+    if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, bounds)))
+        return BLOCKS_NOTHING;
+    vec4 texel = geometry_texel(q);
+    float texel_depth = texel.x;
     if (texel_depth == 0.0)
         return BLOCKS_NOTHING;
     // (texel - camera).n
@@ -202,17 +220,12 @@ vec2 sample_blocks(vec2 at, vec3 ray, float facing, Pixel px, float low)
     float half_chord = sqrt(max(b * b - c, 0.0)); // of the ray's path through the radius
     float entry = -b - half_chord;
     float ray_length = length(ray);
-    float back = back_face_depth(texel_at, depth_back, ray_length);
+    float back = back_face_depth(texel_at, texel.xy, ray_length);
     bool measured = back > texel_depth;
     float thickness = measured ? (back - texel_depth) * ray_length : GTAO_THICKNESS * u_radius;
     if (b >= 0.0 || b * b < c || entry > thickness)
         return BLOCKS_NOTHING;
-#ifdef GTAO_HALF
-    vec3 texel_normal = em_gbuffer_decode_normal(low_texel.ba);
-#else
-    vec3 texel_normal = em_gbuffer_normal(texel_at);
-#endif
-    bool faces_away = dot(texel_normal, delta) > 0.0;
+    bool faces_away = dot(texel_normal(texel_at, texel), delta) > 0.0;
     // Far in front, only a surface that faces the pixel hides an underside near it (an
     // overhang), or one whose back faces reach back to about the pixel's depth; any
     // other facing away is the front of something standing between the pixel and the
@@ -274,24 +287,15 @@ void main()
     // pass's own pixels, so that the denoise's taps cover it once at either size.
     ivec2 own = ivec2(gl_FragCoord.xy), pixel = own * u_scale;
     vec2 centre = vec2(pixel) + 0.5;
-#ifdef GTAO_HALF
-    // the pixel's own depth and normal from its texel there too, near the samples'
-    vec4 own_texel = texelFetch(u_low_geometry, own, 0);
-    float view_depth = own_texel.r;
-#else
-    float view_depth = em_gbuffer_view_depth(pixel);
-#endif
+    vec4 own_texel = geometry_texel(own); // at full size own is pixel
+    float view_depth = own_texel.x;
     if (view_depth == 0.0) {
         out_occlusion = vec2(1.0, 0.0);
         return;
     }
     vec3 centre_ray = em_gbuffer_ray(pixel);
     vec3 p_offset = centre_ray * view_depth;
-#ifdef GTAO_HALF
-    vec3 normal = em_gbuffer_decode_normal(own_texel.ba);
-#else
-    vec3 normal = em_gbuffer_normal(pixel);
-#endif
+    vec3 normal = texel_normal(pixel, own_texel);
     vec3 v = normalize(-p_offset);
     Pixel px = Pixel(centre_ray, view_depth, p_offset, normal, em_gbuffer_normal_ndc(normal),
                      dot(normal, p_offset), v);

@@ -607,13 +607,8 @@ static int probe_hdr_rounding(em_pipeline *p, const em_pass_inputs *in)
     return stored[0] == 1.0f + 1.0f / 1024.0f ? HDR_ROUNDS_TO_NEAREST : HDR_ROUNDING_OTHER;
 }
 
-/* Where nothing reads the frame's HDR image (PNG frames: no EXR beauty, no API caller)
- * and the output is its size (no --ssaa), the lighting and flat passes tone-map into the
- * output target themselves and the resolve pass is skipped: the demo at 1280x720,
- * lighting, flat and resolve 60.9 -> 57.3 ms (bench/README.md). The same bytes: they
- * round each value as the HDR target would store it (shaders/tonemap.glsl), which an
- * unknown rounding (HDR_ROUNDING_OTHER) would not promise, so there the resolve pass
- * stays. */
+/* The driver's rounding into half-float targets, probed by the first frame that needs it
+ * (one that resolves in the lighting pass, or upsamples the half-size AO term there). */
 static int hdr_rounding(em_pipeline *p, const em_pass_inputs *in)
 {
     if (p->hdr_rounding == HDR_ROUNDING_UNKNOWN)
@@ -621,6 +616,13 @@ static int hdr_rounding(em_pipeline *p, const em_pass_inputs *in)
     return p->hdr_rounding;
 }
 
+/* Where nothing reads the frame's HDR image (PNG frames: no EXR beauty, no API caller)
+ * and the output is its size (no --ssaa), the lighting and flat passes tone-map into the
+ * output target themselves and the resolve pass is skipped: the demo at 1280x720,
+ * lighting, flat and resolve 60.9 -> 57.3 ms (bench/README.md). The same bytes: they
+ * round each value as the HDR target would store it (shaders/half_store.glsl), which an
+ * unknown rounding (HDR_ROUNDING_OTHER) would not promise, so there the resolve pass
+ * stays. */
 static bool lighting_resolves(em_pipeline *p, const em_pass_inputs *in)
 {
     if (in->need_hdr || p->ssaa != 1)

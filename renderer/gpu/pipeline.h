@@ -107,7 +107,8 @@ typedef struct em_pipeline {
     em_lighting lit_by; /* the last frame's lighting pass; AUTO where none ran (forward, floor) */
     bool lighting_resolved; /* the last frame's lighting pass wrote the output target (passes.c,
                              * lighting_resolves): its HDR target holds nothing of it */
-    int hdr_rounding;       /* how the driver stores floats in RGBA16F (passes.c); 0: not probed */
+    int hdr_rounding;       /* how the driver stores floats in half-float targets (passes.c);
+                             * 0: not probed */
     GLuint empty_vertex_array;        /* full-screen passes take no attributes */
     em_draw_chunks chunks;            /* mesh draws flushed in bounded chunks */
     em_resolved_background resolved_background;

@@ -29,8 +29,9 @@ typedef struct {
 } em_shading_uniforms;
 
 /* Tone mapping uniforms (shaders/tonemap.glsl): the resolve program's, and those of the
- * lighting and flat variants that write the output target themselves (-1 elsewhere:
- * setting them is then ignored). */
+ * lighting and flat variants that write the output target themselves; half_truncates
+ * also in the lighting variants that upsample the half-size AO term. -1 where a program
+ * has none: setting it is then ignored. */
 typedef struct {
     GLint exposure_scale, tonemap, srgb;
     GLint half_truncates; /* half_store.glsl: resolving, and the half-size AO term */

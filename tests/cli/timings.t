@@ -27,8 +27,8 @@ like "$tmp/log/t.csv" "^5,.*,$meshes,0,$triangles,$lights,[1-9][0-9]*\$" \
 # the lighting pass itself (man emerald(1), RENDERING, Resolve), EXR and --ssaa frames
 # by the resolve pass. A slot in which nothing drew is 0 exactly, not the time between
 # two timestamps (which a loaded machine can stretch past any threshold).
-resolve_column() { # the resolve_ms values of a CSV's frame rows, one line
-    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "resolve_ms") c = i }
+drew_column() { # CSV NAME: "ran" or "0" for NAME_ms of each frame row, one line
+    awk -F, -v name="$2_ms" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) c = i }
              NR > 1 { printf "%s ", ($c + 0 > 0) ? "ran" : "0" }' "$1"
 }
 "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 -o "$tmp/r/f_#.png" --timings "$tmp/r-png.csv" &&
@@ -36,9 +36,26 @@ resolve_column() { # the resolve_ms values of a CSV's frame rows, one line
     "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 --ssaa 2 -o "$tmp/r/s_#.png" \
         --timings "$tmp/r-ssaa.csv"
 ok $? "PNG, EXR and --ssaa frames with --timings"
-is "$(resolve_column "$tmp/r-png.csv")" "0 0 0 " "PNG frames: resolve_ms 0 (the lighting pass resolves)"
-is "$(resolve_column "$tmp/r-exr.csv")" "ran ran ran " "EXR frames: the resolve pass runs"
-is "$(resolve_column "$tmp/r-ssaa.csv")" "ran ran ran " "--ssaa frames: the resolve pass runs"
+is "$(drew_column "$tmp/r-png.csv" resolve)" "0 0 0 " "PNG frames: resolve_ms 0 (the lighting pass resolves)"
+is "$(drew_column "$tmp/r-exr.csv" resolve)" "ran ran ran " "EXR frames: the resolve pass runs"
+is "$(drew_column "$tmp/r-ssaa.csv" resolve)" "ran ran ran " "--ssaa frames: the resolve pass runs"
+# ... and the other passes with nothing to draw: the markers of a scene without any (on
+# either clock), the denoise at half size with --ssao-blur off
+write_quad_scene "$tmp/quad"
+"$EMERALD" render "$tmp/quad/scene.txt" -q -s 64x36 -f 0-2 -o "$tmp/r/q_#.png" \
+        --timings "$tmp/r-quad.csv" &&
+    "$EMERALD" render "$tmp/quad/scene.txt" -q -s 64x36 -f 0-2 -o "$tmp/r/q_#.png" \
+        --timings-sync --timings "$tmp/r-quad-sync.csv" &&
+    "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 --ssao-resolution half -o "$tmp/r/h_#.png" \
+        --timings "$tmp/r-half.csv" &&
+    "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 --ssao-resolution half --ssao-blur off \
+        -o "$tmp/r/h_#.png" --timings "$tmp/r-half-raw.csv"
+ok $? "a scene without markers, and half-size AO with and without the denoise, with --timings"
+is "$(drew_column "$tmp/r-png.csv" flat)" "ran ran ran " "the demo's markers: flat_ms"
+is "$(drew_column "$tmp/r-quad.csv" flat)" "0 0 0 " "no markers: flat_ms 0"
+is "$(drew_column "$tmp/r-quad-sync.csv" flat)" "0 0 0 " "no markers, --timings-sync: flat_ms 0"
+is "$(drew_column "$tmp/r-half.csv" blur)" "ran ran ran " "half-size AO: the denoise is blur_ms"
+is "$(drew_column "$tmp/r-half-raw.csv" blur)" "0 0 0 " "half-size AO, --ssao-blur off: blur_ms 0"
 
 is_exit 0 "--timings FILE.jsonl --timings-sync --trace" \
     -- "$EMERALD" render "$DEMO" -q -s 64x36 -f 0-2 -o "$tmp/b/f_#.png" --timings "$tmp/t.jsonl" \
