@@ -6,12 +6,23 @@ in vec3 v_tangent;
 in float v_handedness;
 in vec2 v_uv;
 
+// Which maps the material has and what cuts it away are not uniforms: each program is
+// built once per set of them (EM_MATERIAL_MAPS, EM_MAP_* bits; gpu/programs.c). llvmpipe
+// runs both sides of a branch on a uniform and samples in both, so each map a material
+// lacks cost every pixel its fetch (the demo's geometry pass 23.9 -> 13.6 ms, sponza.txt's
+// 156 -> 139); here the compiler drops them.
+const bool em_has_diffuse_map = (EM_MATERIAL_MAPS & EM_MAP_DIFFUSE) != 0;
+const bool em_has_specular_map = (EM_MATERIAL_MAPS & EM_MAP_SPECULAR) != 0;
+const bool em_has_normal_map = (EM_MATERIAL_MAPS & EM_MAP_NORMAL) != 0;
+const bool em_has_emissive_map = (EM_MATERIAL_MAPS & EM_MAP_EMISSIVE) != 0;
+const bool em_has_occlusion_map = (EM_MATERIAL_MAPS & EM_MAP_OCCLUSION) != 0;
+const bool em_has_metallic_roughness_map = (EM_MATERIAL_MAPS & EM_MAP_METALLIC_ROUGHNESS) != 0;
+const bool em_alpha_from_opacity_map = (EM_MATERIAL_MAPS & EM_MAP_OPACITY) != 0;
+const bool em_alpha_from_base_color = (EM_MATERIAL_MAPS & EM_MAP_BASE_ALPHA) != 0;
+
 uniform sampler2D u_diffuse_map;
 uniform sampler2D u_specular_map;
 uniform sampler2D u_normal_map;
-uniform bool u_has_diffuse_map;
-uniform bool u_has_specular_map;
-uniform bool u_has_normal_map;
 uniform vec3 u_diffuse_color;
 uniform float u_shininess;
 
@@ -22,14 +33,10 @@ uniform sampler2D u_metallic_roughness_map;
 uniform sampler2D u_opacity_map;
 uniform float u_specular_intensity; // Ks
 uniform bool u_tint_diffuse_map;    // glTF: base colour factor times the texture
-uniform bool u_has_emissive_map;
 uniform vec3 u_emissive_color;
-uniform bool u_has_occlusion_map;
 uniform bool u_metallic_roughness;
-uniform bool u_has_metallic_roughness_map;
 uniform float u_metallic;
 uniform float u_roughness;
-uniform int u_alpha_source;         // 0 none, 1 opacity map (map_d), 2 base colour alpha
 uniform bool u_opacity_has_alpha;   // the opacity map's alpha cuts, else its red
 uniform float u_opacity;            // base colour alpha factor
 uniform float u_alpha_cutoff;
@@ -47,7 +54,7 @@ struct Surface {
 // Interpolated tangents can cancel out; never let that become a NaN normal.
 vec3 em_mapped_normal(vec3 normal)
 {
-    if (!u_has_normal_map)
+    if (!em_has_normal_map)
         return normal;
     vec3 tangent = v_tangent - dot(v_tangent, normal) * normal; // Gram-Schmidt
     if (dot(tangent, tangent) < 1e-12)
@@ -67,13 +74,14 @@ vec3 em_mapped_normal(vec3 normal)
 void em_alpha_test(vec4 diffuse)
 {
     float alpha = 1.0;
-    if (u_alpha_source == 1) {
+    if (em_alpha_from_opacity_map) {
         vec4 texel = texture(u_opacity_map, v_uv);
         alpha = u_opacity_has_alpha ? texel.a : texel.r;
-    } else if (u_alpha_source == 2) {
+    } else if (em_alpha_from_base_color) {
         alpha = diffuse.a * u_opacity;
     }
-    if (u_alpha_source != 0 && alpha < u_alpha_cutoff)
+    // a program without an alpha test has no discard: llvmpipe then writes depth early
+    if ((em_alpha_from_opacity_map || em_alpha_from_base_color) && alpha < u_alpha_cutoff)
         discard;
 }
 
@@ -83,7 +91,7 @@ void em_alpha_test(vec4 diffuse)
 void em_metallic_roughness(vec3 base, inout float specular, inout float shininess)
 {
     float metallic = u_metallic, roughness = u_roughness;
-    if (u_has_metallic_roughness_map) {
+    if (em_has_metallic_roughness_map) {
         vec4 texel = texture(u_metallic_roughness_map, v_uv);
         roughness *= texel.g;
         metallic *= texel.b;
@@ -97,23 +105,23 @@ void em_metallic_roughness(vec3 base, inout float specular, inout float shinines
 Surface em_surface()
 {
     vec3 normal = dot(v_normal, v_normal) > 1e-12 ? normalize(v_normal) : vec3(0.0, 1.0, 0.0);
-    vec4 diffuse = u_has_diffuse_map ? texture(u_diffuse_map, v_uv) : vec4(u_diffuse_color, 1.0);
-    if (u_has_diffuse_map && u_tint_diffuse_map)
+    vec4 diffuse = em_has_diffuse_map ? texture(u_diffuse_map, v_uv) : vec4(u_diffuse_color, 1.0);
+    if (em_has_diffuse_map && u_tint_diffuse_map)
         diffuse.rgb *= u_diffuse_color;
     em_alpha_test(diffuse);
     // The original's rule: specular intensity is the specular map's red channel, or the
     // diffuse colour's (as stored, i.e. sRGB-encoded) red channel when there is none;
     // scaled by the file's Ks, which the original ignored.
     float specular = u_specular_intensity *
-                     (u_has_specular_map ? texture(u_specular_map, v_uv).r
+                     (em_has_specular_map ? texture(u_specular_map, v_uv).r
                                          : em_linear_to_srgb(diffuse.r));
     float shininess = u_shininess;
     if (u_metallic_roughness)
         em_metallic_roughness(diffuse.rgb, specular, shininess);
     vec3 emission = u_emissive_color;
-    if (u_has_emissive_map)
+    if (em_has_emissive_map)
         emission *= texture(u_emissive_map, v_uv).rgb;
-    float occlusion = u_has_occlusion_map ? texture(u_occlusion_map, v_uv).r : 1.0;
+    float occlusion = em_has_occlusion_map ? texture(u_occlusion_map, v_uv).r : 1.0;
     return Surface(v_world_position, em_mapped_normal(normal), diffuse.rgb, specular,
                    shininess, emission, occlusion);
 }

@@ -17,14 +17,10 @@ static void set_file_material(const em_pipeline *p, const em_material_uniforms *
     const em_gpu_scene *gpu = &p->gpu;
     glUniform1f(u->specular_intensity, m->specular_intensity);
     glUniform1i(u->tint_diffuse_map, m->tint_diffuse_map);
-    glUniform1i(u->has_emissive_map, m->emissive_image != EM_NO_IMAGE);
     glUniform3fv(u->emissive_color, 1, m->emissive_color);
-    glUniform1i(u->has_occlusion_map, m->occlusion_image != EM_NO_IMAGE);
     glUniform1i(u->metallic_roughness, m->metallic_roughness);
-    glUniform1i(u->has_metallic_roughness_map, m->metallic_roughness_image != EM_NO_IMAGE);
     glUniform1f(u->metallic, m->metallic);
     glUniform1f(u->roughness, m->roughness);
-    glUniform1i(u->alpha_source, (int)m->alpha_source);
     glUniform1f(u->opacity, m->opacity);
     glUniform1f(u->alpha_cutoff, m->alpha_cutoff);
     if (m->emissive_image != EM_NO_IMAGE)
@@ -50,9 +46,6 @@ static const em_material *material_of(const em_model *model, int material_index,
 static void set_material(const em_pipeline *p, const em_material_uniforms *u,
                          const em_material *m)
 {
-    glUniform1i(u->has_diffuse_map, m->diffuse_image != EM_NO_IMAGE);
-    glUniform1i(u->has_specular_map, m->specular_image != EM_NO_IMAGE);
-    glUniform1i(u->has_normal_map, m->normal_image != EM_NO_IMAGE);
     glUniform3fv(u->diffuse_color, 1, m->diffuse_color);
     glUniform1f(u->shininess, m->shininess);
     if (m->diffuse_image != EM_NO_IMAGE)
@@ -108,21 +101,47 @@ static void cull_back_faces(int *culling, bool cull)
     *culling = cull;
 }
 
-/* Draws every visible lit mesh with the bound program (geometry, forward or back faces). */
-static void draw_lit_meshes(em_pipeline *p, const em_material_uniforms *u,
-                            const em_assets *assets, const em_frame_state *state,
+static void set_shading(const em_shading_uniforms *u, const em_frame_state *state,
+                        const em_frame_params *params);
+
+/* Binds a mesh program's variant with what stays the same over the pass's meshes. */
+static void use_mesh_variant(const em_pipeline *p, const em_mesh_variant *variant,
+                             em_mesh_program kind, const em_pass_inputs *in)
+{
+    const em_material_uniforms *u = &variant->material;
+    glUseProgram(variant->program);
+    glUniformMatrix4fv(u->view_projection, 1, GL_FALSE,
+                       (const float *)in->state->camera.view_projection);
+    glUniformMatrix4fv(u->next_view_projection, 1, GL_FALSE,
+                       (const float *)in->state->next_view_projection);
+    glUniform2f(u->frame_size, (float)p->out_width, (float)p->out_height); /* file pixels */
+    if (kind == EM_MESH_FORWARD)
+        set_shading(&variant->shading, in->state, in->params);
+}
+
+/* Draws every visible lit mesh with `kind`'s program, in the variant of each mesh's
+ * material (nearest first, so the variants alternate as the meshes do). */
+static void draw_lit_meshes(em_pipeline *p, em_mesh_program kind, const em_pass_inputs *in,
                             face_rule faces)
 {
+    const em_assets *assets = in->assets;
+    const em_frame_state *state = in->state;
     const em_material default_material = em_material_default();
+    const em_mesh_variant *bound = NULL;
     int culling = -1;
-    glUniformMatrix4fv(u->view_projection, 1, GL_FALSE, (const float *)state->camera.view_projection);
-    glUniformMatrix4fv(u->next_view_projection, 1, GL_FALSE,
-                       (const float *)state->next_view_projection);
-    glUniform2f(u->frame_size, (float)p->out_width, (float)p->out_height); /* file pixels */
     for (int d = 0; d < state->lit_draw_count; d++) {
         em_draw_item item = state->lit_draws[d];
         int model_index = assets->instance_model[item.instance];
         const em_model *model = &assets->models[model_index];
+        const em_material *material =
+            material_of(model, model->meshes[item.mesh].material, &default_material);
+        const em_mesh_variant *variant = em_programs_mesh(&p->programs, kind, material);
+        if (!variant->program)
+            continue; /* its build failed: the frame fails (programs->book) */
+        if (variant != bound)
+            use_mesh_variant(p, variant, kind, in);
+        bound = variant;
+        const em_material_uniforms *u = &variant->material;
         mat4 model_matrix, normal4;
         mat3 normal_matrix;
         glm_mat4_copy(state->instance_matrices[item.instance], model_matrix);
@@ -136,8 +155,6 @@ static void draw_lit_meshes(em_pipeline *p, const em_material_uniforms *u,
         glUniform3ui(u->ids, (unsigned)item.instance + 1,
                      em_id_mesh(&state->ids, assets, item.instance, item.mesh),
                      em_id_material(&state->ids, assets, item.instance, item.mesh));
-        const em_material *material =
-            material_of(model, model->meshes[item.mesh].material, &default_material);
         set_material(p, u, material);
         if (faces == FACES_OF_MATERIAL)
             cull_back_faces(&culling, !material->double_sided);
@@ -271,8 +288,7 @@ static bool geometry_pass(em_pipeline *p, const em_pass_inputs *in)
         glClearBufferuiv(GL_COLOR, 3, no_id);
         glClearBufferfv(GL_COLOR, 4, ZERO);
     }
-    em_programs_use(&p->programs, in->need_ids ? EM_PROGRAM_GEOMETRY_IDS : EM_PROGRAM_GEOMETRY);
-    draw_lit_meshes(p, &p->programs.geometry_material[in->need_ids], in->assets, in->state,
+    draw_lit_meshes(p, in->need_ids ? EM_MESH_GEOMETRY_IDS : EM_MESH_GEOMETRY, in,
                     FACES_OF_MATERIAL);
     return true;
 }
@@ -330,8 +346,7 @@ static void back_depth_pass(em_pipeline *p, const em_pass_inputs *in)
     begin_surface_pass(p, em_ao_pass_back_target(&p->ao_pass).fbo, 1, ZERO); /* full size */
     glEnable(GL_CULL_FACE);
     glCullFace(GL_FRONT);
-    em_programs_use(&p->programs, EM_PROGRAM_BACK_DEPTH);
-    draw_lit_meshes(p, &p->programs.back_depth_material, in->assets, in->state, FACES_AS_SET);
+    draw_lit_meshes(p, EM_MESH_BACK_DEPTH, in, FACES_AS_SET);
     glDisable(GL_CULL_FACE);
 }
 
@@ -650,9 +665,7 @@ static bool forward_pass(em_pipeline *p, const em_pass_inputs *in)
     hdr_background(in->params, background);
     begin_surface_pass(p, p->hdr_fbo, 1, background);
     upload_lights(p, in->state);
-    em_programs_use(&p->programs, EM_PROGRAM_FORWARD);
-    set_shading(&p->programs.forward_shading, in->state, in->params);
-    draw_lit_meshes(p, &p->programs.forward_material, in->assets, in->state, FACES_OF_MATERIAL);
+    draw_lit_meshes(p, EM_MESH_FORWARD, in, FACES_OF_MATERIAL);
     return true;
 }
 

@@ -1,17 +1,12 @@
 /* programs: program building and uniform lookup. */
 #include "programs.h"
 
+#include <stdio.h>
 #include <string.h>
 
 #include "gl_util.h"
 #include "timing.h"
 
-static const char *const GEOMETRY_LIBRARIES[] = {"material.glsl", "gbuffer.glsl", NULL};
-/* ... writing the id and motion targets too: without them the vertex shader's two clip
- * positions are not interpolated, which on Sponza at 1280x720 keeps llvmpipe's binned
- * triangles 21-25 MB smaller */
-static const char *const GEOMETRY_IDS_LIBRARIES[] = {"#define EM_GEOMETRY_IDS\n", "material.glsl",
-                                                     "gbuffer.glsl", NULL};
 static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
 /* The culling pass of the tiled lighting reads the lights from the storage buffer and
  * the G-buffer's depth, and writes the masks (MASKS: their layout). The lighting programs
@@ -42,8 +37,6 @@ static const char *const TILED_BUFFER_LIBRARIES[][VARIANT_LIST] =
 static const char *const BLOCK_LIBRARIES[][VARIANT_LIST] = VARIANT_LISTS(BLOCK, NULL);
 static const char *const FLAT_RESOLVES_LIBRARIES[] = {RESOLVES, NULL};
 static const char *const RESOLVE_LIBRARIES[] = {"half_store.glsl", "tonemap.glsl", NULL};
-static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl",
-                                                "light_buffer.glsl", NULL};
 
 static GLint uniform(GLuint program, const char *name)
 {
@@ -55,21 +48,14 @@ static void material_uniforms(GLuint program, em_material_uniforms *u)
     u->model = uniform(program, "u_model");
     u->normal_matrix = uniform(program, "u_normal_matrix");
     u->view_projection = uniform(program, "u_view_projection");
-    u->has_diffuse_map = uniform(program, "u_has_diffuse_map");
-    u->has_specular_map = uniform(program, "u_has_specular_map");
-    u->has_normal_map = uniform(program, "u_has_normal_map");
     u->diffuse_color = uniform(program, "u_diffuse_color");
     u->shininess = uniform(program, "u_shininess");
     u->specular_intensity = uniform(program, "u_specular_intensity");
     u->tint_diffuse_map = uniform(program, "u_tint_diffuse_map");
-    u->has_emissive_map = uniform(program, "u_has_emissive_map");
     u->emissive_color = uniform(program, "u_emissive_color");
-    u->has_occlusion_map = uniform(program, "u_has_occlusion_map");
     u->metallic_roughness = uniform(program, "u_metallic_roughness");
-    u->has_metallic_roughness_map = uniform(program, "u_has_metallic_roughness_map");
     u->metallic = uniform(program, "u_metallic");
     u->roughness = uniform(program, "u_roughness");
-    u->alpha_source = uniform(program, "u_alpha_source");
     u->opacity_has_alpha = uniform(program, "u_opacity_has_alpha");
     u->opacity = uniform(program, "u_opacity");
     u->alpha_cutoff = uniform(program, "u_alpha_cutoff");
@@ -113,23 +99,11 @@ static void tonemap_uniforms(GLuint program, em_tonemap_uniforms *u)
     u->half_truncates = uniform(program, "u_half_truncates");
 }
 
-static void locate_geometry(void *owner, GLuint program)
+static void locate_mesh(void *owner, GLuint program)
 {
-    em_programs *p = owner;
-    material_uniforms(program, &p->geometry_material[em_program_variant(p->geometry, 2, program)]);
-}
-
-static void locate_back_depth(void *owner, GLuint program)
-{
-    material_uniforms(program, &((em_programs *)owner)->back_depth_material);
-}
-
-
-static void locate_forward(void *owner, GLuint program)
-{
-    em_programs *p = owner;
-    material_uniforms(program, &p->forward_material);
-    shading_uniforms(program, &p->forward_shading);
+    em_mesh_variant *variant = owner;
+    material_uniforms(program, &variant->material);
+    shading_uniforms(program, &variant->shading); /* -1 but in the forward program */
 }
 
 static void locate_flat(void *owner, GLuint program)
@@ -219,14 +193,6 @@ static void locate_buffer(void *owner, GLuint program)
 #define AT(field) offsetof(em_programs, field)
 
 static const em_program_def PROGRAMS[EM_PROGRAM_COUNT] = {
-    [EM_PROGRAM_GEOMETRY] = {AT(geometry[0]), "geometry.vert.glsl", "geometry.frag.glsl",
-                             GEOMETRY_LIBRARIES, locate_geometry},
-    [EM_PROGRAM_GEOMETRY_IDS] = {AT(geometry[1]), "geometry.vert.glsl", "geometry.frag.glsl",
-                                 GEOMETRY_IDS_LIBRARIES, locate_geometry},
-    [EM_PROGRAM_BACK_DEPTH] = {AT(back_depth), "geometry.vert.glsl", "back_depth.frag.glsl",
-                               GEOMETRY_LIBRARIES, locate_back_depth},
-    [EM_PROGRAM_FORWARD] = {AT(forward), "geometry.vert.glsl", "forward.frag.glsl",
-                            FORWARD_LIBRARIES, locate_forward},
     [EM_PROGRAM_FLAT] = {AT(flat[0]), "flat.vert.glsl", "flat.frag.glsl", NULL, locate_flat},
     [EM_PROGRAM_FLAT_RESOLVES] = {AT(flat[1]), "flat.vert.glsl", "flat.frag.glsl",
                                   FLAT_RESOLVES_LIBRARIES, locate_flat},
@@ -250,6 +216,80 @@ static const em_program_def PROGRAMS[EM_PROGRAM_COUNT] = {
     [EM_PROGRAM_BUFFER] = {AT(buffer), SCREEN, "buffer.frag.glsl", GBUFFER_LIBRARY,
                            locate_buffer},
 };
+
+/* The mesh programs (programs.h), each prepended "#define EM_MATERIAL_MAPS bits". */
+static const struct {
+    const char *vertex, *fragment;
+    const char *libraries[3];
+} MESH_PROGRAMS[EM_MESH_PROGRAM_KINDS] = {
+    [EM_MESH_GEOMETRY] = {"geometry.vert.glsl", "geometry.frag.glsl",
+                          {"material.glsl", "gbuffer.glsl"}},
+    /* without the ids the vertex shader's two clip positions are not interpolated, which
+     * on Sponza at 1280x720 keeps llvmpipe's binned triangles 21-25 MB smaller */
+    [EM_MESH_GEOMETRY_IDS] = {"geometry.vert.glsl", "geometry.frag.glsl",
+                              {"#define EM_GEOMETRY_IDS\n", "material.glsl", "gbuffer.glsl"}},
+    [EM_MESH_BACK_DEPTH] = {"geometry.vert.glsl", "back_depth.frag.glsl",
+                            {"material.glsl", "gbuffer.glsl"}},
+    [EM_MESH_FORWARD] = {"geometry.vert.glsl", "forward.frag.glsl",
+                         {"material.glsl", "shading.glsl", "light_buffer.glsl"}},
+};
+
+unsigned em_material_maps(const em_material *m)
+{
+    unsigned maps = 0;
+    if (m->diffuse_image != EM_NO_IMAGE)
+        maps |= EM_MAP_DIFFUSE;
+    if (m->specular_image != EM_NO_IMAGE)
+        maps |= EM_MAP_SPECULAR;
+    if (m->normal_image != EM_NO_IMAGE)
+        maps |= EM_MAP_NORMAL;
+    if (m->emissive_image != EM_NO_IMAGE)
+        maps |= EM_MAP_EMISSIVE;
+    if (m->occlusion_image != EM_NO_IMAGE)
+        maps |= EM_MAP_OCCLUSION;
+    if (m->metallic_roughness && m->metallic_roughness_image != EM_NO_IMAGE)
+        maps |= EM_MAP_METALLIC_ROUGHNESS;
+    if (m->alpha_source == EM_ALPHA_OPACITY_MAP)
+        maps |= EM_MAP_OPACITY;
+    else if (m->alpha_source == EM_ALPHA_BASE_COLOR)
+        maps |= EM_MAP_BASE_ALPHA;
+    return maps;
+}
+
+/* GTAO's back faces read only what the alpha test does: materials that differ in the
+ * rest share a variant. */
+static unsigned alpha_test_maps(unsigned maps)
+{
+    unsigned alpha = maps & (EM_MAP_OPACITY | EM_MAP_BASE_ALPHA);
+    return (alpha & EM_MAP_BASE_ALPHA) ? alpha | (maps & EM_MAP_DIFFUSE) : alpha;
+}
+
+static void build_mesh_variant(em_program_book *book, em_mesh_variant *variant,
+                               em_mesh_program kind, unsigned maps)
+{
+    char define[48];
+    snprintf(define, sizeof define, "#define EM_MATERIAL_MAPS %u\n", maps);
+    const char *libraries[5] = {define};
+    for (int i = 0; i < 3; i++)
+        libraries[i + 1] = MESH_PROGRAMS[kind].libraries[i];
+    em_program_def def = {offsetof(em_mesh_variant, program), MESH_PROGRAMS[kind].vertex,
+                          MESH_PROGRAMS[kind].fragment, libraries, locate_mesh};
+    em_program_need(book, variant, &def);
+}
+
+const em_mesh_variant *em_programs_mesh(em_programs *programs, em_mesh_program kind,
+                                        const em_material *material)
+{
+    unsigned maps = em_material_maps(material);
+    if (kind == EM_MESH_BACK_DEPTH)
+        maps = alpha_test_maps(maps);
+    em_mesh_variant *variant = &programs->meshes[kind][maps];
+    if (!variant->tried) { /* a failed build is not tried again every mesh */
+        variant->tried = true;
+        build_mesh_variant(&programs->book, variant, kind, maps);
+    }
+    return variant;
+}
 
 /* ---------------------------------------------------------------- building */
 
@@ -300,5 +340,8 @@ void em_programs_destroy(em_programs *p)
 {
     for (int i = 0; i < EM_PROGRAM_COUNT; i++)
         glDeleteProgram(*(GLuint *)((char *)p + PROGRAMS[i].field)); /* 0 is ignored */
+    for (int kind = 0; kind < EM_MESH_PROGRAM_KINDS; kind++)
+        for (int maps = 0; maps < EM_MATERIAL_VARIANTS; maps++)
+            glDeleteProgram(p->meshes[kind][maps].program);
     memset(p, 0, sizeof *p);
 }

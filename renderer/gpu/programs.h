@@ -2,7 +2,8 @@
  * set, each built from the embedded sources the first time a pass needs it (a frame
  * compiles only what its mode, AO method, lighting path and AOVs use), and the book of
  * what building them cost. A new program is one entry of the table in programs.c (its
- * shaders and its uniform look-up), its id in em_program_id and its fields here. */
+ * shaders and its uniform look-up), its id in em_program_id and its fields here; the
+ * programs that draw meshes have their own table there, of em_mesh_program kinds. */
 #ifndef EM_PROGRAMS_H
 #define EM_PROGRAMS_H
 
@@ -10,16 +11,17 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "assets.h" /* em_material */
 #include "error.h"
 #include "shader_shared.h" /* texture units, the light buffer binding */
 
-/* Material uniforms, shared by the geometry and forward programs. */
+/* Material uniforms, shared by the programs that draw meshes (which maps a material
+ * has is not among them: a program is built for each set, em_programs_mesh). */
 typedef struct {
     GLint model, normal_matrix, view_projection;
-    GLint has_diffuse_map, has_specular_map, has_normal_map, diffuse_color, shininess;
-    GLint specular_intensity, tint_diffuse_map, has_emissive_map, emissive_color,
-        has_occlusion_map, metallic_roughness, has_metallic_roughness_map, metallic,
-        roughness, alpha_source, opacity_has_alpha, opacity, alpha_cutoff;
+    GLint diffuse_color, shininess;
+    GLint specular_intensity, tint_diffuse_map, emissive_color, metallic_roughness,
+        metallic, roughness, opacity_has_alpha, opacity, alpha_cutoff;
     GLint ids, frame_size, next_model, next_view_projection; /* id and motion targets */
 } em_material_uniforms;
 
@@ -81,8 +83,25 @@ int em_program_variant(const GLuint *slots, int count, GLuint program);
  * target or tone-mapping into the output target (EM_LIGHTING_RESOLVES). */
 enum { EM_LIGHTING_HALF_AO_VARIANT = 1, EM_LIGHTING_RESOLVES_VARIANT = 2, EM_LIGHTING_VARIANTS = 4 };
 
+/* The programs that draw meshes with their materials: the G-buffer's, the same writing
+ * the id and motion targets too (EM_GEOMETRY_IDS), GTAO's back faces
+ * (shaders/back_depth.frag.glsl) and the forward pass's. Each is built in one variant
+ * per set of maps and alpha test (EM_MAP_* bits) that the materials it draws have. */
 typedef enum {
-    EM_PROGRAM_GEOMETRY, EM_PROGRAM_GEOMETRY_IDS, EM_PROGRAM_BACK_DEPTH, EM_PROGRAM_FORWARD, EM_PROGRAM_FLAT, EM_PROGRAM_FLAT_RESOLVES, EM_PROGRAM_SSAO, EM_PROGRAM_BLUR,
+    EM_MESH_GEOMETRY, EM_MESH_GEOMETRY_IDS, EM_MESH_BACK_DEPTH, EM_MESH_FORWARD,
+    EM_MESH_PROGRAM_KINDS
+} em_mesh_program;
+
+/* One such variant. */
+typedef struct {
+    GLuint program; /* 0 until built, and where the build failed */
+    bool tried;
+    em_material_uniforms material;
+    em_shading_uniforms shading; /* the forward program's */
+} em_mesh_variant;
+
+typedef enum {
+    EM_PROGRAM_FLAT, EM_PROGRAM_FLAT_RESOLVES, EM_PROGRAM_SSAO, EM_PROGRAM_BLUR,
     EM_PROGRAM_LIGHT_CULL,
     EM_PROGRAM_LIGHTING, /* + EM_LIGHTING_VARIANTS - 1 variants */
     EM_PROGRAM_LIGHTING_BUFFER = EM_PROGRAM_LIGHTING + EM_LIGHTING_VARIANTS,
@@ -95,15 +114,8 @@ typedef struct {
     em_program_book book;
     bool tried[EM_PROGRAM_COUNT];
 
-    /* [1]: the same, writing the id and motion targets too (EM_GEOMETRY_IDS) */
-    GLuint geometry[2];
-    em_material_uniforms geometry_material[2];
-    GLuint back_depth; /* GTAO's back faces (shaders/back_depth.frag.glsl) */
-    em_material_uniforms back_depth_material;
-
-    GLuint forward;
-    em_material_uniforms forward_material;
-    em_shading_uniforms forward_shading;
+    /* by kind and by the EM_MAP_* bits of the materials drawn (em_programs_mesh) */
+    em_mesh_variant meshes[EM_MESH_PROGRAM_KINDS][EM_MATERIAL_VARIANTS];
 
     GLuint ssao;
     GLint ssao_kernel, ssao_sample_count, ssao_radius, ssao_bias, ssao_noise_scale,
@@ -148,6 +160,12 @@ void em_programs_init(em_programs *programs);
 bool em_programs_need(em_programs *programs, em_program_id id);
 /* em_programs_need, then glUseProgram of it (0 when it failed: the pass draws nothing). */
 GLuint em_programs_use(em_programs *programs, em_program_id id);
+/* The EM_MAP_* bits of a material: the maps it has and what its alpha test reads. */
+unsigned em_material_maps(const em_material *material);
+/* The variant of `kind` that draws meshes of `material`, built on its first need (its
+ * program 0 when that failed, the error in programs->book); the caller uses it. */
+const em_mesh_variant *em_programs_mesh(em_programs *programs, em_mesh_program kind,
+                                        const em_material *material);
 void em_programs_destroy(em_programs *programs);
 
 #endif

@@ -43,6 +43,18 @@
 #define EM_UNIT_OPACITY_MAP 15
 #define EM_UNIT_HDR 0 /* resolve pass: the lit image */
 
+/* What a material has, as bits of EM_MATERIAL_MAPS: the programs that draw meshes are
+ * built once per set of them (gpu/programs.c, shaders/material.glsl). */
+#define EM_MAP_DIFFUSE 1
+#define EM_MAP_SPECULAR 2
+#define EM_MAP_NORMAL 4
+#define EM_MAP_EMISSIVE 8
+#define EM_MAP_OCCLUSION 16
+#define EM_MAP_METALLIC_ROUGHNESS 32 /* read where the material is metallic-roughness */
+#define EM_MAP_OPACITY 64            /* alpha test: the opacity map (OBJ map_d) */
+#define EM_MAP_BASE_ALPHA 128        /* alpha test: the base colour's alpha */
+#define EM_MATERIAL_VARIANTS 256     /* every set of the bits above */
+
 /* The G-buffer quantities a frame can write as AOVs (files/aov.c names them; the buffer
  * view shader computes them by these codes). */
 #define EM_AOV_POSITION 0

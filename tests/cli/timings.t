@@ -102,15 +102,44 @@ programs_for() {
     "$EMERALD" render "$DEMO" -v -s 32x18 -f 60 --no-write -o "$tmp/p.png" "$@" 2>&1 |
         sed -n 's/^emerald: start-up: .*; \([0-9]*\) shader programs built$/\1/p'
 }
+# (the demo's meshes have four sets of maps: the floor a diffuse map, the walls diffuse
+# and normal maps, the crates diffuse and specular maps, the columns none; a program that
+# draws meshes is built once for each set)
 is "$(programs_for --mode floor)" "1" "--mode floor builds one program (floor)"
-is "$(programs_for --mode forward)" "3" "--mode forward builds forward, flat and resolve"
-is "$(programs_for --ao hemisphere)" "6" \
-    "deferred with hemisphere SSAO: geometry, ssao, blur, a lighting pass, flat, resolve"
-is "$(programs_for --ao hemisphere --aov normal)" "7" "an AOV adds the buffer program"
-is "$(programs_for --ao gtao --ssao-resolution half)" "7" \
+is "$(programs_for --mode forward)" "6" "--mode forward builds forward (four), flat and resolve"
+is "$(programs_for --ao hemisphere)" "9" \
+    "deferred with hemisphere SSAO: geometry (four), ssao, blur, a lighting pass, flat, resolve"
+is "$(programs_for --ao hemisphere --aov normal)" "10" "an AOV adds the buffer program"
+is "$(programs_for --ao gtao --ssao-resolution half)" "10" \
     "GTAO at half size: coverage, gtao and its denoise instead of ssao and blur (lighting upsamples)"
-is "$(programs_for --ao gtao --ssao-resolution half --aov ssao)" "9" \
+is "$(programs_for --ao gtao --ssao-resolution half --aov ssao)" "12" \
     "... and the ssao AOV adds the buffer program and the full-size upsample"
+is "$(programs_for --ao gtao --ssao-resolution full)" "10" \
+    "GTAO at full size: one back-face program for the four (nothing is cut out)"
+
+# ... one for each set of maps, not for each material: generated quads whose materials
+# have a diffuse map (two different images), or a diffuse and a specular map
+V="$tmp/variants"
+mkdir -p "$V"
+TEXTURES="$REPO_ROOT/scenes/demo"
+variant_quad() { # NAME MTL-LINES
+    printf 'mtllib %s.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl m\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n' \
+        "$1" >"$V/$1.obj"
+    printf 'newmtl m\n%b\n' "$2" >"$V/$1.mtl"
+}
+variant_quad crate "map_Kd $TEXTURES/crate_diffuse.png"
+variant_quad floor "map_Kd $TEXTURES/floor_diffuse.png"
+variant_quad specular "map_Kd $TEXTURES/crate_diffuse.png\nmap_Ks $TEXTURES/crate_specular.png"
+programs_of_quads() { # QUAD...
+    { printf '[camera]\nposition 0 0 6\nlook_at 0 0 0\n[lights]\n0 0 4 | 1 1 1\n[models]\n'
+      for quad; do printf '%s 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n' "$V/$quad.obj"; done; } >"$V/scene.txt"
+    "$EMERALD" render "$V/scene.txt" -v -s 32x18 --ssao off --no-write -o "$tmp/p.png" 2>&1 |
+        sed -n 's/^emerald: start-up: .*; \([0-9]*\) shader programs built$/\1/p'
+}
+one_set=$(programs_of_quads crate)
+is "$(programs_of_quads crate floor)" "$one_set" "two materials with the same maps share a program"
+is "$(programs_of_quads crate specular)" "$((one_set + 1))" \
+    "a material with a specular map besides gets its own"
 unlike <(ls -a "$tmp") '\.tmp' "no temporary log file is left"
 
 is_exit 0 "--no-write renders and writes nothing" \
