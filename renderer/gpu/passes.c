@@ -102,7 +102,13 @@ static void cull_back_faces(int *culling, bool cull)
 }
 
 static void set_shading(const em_shading_uniforms *u, const em_frame_state *state,
-                        const em_frame_params *params);
+                        const em_frame_params *params)
+{
+    glUniform1i(u->light_count, state->light_count);
+    glUniform3fv(u->camera_position, 1, state->camera.position);
+    glUniform3fv(u->attenuation, 1, params->attenuation);
+    glUniform1f(u->ambient, params->ambient);
+}
 
 /* Binds a mesh program's variant with what stays the same over the pass's meshes. */
 static void use_mesh_variant(const em_pipeline *p, const em_mesh_variant *variant,
@@ -233,15 +239,6 @@ static void upload_lights(em_pipeline *p, const em_frame_state *state)
 {
     upload_lights_to(p->light_buffer, p->light_buffer_capacity, GL_SHADER_STORAGE_BUFFER,
                      EM_LIGHT_BUFFER_BINDING, state);
-}
-
-static void set_shading(const em_shading_uniforms *u, const em_frame_state *state,
-                        const em_frame_params *params)
-{
-    glUniform1i(u->light_count, state->light_count);
-    glUniform3fv(u->camera_position, 1, state->camera.position);
-    glUniform3fv(u->attenuation, 1, params->attenuation);
-    glUniform1f(u->ambient, params->ambient);
 }
 
 /* The AO the lighting pass uses: blurred, or raw when the blur is off. */
