@@ -11,7 +11,10 @@ layout(binding = EM_UNIT_EMISSION) uniform sampler2D g_emission_occlusion;
 layout(binding = EM_UNIT_IDS) uniform usampler2D g_ids;
 layout(binding = EM_UNIT_MOTION) uniform sampler2D g_motion;
 
-uniform int u_buffer;
+// The quantity, an EM_AOV_* code: each is its own program (EM_BUFFER_AOV, gpu/programs.c),
+// as llvmpipe would run every quantity's branch for each one (a demo normal view 59 ->
+// 15 ms with a uniform choosing it).
+const int em_aov = EM_BUFFER_AOV;
 uniform bool u_visualise;
 uniform bool u_srgb;
 uniform vec4 u_bounds;      // scene bounding sphere: centre, radius
@@ -41,38 +44,38 @@ ivec2 gbuffer_pixel()
 
 bool averaged()
 {
-    return u_buffer == EM_AOV_ALBEDO || u_buffer == EM_AOV_SPECULAR ||
-           u_buffer == EM_AOV_SHININESS || u_buffer == EM_AOV_SSAO ||
-           u_buffer == EM_AOV_SSAO_RAW || u_buffer == EM_AOV_EMISSION;
+    return em_aov == EM_AOV_ALBEDO || em_aov == EM_AOV_SPECULAR ||
+           em_aov == EM_AOV_SHININESS || em_aov == EM_AOV_SSAO ||
+           em_aov == EM_AOV_SSAO_RAW || em_aov == EM_AOV_EMISSION;
 }
 
 vec4 raw_value(EmGeometry g)
 {
     bool covered = g.covered;
-    if (u_buffer == EM_AOV_POSITION)
+    if (em_aov == EM_AOV_POSITION)
         return vec4(g.position, 1.0);
-    if (u_buffer == EM_AOV_NORMAL)
+    if (em_aov == EM_AOV_NORMAL)
         return vec4(g.normal, 1.0);
-    if (u_buffer == EM_AOV_ALBEDO)
+    if (em_aov == EM_AOV_ALBEDO)
         return vec4(at(g_albedo_specular).rgb, 1.0);
-    if (u_buffer == EM_AOV_SPECULAR)
+    if (em_aov == EM_AOV_SPECULAR)
         return vec4(vec3(at(g_albedo_specular).a), 1.0);
-    if (u_buffer == EM_AOV_SHININESS)
+    if (em_aov == EM_AOV_SHININESS)
         return vec4(vec3(g.shininess), 1.0);
-    if (u_buffer == EM_AOV_DEPTH)
+    if (em_aov == EM_AOV_DEPTH)
         return vec4(vec3(covered ? g.view_depth : u_far), 1.0);
-    if (u_buffer == EM_AOV_SSAO)
+    if (em_aov == EM_AOV_SSAO)
         return vec4(vec3(at(u_occlusion).r), 1.0);
-    if (u_buffer == EM_AOV_SSAO_RAW)
+    if (em_aov == EM_AOV_SSAO_RAW)
         return vec4(vec3(at(u_occlusion_raw).r), 1.0);
-    if (u_buffer == EM_AOV_EMISSION)
+    if (em_aov == EM_AOV_EMISSION)
         return vec4(at(g_emission_occlusion).rgb, 1.0);
     // ids and motion are never averaged: with --ssaa, the pixel's sample (N/2, N/2)
     ivec2 pixel = gbuffer_pixel();
-    if (u_buffer == EM_AOV_MOTION)
+    if (em_aov == EM_AOV_MOTION)
         return vec4(covered ? texelFetch(g_motion, pixel, 0).xy : vec2(0.0), 0.0, 1.0);
     uvec3 ids = covered ? texelFetch(g_ids, pixel, 0).xyz : uvec3(0u);
-    uint id = u_buffer == EM_AOV_INSTANCE ? ids.x : u_buffer == EM_AOV_MESH ? ids.y : ids.z;
+    uint id = em_aov == EM_AOV_INSTANCE ? ids.x : em_aov == EM_AOV_MESH ? ids.y : ids.z;
     return vec4(vec3(float(id)), 1.0);
 }
 
@@ -102,19 +105,19 @@ vec3 motion_colour(vec2 motion)
 
 vec3 visualised(vec3 raw, bool covered)
 {
-    if (u_buffer == EM_AOV_POSITION)
+    if (em_aov == EM_AOV_POSITION)
         return covered ? clamp((raw - (u_bounds.xyz - u_bounds.w)) / (2.0 * u_bounds.w), 0.0, 1.0) : vec3(0.0);
-    if (u_buffer == EM_AOV_NORMAL)
+    if (em_aov == EM_AOV_NORMAL)
         return covered ? raw * 0.5 + 0.5 : vec3(0.0);
-    if (u_buffer == EM_AOV_ALBEDO || u_buffer == EM_AOV_EMISSION)
+    if (em_aov == EM_AOV_ALBEDO || em_aov == EM_AOV_EMISSION)
         return u_srgb ? em_linear_to_srgb(raw) : clamp(raw, 0.0, 1.0);
-    if (u_buffer == EM_AOV_SHININESS)
+    if (em_aov == EM_AOV_SHININESS)
         return clamp(raw / u_shininess_range, 0.0, 1.0);
-    if (u_buffer == EM_AOV_DEPTH)
+    if (em_aov == EM_AOV_DEPTH)
         return clamp((raw - u_depth_range.x) / (u_depth_range.y - u_depth_range.x), 0.0, 1.0);
-    if (u_buffer == EM_AOV_INSTANCE || u_buffer == EM_AOV_MESH || u_buffer == EM_AOV_MATERIAL)
+    if (em_aov == EM_AOV_INSTANCE || em_aov == EM_AOV_MESH || em_aov == EM_AOV_MATERIAL)
         return id_colour(uint(raw.x + 0.5));
-    if (u_buffer == EM_AOV_MOTION)
+    if (em_aov == EM_AOV_MOTION)
         return covered ? motion_colour(raw.xy) : vec3(0.0);
     return clamp(raw, 0.0, 1.0);
 }

@@ -795,21 +795,21 @@ void em_pass_draw_aov(em_pipeline *p, em_aov aov, bool visualise, const em_frame
     if (!visualise)
         em_pipeline_need_aov_target(p);
     upsample_ao_for(p, aov, params);
-    em_programs_use(&p->programs, EM_PROGRAM_BUFFER);
-    glUniform1i(g->buffer_which, (int)aov);
-    glUniform1i(g->buffer_visualise, visualise);
-    glUniform1i(g->buffer_srgb, params->srgb);
-    glUniform4f(g->buffer_bounds, state->scene_center[0], state->scene_center[1],
+    GLuint program = em_programs_use(&p->programs, (em_program_id)(EM_PROGRAM_BUFFER + aov));
+    const em_buffer_uniforms *u = &g->buffer_uniforms[aov];
+    glUniform1i(u->visualise, visualise);
+    glUniform1i(u->srgb, params->srgb);
+    glUniform4f(u->bounds, state->scene_center[0], state->scene_center[1],
                 state->scene_center[2], state->scene_radius);
     float low = params->has_depth_range ? params->depth_range[0] : params->near_plane;
     float high = params->has_depth_range ? params->depth_range[1] : params->far_plane;
-    glUniform2f(g->buffer_depth_range, low, high);
-    glUniform1f(g->buffer_far, params->far_plane);
-    glUniform1f(g->buffer_shininess_range, EM_SHININESS_VIEW_RANGE);
-    glUniform1i(g->buffer_ssaa, p->ssaa);
-    glUniform1f(g->buffer_motion_range, EM_MOTION_VIEW_FRACTION * (float)(p->out_width > p->out_height ? p->out_width : p->out_height));
+    glUniform2f(u->depth_range, low, high);
+    glUniform1f(u->far, params->far_plane);
+    glUniform1f(u->shininess_range, EM_SHININESS_VIEW_RANGE);
+    glUniform1i(u->ssaa, p->ssaa);
+    glUniform1f(u->motion_range, EM_MOTION_VIEW_FRACTION * (float)(p->out_width > p->out_height ? p->out_width : p->out_height));
     bind_gbuffer(p, params);
-    fullscreen_pass_sized(visualise ? p->output_fbo : p->aov_fbo, g->buffer, p, true);
+    fullscreen_pass_sized(visualise ? p->output_fbo : p->aov_fbo, program, p, true);
 }
 
 /* --mode position|normal|...: the buffer's picture is the frame. */

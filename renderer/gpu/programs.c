@@ -36,6 +36,13 @@ static const char *const TILED_BUFFER_LIBRARIES[][VARIANT_LIST] =
     VARIANT_LISTS(TILES, BUFFER, MASKS);
 static const char *const BLOCK_LIBRARIES[][VARIANT_LIST] = VARIANT_LISTS(BLOCK, NULL);
 static const char *const FLAT_RESOLVES_LIBRARIES[] = {RESOLVES, NULL};
+/* The buffer programs, one for each EM_AOV_* code. */
+#define AOV(n) {"#define EM_BUFFER_AOV " #n "\n", "gbuffer.glsl", NULL}
+static const char *const BUFFER_LIBRARIES[][3] = {AOV(0), AOV(1), AOV(2),  AOV(3),  AOV(4),
+                                                   AOV(5), AOV(6), AOV(7),  AOV(8),  AOV(9),
+                                                   AOV(10), AOV(11), AOV(12), AOV(13)};
+_Static_assert(sizeof BUFFER_LIBRARIES / sizeof BUFFER_LIBRARIES[0] == EM_AOV_COUNT,
+               "one buffer program for each EM_AOV_* code");
 static const char *const RESOLVE_LIBRARIES[] = {"half_store.glsl", "tonemap.glsl", NULL};
 
 static GLint uniform(GLuint program, const char *name)
@@ -176,15 +183,16 @@ static void locate_resolve(void *owner, GLuint program)
 static void locate_buffer(void *owner, GLuint program)
 {
     em_programs *p = owner;
-    p->buffer_which = uniform(program, "u_buffer");
-    p->buffer_visualise = uniform(program, "u_visualise");
-    p->buffer_srgb = uniform(program, "u_srgb");
-    p->buffer_bounds = uniform(program, "u_bounds");
-    p->buffer_depth_range = uniform(program, "u_depth_range");
-    p->buffer_far = uniform(program, "u_far");
-    p->buffer_shininess_range = uniform(program, "u_shininess_range");
-    p->buffer_ssaa = uniform(program, "u_ssaa");
-    p->buffer_motion_range = uniform(program, "u_motion_range");
+    em_buffer_uniforms *u =
+        &p->buffer_uniforms[em_program_variant(p->buffer, EM_AOV_COUNT, program)];
+    u->visualise = uniform(program, "u_visualise");
+    u->srgb = uniform(program, "u_srgb");
+    u->bounds = uniform(program, "u_bounds");
+    u->depth_range = uniform(program, "u_depth_range");
+    u->far = uniform(program, "u_far");
+    u->shininess_range = uniform(program, "u_shininess_range");
+    u->ssaa = uniform(program, "u_ssaa");
+    u->motion_range = uniform(program, "u_motion_range");
 }
 
 /* ---------------------------------------------------------------- the table */
@@ -213,8 +221,12 @@ static const em_program_def PROGRAMS[EM_PROGRAM_COUNT] = {
     [EM_PROGRAM_RESOLVE] = {AT(resolve), SCREEN, "resolve.frag.glsl", RESOLVE_LIBRARIES,
                             locate_resolve},
     [EM_PROGRAM_FLOOR] = {AT(floor), SCREEN, "floor.frag.glsl", GBUFFER_LIBRARY, NULL},
-    [EM_PROGRAM_BUFFER] = {AT(buffer), SCREEN, "buffer.frag.glsl", GBUFFER_LIBRARY,
-                           locate_buffer},
+#define BUFFER_VIEW(aov)                                                                   \
+    [EM_PROGRAM_BUFFER + aov] = {AT(buffer[aov]), SCREEN, "buffer.frag.glsl",             \
+                                 BUFFER_LIBRARIES[aov], locate_buffer}
+    BUFFER_VIEW(0), BUFFER_VIEW(1), BUFFER_VIEW(2), BUFFER_VIEW(3), BUFFER_VIEW(4),
+    BUFFER_VIEW(5), BUFFER_VIEW(6), BUFFER_VIEW(7), BUFFER_VIEW(8), BUFFER_VIEW(9),
+    BUFFER_VIEW(10), BUFFER_VIEW(11), BUFFER_VIEW(12), BUFFER_VIEW(13),
 };
 
 /* The mesh programs (programs.h), each prepended "#define EM_MATERIAL_MAPS bits". */

@@ -52,6 +52,10 @@ typedef struct {
     em_tonemap_uniforms tonemap;
 } em_flat_uniforms;
 
+typedef struct {
+    GLint visualise, srgb, bounds, depth_range, far, shininess_range, motion_range, ssaa;
+} em_buffer_uniforms;
+
 /* Compile time and the first failure of the programs built so far. */
 typedef struct {
     double seconds;     /* in all */
@@ -107,7 +111,8 @@ typedef enum {
     EM_PROGRAM_LIGHTING_BUFFER = EM_PROGRAM_LIGHTING + EM_LIGHTING_VARIANTS,
     EM_PROGRAM_LIGHTING_FRAGMENT = EM_PROGRAM_LIGHTING_BUFFER + EM_LIGHTING_VARIANTS,
     EM_PROGRAM_RESOLVE = EM_PROGRAM_LIGHTING_FRAGMENT + EM_LIGHTING_VARIANTS, EM_PROGRAM_FLOOR,
-    EM_PROGRAM_BUFFER, EM_PROGRAM_COUNT
+    EM_PROGRAM_BUFFER, /* + EM_AOV_COUNT - 1: one for each quantity, by its EM_AOV_* code */
+    EM_PROGRAM_COUNT = EM_PROGRAM_BUFFER + EM_AOV_COUNT
 } em_program_id;
 
 typedef struct {
@@ -146,9 +151,10 @@ typedef struct {
 
     GLuint floor; /* --mode floor, the benchmark's reference */
 
-    GLuint buffer;
-    GLint buffer_which, buffer_visualise, buffer_srgb, buffer_bounds,
-        buffer_depth_range, buffer_far, buffer_shininess_range, buffer_motion_range, buffer_ssaa;
+    /* a G-buffer quantity as an image (AOVs, --mode views), one program for each: a uniform
+     * choosing it would cost each the work of all (shaders/buffer.frag.glsl) */
+    GLuint buffer[EM_AOV_COUNT];
+    em_buffer_uniforms buffer_uniforms[EM_AOV_COUNT];
 } em_programs;
 
 

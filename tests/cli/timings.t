@@ -110,6 +110,8 @@ is "$(programs_for --mode forward)" "6" "--mode forward builds forward (four), f
 is "$(programs_for --ao hemisphere)" "9" \
     "deferred with hemisphere SSAO: geometry (four), ssao, blur, a lighting pass, flat, resolve"
 is "$(programs_for --ao hemisphere --aov normal)" "10" "an AOV adds the buffer program"
+is "$(programs_for --ao hemisphere --aov normal,depth,instance)" "12" \
+    "... one for each AOV (a program draws one quantity)"
 is "$(programs_for --ao gtao --ssao-resolution half)" "10" \
     "GTAO at half size: coverage, gtao and its denoise instead of ssao and blur (lighting upsamples)"
 is "$(programs_for --ao gtao --ssao-resolution half --aov ssao)" "12" \
