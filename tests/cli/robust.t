@@ -56,8 +56,12 @@ ok $([ "$count" -gt 0 ] && [ "$broken" -eq 0 ] && echo 0 || echo 1) \
 # ------------------------------------------------------------------ --skip-existing resumes
 serial="$tmp/serial"
 is_exit 0 "a serial run of 100 frames" -- "$EMERALD" render "$DEMO" -q -s $SIZE -f 0-99 -o "$serial/f_###.png"
-resumed="$tmp/killed-1.3"
+# the run killed once its first frame was written: a fixed delay could let all 100 frames
+# be written first on a fast machine, leaving nothing to resume
+resumed="$tmp/killed-after-first"
 before=$(ls "$resumed"/*.png 2>/dev/null | wc -l)
+ok $([ "$before" -gt 0 ] && [ "$before" -lt 100 ] && echo 0 || echo 1) \
+    "the killed run left some frames and not all ($before of 100)"
 is_exit 0 "--skip-existing after a kill" \
     -- "$EMERALD" render "$DEMO" -v -s $SIZE -f 0-99 --skip-existing -o "$resumed/f_###.png"
 like "$ERR" "emerald: $((100 - before)) frames in" "--skip-existing renders only the $((100 - before)) missing frames"
