@@ -789,14 +789,13 @@ static void upsample_ao_for(em_pipeline *p, em_aov aov, const em_frame_params *p
 void em_pass_draw_aov(em_pipeline *p, em_aov aov, bool visualise, const em_frame_state *state,
                       const em_frame_params *params)
 {
-    const em_programs *g = &p->programs;
     if (em_aov_describe(aov)->needs_ids)
         em_pipeline_need_id_targets(p); /* zeros where no frame filled them */
     if (!visualise)
         em_pipeline_need_aov_target(p);
     upsample_ao_for(p, aov, params);
-    GLuint program = em_programs_use(&p->programs, (em_program_id)(EM_PROGRAM_BUFFER + aov));
-    const em_buffer_uniforms *u = &g->buffer_uniforms[aov];
+    const em_buffer_variant *u = em_programs_buffer(&p->programs, (int)aov);
+    glUseProgram(u->program); /* 0 where it failed: the pass draws nothing */
     glUniform1i(u->visualise, visualise);
     glUniform1i(u->srgb, params->srgb);
     glUniform4f(u->bounds, state->scene_center[0], state->scene_center[1],
@@ -809,7 +808,7 @@ void em_pass_draw_aov(em_pipeline *p, em_aov aov, bool visualise, const em_frame
     glUniform1i(u->ssaa, p->ssaa);
     glUniform1f(u->motion_range, EM_MOTION_VIEW_FRACTION * (float)(p->out_width > p->out_height ? p->out_width : p->out_height));
     bind_gbuffer(p, params);
-    fullscreen_pass_sized(visualise ? p->output_fbo : p->aov_fbo, program, p, true);
+    fullscreen_pass_sized(visualise ? p->output_fbo : p->aov_fbo, u->program, p, true);
 }
 
 /* --mode position|normal|...: the buffer's picture is the frame. */

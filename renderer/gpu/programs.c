@@ -8,6 +8,14 @@
 #include "timing.h"
 
 static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
+/* The programs that draw meshes (programs.h, em_mesh_program). Without the ids the
+ * vertex shader's two clip positions are not interpolated, which on Sponza at 1280x720
+ * keeps llvmpipe's binned triangles 21-25 MB smaller. */
+static const char *const GEOMETRY_LIBRARIES[] = {"material.glsl", "gbuffer.glsl", NULL};
+static const char *const GEOMETRY_IDS_LIBRARIES[] = {"#define EM_GEOMETRY_IDS\n", "material.glsl",
+                                                     "gbuffer.glsl", NULL};
+static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl",
+                                                "light_buffer.glsl", NULL};
 /* The culling pass of the tiled lighting reads the lights from the storage buffer and
  * the G-buffer's depth, and writes the masks (MASKS: their layout). The lighting programs
  * (lighting.frag.glsl) are shading.glsl with the lights in a uniform block or in the
@@ -36,13 +44,6 @@ static const char *const TILED_BUFFER_LIBRARIES[][VARIANT_LIST] =
     VARIANT_LISTS(TILES, BUFFER, MASKS);
 static const char *const BLOCK_LIBRARIES[][VARIANT_LIST] = VARIANT_LISTS(BLOCK, NULL);
 static const char *const FLAT_RESOLVES_LIBRARIES[] = {RESOLVES, NULL};
-/* The buffer programs, one for each EM_AOV_* code. */
-#define AOV(n) {"#define EM_BUFFER_AOV " #n "\n", "gbuffer.glsl", NULL}
-static const char *const BUFFER_LIBRARIES[][3] = {AOV(0), AOV(1), AOV(2),  AOV(3),  AOV(4),
-                                                   AOV(5), AOV(6), AOV(7),  AOV(8),  AOV(9),
-                                                   AOV(10), AOV(11), AOV(12), AOV(13)};
-_Static_assert(sizeof BUFFER_LIBRARIES / sizeof BUFFER_LIBRARIES[0] == EM_AOV_COUNT,
-               "one buffer program for each EM_AOV_* code");
 static const char *const RESOLVE_LIBRARIES[] = {"half_store.glsl", "tonemap.glsl", NULL};
 
 static GLint uniform(GLuint program, const char *name)
@@ -182,9 +183,7 @@ static void locate_resolve(void *owner, GLuint program)
 
 static void locate_buffer(void *owner, GLuint program)
 {
-    em_programs *p = owner;
-    em_buffer_uniforms *u =
-        &p->buffer_uniforms[em_program_variant(p->buffer, EM_AOV_COUNT, program)];
+    em_buffer_variant *u = owner;
     u->visualise = uniform(program, "u_visualise");
     u->srgb = uniform(program, "u_srgb");
     u->bounds = uniform(program, "u_bounds");
@@ -221,30 +220,50 @@ static const em_program_def PROGRAMS[EM_PROGRAM_COUNT] = {
     [EM_PROGRAM_RESOLVE] = {AT(resolve), SCREEN, "resolve.frag.glsl", RESOLVE_LIBRARIES,
                             locate_resolve},
     [EM_PROGRAM_FLOOR] = {AT(floor), SCREEN, "floor.frag.glsl", GBUFFER_LIBRARY, NULL},
-#define BUFFER_VIEW(aov)                                                                   \
-    [EM_PROGRAM_BUFFER + aov] = {AT(buffer[aov]), SCREEN, "buffer.frag.glsl",             \
-                                 BUFFER_LIBRARIES[aov], locate_buffer}
-    BUFFER_VIEW(0), BUFFER_VIEW(1), BUFFER_VIEW(2), BUFFER_VIEW(3), BUFFER_VIEW(4),
-    BUFFER_VIEW(5), BUFFER_VIEW(6), BUFFER_VIEW(7), BUFFER_VIEW(8), BUFFER_VIEW(9),
-    BUFFER_VIEW(10), BUFFER_VIEW(11), BUFFER_VIEW(12), BUFFER_VIEW(13),
 };
 
-/* The mesh programs (programs.h), each prepended "#define EM_MATERIAL_MAPS bits". */
-static const struct {
-    const char *vertex, *fragment;
-    const char *libraries[3];
-} MESH_PROGRAMS[EM_MESH_PROGRAM_KINDS] = {
-    [EM_MESH_GEOMETRY] = {"geometry.vert.glsl", "geometry.frag.glsl",
-                          {"material.glsl", "gbuffer.glsl"}},
-    /* without the ids the vertex shader's two clip positions are not interpolated, which
-     * on Sponza at 1280x720 keeps llvmpipe's binned triangles 21-25 MB smaller */
-    [EM_MESH_GEOMETRY_IDS] = {"geometry.vert.glsl", "geometry.frag.glsl",
-                              {"#define EM_GEOMETRY_IDS\n", "material.glsl", "gbuffer.glsl"}},
-    [EM_MESH_BACK_DEPTH] = {"geometry.vert.glsl", "back_depth.frag.glsl",
-                            {"material.glsl", "gbuffer.glsl"}},
-    [EM_MESH_FORWARD] = {"geometry.vert.glsl", "forward.frag.glsl",
-                         {"material.glsl", "shading.glsl", "light_buffer.glsl"}},
+/* ---------------------------------------------------------------- keyed families */
+
+/* Programs built once per value of a key that the shader reads as a constant: the mesh
+ * programs by their materials' maps (EM_MATERIAL_MAPS), the buffer program by its
+ * quantity (EM_BUFFER_AOV). llvmpipe runs both sides of a branch on a uniform, fetches
+ * included, so a uniform would cost each variant the work of all. Each def's field is
+ * the variant's program, its owner the variant. */
+#define KEYED(type, vertex, fragment, libraries, locate)                                   \
+    {offsetof(type, program), vertex, fragment, libraries, locate}
+static const em_program_def MESH_PROGRAMS[EM_MESH_PROGRAM_KINDS] = {
+    [EM_MESH_GEOMETRY] = KEYED(em_mesh_variant, "geometry.vert.glsl", "geometry.frag.glsl",
+                               GEOMETRY_LIBRARIES, locate_mesh),
+    [EM_MESH_GEOMETRY_IDS] = KEYED(em_mesh_variant, "geometry.vert.glsl", "geometry.frag.glsl",
+                                   GEOMETRY_IDS_LIBRARIES, locate_mesh),
+    [EM_MESH_BACK_DEPTH] = KEYED(em_mesh_variant, "geometry.vert.glsl", "back_depth.frag.glsl",
+                                 GEOMETRY_LIBRARIES, locate_mesh),
+    [EM_MESH_FORWARD] = KEYED(em_mesh_variant, "geometry.vert.glsl", "forward.frag.glsl",
+                              FORWARD_LIBRARIES, locate_mesh),
 };
+static const em_program_def BUFFER_PROGRAM =
+    KEYED(em_buffer_variant, SCREEN, "buffer.frag.glsl", GBUFFER_LIBRARY, locate_buffer);
+
+/* the most libraries a family lists (the geometry program's with ids) */
+enum { EM_KEYED_LIBRARIES = 3 };
+
+/* Builds family's program into variant (its `tried` says whether that was done), the
+ * fragment shader given "#define NAME key" before the family's libraries. */
+static void need_keyed(em_program_book *book, void *variant, bool *tried,
+                       const em_program_def *family, const char *name, unsigned key)
+{
+    if (*tried) /* a failed build is not tried again every draw */
+        return;
+    *tried = true;
+    char define[64];
+    snprintf(define, sizeof define, "#define %s %u\n", name, key);
+    const char *libraries[EM_KEYED_LIBRARIES + 2] = {define};
+    for (int i = 0; i < EM_KEYED_LIBRARIES && family->libraries[i]; i++)
+        libraries[i + 1] = family->libraries[i];
+    em_program_def def = *family;
+    def.libraries = libraries;
+    em_program_need(book, variant, &def);
+}
 
 unsigned em_material_maps(const em_material *m)
 {
@@ -276,19 +295,6 @@ static unsigned alpha_test_maps(unsigned maps)
     return (alpha & EM_MAP_BASE_ALPHA) ? alpha | (maps & EM_MAP_DIFFUSE) : alpha;
 }
 
-static void build_mesh_variant(em_program_book *book, em_mesh_variant *variant,
-                               em_mesh_program kind, unsigned maps)
-{
-    char define[48];
-    snprintf(define, sizeof define, "#define EM_MATERIAL_MAPS %u\n", maps);
-    const char *libraries[5] = {define};
-    for (int i = 0; i < 3; i++)
-        libraries[i + 1] = MESH_PROGRAMS[kind].libraries[i];
-    em_program_def def = {offsetof(em_mesh_variant, program), MESH_PROGRAMS[kind].vertex,
-                          MESH_PROGRAMS[kind].fragment, libraries, locate_mesh};
-    em_program_need(book, variant, &def);
-}
-
 const em_mesh_variant *em_programs_mesh(em_programs *programs, em_mesh_program kind,
                                         const em_material *material)
 {
@@ -296,10 +302,16 @@ const em_mesh_variant *em_programs_mesh(em_programs *programs, em_mesh_program k
     if (kind == EM_MESH_BACK_DEPTH)
         maps = alpha_test_maps(maps);
     em_mesh_variant *variant = &programs->meshes[kind][maps];
-    if (!variant->tried) { /* a failed build is not tried again every mesh */
-        variant->tried = true;
-        build_mesh_variant(&programs->book, variant, kind, maps);
-    }
+    need_keyed(&programs->book, variant, &variant->tried, &MESH_PROGRAMS[kind],
+               "EM_MATERIAL_MAPS", maps);
+    return variant;
+}
+
+const em_buffer_variant *em_programs_buffer(em_programs *programs, int aov)
+{
+    em_buffer_variant *variant = &programs->buffers[aov];
+    need_keyed(&programs->book, variant, &variant->tried, &BUFFER_PROGRAM, "EM_BUFFER_AOV",
+               (unsigned)aov);
     return variant;
 }
 
@@ -355,5 +367,7 @@ void em_programs_destroy(em_programs *p)
     for (int kind = 0; kind < EM_MESH_PROGRAM_KINDS; kind++)
         for (int maps = 0; maps < EM_MATERIAL_VARIANTS; maps++)
             glDeleteProgram(p->meshes[kind][maps].program);
+    for (int aov = 0; aov < EM_AOV_COUNT; aov++)
+        glDeleteProgram(p->buffers[aov].program);
     memset(p, 0, sizeof *p);
 }

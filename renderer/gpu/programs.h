@@ -3,7 +3,8 @@
  * compiles only what its mode, AO method, lighting path and AOVs use), and the book of
  * what building them cost. A new program is one entry of the table in programs.c (its
  * shaders and its uniform look-up), its id in em_program_id and its fields here; the
- * programs that draw meshes have their own table there, of em_mesh_program kinds. */
+ * programs built once per value of a key (the mesh programs by their materials' maps,
+ * the buffer program by its quantity) are a family's def there and a variant here. */
 #ifndef EM_PROGRAMS_H
 #define EM_PROGRAMS_H
 
@@ -52,9 +53,13 @@ typedef struct {
     em_tonemap_uniforms tonemap;
 } em_flat_uniforms;
 
+/* The buffer program (shaders/buffer.frag.glsl): one G-buffer quantity as an image, for
+ * the AOVs and the --mode views, one program for each quantity (em_programs_buffer). */
 typedef struct {
+    GLuint program; /* 0 until built, and where the build failed */
+    bool tried;
     GLint visualise, srgb, bounds, depth_range, far, shininess_range, motion_range, ssaa;
-} em_buffer_uniforms;
+} em_buffer_variant;
 
 /* Compile time and the first failure of the programs built so far. */
 typedef struct {
@@ -111,8 +116,7 @@ typedef enum {
     EM_PROGRAM_LIGHTING_BUFFER = EM_PROGRAM_LIGHTING + EM_LIGHTING_VARIANTS,
     EM_PROGRAM_LIGHTING_FRAGMENT = EM_PROGRAM_LIGHTING_BUFFER + EM_LIGHTING_VARIANTS,
     EM_PROGRAM_RESOLVE = EM_PROGRAM_LIGHTING_FRAGMENT + EM_LIGHTING_VARIANTS, EM_PROGRAM_FLOOR,
-    EM_PROGRAM_BUFFER, /* + EM_AOV_COUNT - 1: one for each quantity, by its EM_AOV_* code */
-    EM_PROGRAM_COUNT = EM_PROGRAM_BUFFER + EM_AOV_COUNT
+    EM_PROGRAM_COUNT
 } em_program_id;
 
 typedef struct {
@@ -151,10 +155,8 @@ typedef struct {
 
     GLuint floor; /* --mode floor, the benchmark's reference */
 
-    /* a G-buffer quantity as an image (AOVs, --mode views), one program for each: a uniform
-     * choosing it would cost each the work of all (shaders/buffer.frag.glsl) */
-    GLuint buffer[EM_AOV_COUNT];
-    em_buffer_uniforms buffer_uniforms[EM_AOV_COUNT];
+    /* by the EM_AOV_* code of the quantity drawn (em_programs_buffer) */
+    em_buffer_variant buffers[EM_AOV_COUNT];
 } em_programs;
 
 
@@ -172,6 +174,9 @@ unsigned em_material_maps(const em_material *material);
  * program 0 when that failed, the error in programs->book); the caller uses it. */
 const em_mesh_variant *em_programs_mesh(em_programs *programs, em_mesh_program kind,
                                         const em_material *material);
+/* The buffer program drawing quantity `aov` (an EM_AOV_* code), built on its first need
+ * in the same way. */
+const em_buffer_variant *em_programs_buffer(em_programs *programs, int aov);
 void em_programs_destroy(em_programs *programs);
 
 #endif
