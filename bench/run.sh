@@ -25,7 +25,7 @@
 #       (--orbit 5, PNG files), the work of Blender's Sponza turntable (4 frames), whose
 #       peak is printed beside it; and bench/sponza.txt (5 frames) for reference
 #   (g) the lighting pass (--timings-sync) of --lighting fragment / tiled on the demo, and
-#       of auto / tiled on bench/lights.txt with 1024 lights (issue 12, item 1; over 512
+#       of auto / tiled on bench/lights.txt with 1024 lights (issue 12, item 1; over 128
 #       lights in view auto takes the tiled pass too, so this one shows that auto costs
 #       nothing, within the noise)
 # at 1280x720 on the demo, bench/spider.txt and bench/sponza.txt (../shared/models) and,

@@ -401,8 +401,8 @@ const em_option em_options[] = {
     {"lighting", 0, EM_OPT_CHOICE, RENDERS, O(frame.lighting), .choices = LIGHTING_PATHS,
      .value_name = "auto|fragment|tiled", .section = SHADING, .show_default = true,
      .scene_key = true,
-     .help = "the deferred lighting pass: fragment (full screen, lights in\n"
-             "a uniform block) while the lights in view are few, tiled\n"
+     .help = "the deferred lighting pass: fragment (full screen, every\n"
+             "light at every pixel) while the lights in view are few, tiled\n"
              "(per-tile light lists) when many; the same image"},
     {"lights", 0, EM_OPT_INT, RENDERS, O(frame.light_limit), 0, 100000000, .value_name = "N",
      .section = SHADING,

@@ -69,7 +69,7 @@ typedef enum {
 /* --lighting: which deferred lighting pass shades a frame (gpu/passes.c). */
 typedef enum {
     EM_LIGHTING_AUTO,     /* fragment while the lights in view are few, else tiled */
-    EM_LIGHTING_FRAGMENT, /* full screen, lights in a uniform block (tiled above its cap) */
+    EM_LIGHTING_FRAGMENT, /* full screen, every light in view at every pixel */
     EM_LIGHTING_TILED,    /* compute over tiles that keep the lights reaching them */
 } em_lighting;
 

@@ -1,9 +1,8 @@
 // lighting.frag: the deferred lighting pass, a full-screen pass in two variants.
 // Untiled (few lights): every pixel is shaded with every light in view. Tiled
 // (EM_LIGHT_TILES, many lights): with the lights of its tile only, from the bit masks
-// light_cull.comp wrote; that costs the culling pass, so passes.c chooses. Either reads
-// the lights from the uniform block (light_block.glsl) while they fit, the tiled one from
-// the storage buffer (light_buffer.glsl) beyond. A light the tiles skip would add exactly
+// light_cull.comp wrote; that costs the culling pass, so passes.c chooses. Both read the
+// lights through the buffer texture of shading.glsl. A light the tiles skip would add exactly
 // 0 (em_shade_light cuts it off at its radius), and the rest are added in ascending order
 // by the same code, so both give the same bytes. Alpha is coverage. EM_LIGHTING_RESOLVES
 // (with tonemap.glsl): the pixel tone-mapped into the output target instead, where the

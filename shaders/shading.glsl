@@ -1,16 +1,27 @@
 // shading.glsl: Phong point lights (reflection vector) with the original's attenuation,
 // ambient and occlusion terms, in linear HDR. Shared by both lighting passes (tiled
 // compute, fragment) and the forward pass, so every mode shades by the same code in the
-// same order. Where the lights are kept is the one difference: a light source library
-// (light_buffer.glsl: a storage buffer; light_block.glsl: a uniform block) defines
-// em_light(i) after this file. A light is cut off beyond its radius of influence
-// (position.w), where it adds less than a quarter of an 8-bit step.
+// same order. A light is cut off beyond its radius of influence (position.w), where it
+// adds less than a quarter of an 8-bit step.
 struct Light {
     vec4 position; // xyz, radius
     vec4 color;
 };
 
-Light em_light(int i); // in the light source library
+// The lights in view, EM_LIGHT_TEXELS texels each in the order of Light's members, in a
+// buffer texture (passes.c, upload_lights). Not a uniform block or a storage buffer: a
+// light's index varies in a loop, and llvmpipe (Mesa 22) reads either at such an index
+// lane by lane, one float at a time, where a texel fetch reads a texel per lane. Measured
+// side by side, the lighting pass: the demo's fragment pass 64 -> 59 ms, bench/sponza.txt
+// 175 -> 155 ms (uniform block before); bench/lights.txt's 1024 lights, tiled, 392 -> 93
+// ms, and the demo in forward mode 332 -> 63 ms (storage buffer before). Same bytes.
+layout(binding = EM_UNIT_LIGHTS) uniform samplerBuffer u_lights;
+
+Light em_light(int i)
+{
+    return Light(texelFetch(u_lights, EM_LIGHT_TEXELS * i),
+                 texelFetch(u_lights, EM_LIGHT_TEXELS * i + 1));
+}
 
 uniform int u_light_count;
 uniform vec3 u_camera_position;

@@ -224,21 +224,14 @@ static void fullscreen_pass(GLuint fbo, GLuint program, const em_pipeline *p)
     fullscreen_pass_sized(fbo, program, p, false);
 }
 
-/* The frame's lights into `buffer` (capacity bytes), bound at `binding` of `target`: the
- * storage buffer of the tiled and forward passes, or the fragment pass's uniform block. */
-static void upload_lights_to(GLuint buffer, GLsizeiptr capacity, GLenum target, GLuint binding,
-                             const em_frame_state *state)
-{
-    GLsizeiptr bytes = (GLsizeiptr)sizeof(em_light) * state->light_count;
-    if (bytes > 0 && bytes <= capacity)
-        glNamedBufferSubData(buffer, 0, bytes, state->lights);
-    glBindBufferBase(target, binding, buffer);
-}
-
+/* The frame's lights into the buffer every lighting program reads through the buffer
+ * texture at EM_UNIT_LIGHTS (shaders/shading.glsl, em_light). */
 static void upload_lights(em_pipeline *p, const em_frame_state *state)
 {
-    upload_lights_to(p->light_buffer, p->light_buffer_capacity, GL_SHADER_STORAGE_BUFFER,
-                     EM_LIGHT_BUFFER_BINDING, state);
+    GLsizeiptr bytes = (GLsizeiptr)sizeof(em_light) * state->light_count;
+    if (bytes > 0 && bytes <= p->light_buffer_capacity)
+        glNamedBufferSubData(p->light_buffer, 0, bytes, state->lights);
+    glBindTextureUnit(EM_UNIT_LIGHTS, p->light_texture);
 }
 
 /* The AO the lighting pass uses: blurred, or raw when the blur is off. */
@@ -444,20 +437,20 @@ static void hdr_background(const em_frame_params *params, float texel[4])
 /* --lighting auto. The fragment pass shades every light in view at every pixel; the
  * tiled pass only the lights reaching a tile, but pays for its culling pass and its loop
  * over the tile's masks. So the fragment pass takes a frame with at most
- * FRAGMENT_LIGHTING_MAX_LIGHTS lights in view, or with more when their spheres of
- * influence cover on average at least FRAGMENT_LIGHTING_MIN_COVERAGE of the view each
- * (the tiles would cull little). Measured (bench/README.md, "(g)"), lighting pass
- * fragment / tiled at 1280x720, wall ms with --timings-sync, by lights in view:
- * bench/lights.txt --light-cutoff 0.004 (small spheres): 1: 0.56, 2: 0.67, 4: 0.78,
- * 6: 0.83, 8: 1.05, 12: 1.3, 16: 1.5, 32: 2.1, 64: 3.2 (mean coverage 0.36), 512: 9.5;
- * 64 lights by their mean coverage (the cut-off 0.004 to 0.0005): 0.36: 3.2, 0.65: 2.4,
- * 0.87: 1.7, 1: 1.3; lights covering the view at the default cut-off (coverage 1): demo
- * (18 lights) 0.76, bench/sponza.txt (33) 0.84, bench/lights.txt with 64 lights 0.92
- * and 256 lights 1.0. Below full coverage the tiles still win. */
+ * FRAGMENT_LIGHTING_MAX_LIGHTS lights in view, or with up to
+ * FRAGMENT_LIGHTING_MAX_COVERING_LIGHTS when their spheres of influence cover on average
+ * at least FRAGMENT_LIGHTING_MIN_COVERAGE of the view each (the tiles would cull little).
+ * Measured (bench/README.md, "(g)"), lighting pass fragment / tiled at 1280x720, wall ms
+ * with --timings-sync, by lights in view: bench/lights.txt --light-cutoff 0.004 (small
+ * spheres): 1: 0.56, 2: 0.67, 4: 0.78, 6: 0.83, 8: 1.05, 12: 1.3, 16: 1.5, 32: 2.1,
+ * 64: 3.2 (mean coverage 0.36); 64 lights by their mean coverage (the cut-off 0.004 to
+ * 0.0005): 0.36: 3.2, 0.65: 2.4, 0.87: 1.7, 1: 1.3. Lights covering the view at the
+ * default cut-off (coverage 1), both passes reading the lights through the buffer
+ * texture: demo (18 lights) 0.84, bench/sponza.txt (33) 0.75, bench/lights.txt cut to
+ * 64 lights 0.90, 128: 0.98, 256: 1.06, 512: 1.20, 1024: 1.48. */
 #define FRAGMENT_LIGHTING_MAX_LIGHTS 8
+#define FRAGMENT_LIGHTING_MAX_COVERING_LIGHTS 128
 #define FRAGMENT_LIGHTING_MIN_COVERAGE 0.95f
-_Static_assert(FRAGMENT_LIGHTING_MAX_LIGHTS <= EM_MAX_BLOCK_LIGHTS,
-               "the fragment pass holds at most EM_MAX_BLOCK_LIGHTS lights");
 
 /* The fraction of the view a light's sphere of influence covers, from the ellipse it
  * projects to (1 with the camera inside it or the sphere reaching behind the eye). */
@@ -477,12 +470,12 @@ static float light_coverage(const em_light *light, const em_camera *camera)
 static em_lighting lighting_path(em_lighting setting, const em_frame_state *state)
 {
     int lights_in_view = state->light_count;
-    if (lights_in_view > EM_MAX_BLOCK_LIGHTS) /* more than the uniform block holds */
-        return EM_LIGHTING_TILED;
     if (setting != EM_LIGHTING_AUTO)
         return setting;
     if (lights_in_view <= FRAGMENT_LIGHTING_MAX_LIGHTS)
         return EM_LIGHTING_FRAGMENT;
+    if (lights_in_view > FRAGMENT_LIGHTING_MAX_COVERING_LIGHTS)
+        return EM_LIGHTING_TILED;
     float coverage = 0.0f;
     for (int i = 0; i < lights_in_view; i++)
         coverage += light_coverage(&state->lights[i], &state->camera);
@@ -510,18 +503,6 @@ static int lighting_variant(const em_pipeline *p, const em_frame_params *params)
 {
     return (lighting_upsamples_ao(params) ? EM_LIGHTING_HALF_AO_VARIANT : 0) +
            (p->lighting_resolved ? EM_LIGHTING_RESOLVES_VARIANT : 0);
-}
-
-/* The lights in view into the uniform block the lighting programs read while they fit
- * (on llvmpipe uniform reads cost less than buffer reads: the tiled pass's shading with
- * 256 small lights 48 -> 39 ms); false where they do not (the tiled pass's buffer then). */
-static bool upload_light_block(em_pipeline *p, const em_frame_state *state)
-{
-    if (state->light_count > EM_MAX_BLOCK_LIGHTS)
-        return false;
-    upload_lights_to(p->light_block, (GLsizeiptr)sizeof(em_light) * EM_MAX_BLOCK_LIGHTS,
-                     GL_UNIFORM_BUFFER, EM_LIGHT_BLOCK_BINDING, state);
-    return true;
 }
 
 /* How the driver rounds a float that a shader writes to a half-float target (the RGBA16F
@@ -581,17 +562,13 @@ static void tiled_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
     glUniform1i(g->light_cull_tile_columns, columns);
     glDispatchCompute((GLuint)columns, (GLuint)em_pipeline_tile_rows(p), 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    if (upload_light_block(p, in->state))
-        shade_full_screen(p, in, EM_PROGRAM_LIGHTING, g->lighting_uniforms, columns);
-    else
-        shade_full_screen(p, in, EM_PROGRAM_LIGHTING_BUFFER, g->lighting_buffer_uniforms,
-                          columns);
+    shade_full_screen(p, in, EM_PROGRAM_LIGHTING, g->lighting_uniforms, columns);
 }
 
-/* Untiled: every light in view at every pixel, from the uniform block. */
+/* Untiled: every light in view at every pixel. */
 static void fragment_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 {
-    upload_light_block(p, in->state); /* lighting_path: at most EM_MAX_BLOCK_LIGHTS */
+    upload_lights(p, in->state);
     shade_full_screen(p, in, EM_PROGRAM_LIGHTING_FRAGMENT,
                       p->programs.lighting_fragment_uniforms, -1);
 }

@@ -193,20 +193,32 @@ static void create_ssao_data(em_pipeline *p, int samples)
     glTextureParameteri(p->noise_texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
 }
 
-/* The fragment lighting pass's uniform block, at its full declared size (a smaller
- * buffer bound to a block is undefined behaviour). */
-static int create_light_block(em_pipeline *p, em_error *err)
+_Static_assert(sizeof(em_light) == EM_LIGHT_TEXELS * 4 * sizeof(float),
+               "a light is EM_LIGHT_TEXELS RGBA32F texels (shaders/shading.glsl)");
+
+/* Refuses, before anything is uploaded, more lights than the buffer texture the shaders
+ * read them through can hold (OpenGL 4.5 guarantees 65536 texels: 32768 lights). */
+static int check_light_texels(const em_pipeline *p, em_error *err)
 {
     GLint limit = 0;
-    glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &limit);
-    GLsizeiptr bytes = (GLsizeiptr)sizeof(em_light) * EM_MAX_BLOCK_LIGHTS;
-    if (limit < bytes)
-        return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0,
-                            "GL_MAX_UNIFORM_BLOCK_SIZE is %d bytes, under the %ld of %d lights "
-                            "that OpenGL 4.5 guarantees", limit, (long)bytes, EM_MAX_BLOCK_LIGHTS);
-    glCreateBuffers(1, &p->light_block);
-    glNamedBufferStorage(p->light_block, bytes, NULL, GL_DYNAMIC_STORAGE_BIT);
-    return 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &limit);
+    long lights = (long)(p->light_buffer_capacity / (GLsizeiptr)sizeof(em_light));
+    if (lights * EM_LIGHT_TEXELS <= limit)
+        return 0;
+    return em_error_set(err, EM_EXIT_USAGE, NULL, 0, 0,
+                        "%ld lights are more than this OpenGL can shade: "
+                        "GL_MAX_TEXTURE_BUFFER_SIZE is %d texels, %d per light",
+                        lights, limit, EM_LIGHT_TEXELS);
+}
+
+/* The light buffer, for as many lights as the scene has (each frame's lights in view are
+ * at most those), and the buffer texture the shaders read it through. */
+static void create_light_buffer(em_pipeline *p)
+{
+    glCreateBuffers(1, &p->light_buffer);
+    glNamedBufferStorage(p->light_buffer, p->light_buffer_capacity, NULL, GL_DYNAMIC_STORAGE_BIT);
+    glCreateTextures(GL_TEXTURE_BUFFER, 1, &p->light_texture);
+    glTextureBuffer(p->light_texture, GL_RGBA32F, p->light_buffer);
 }
 
 int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets *assets,
@@ -222,7 +234,7 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets 
     p->bit_depth = desc.bit_depth;
     em_programs_init(&p->programs); /* each program is built when a frame first uses it */
     p->light_buffer_capacity = (GLsizeiptr)sizeof(em_light) * (max_lights > 0 ? max_lights : 1);
-    if (check_tile_light_masks(p, err))
+    if (check_tile_light_masks(p, err) || check_light_texels(p, err))
         return -1;
     /* The upload stage: the scene, then the targets. In that order the decoded images,
      * freed as they are uploaded, never coexist with the targets: on Sponza at 1280x720
@@ -236,12 +248,9 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets 
     glCreateVertexArrays(1, &p->empty_vertex_array);
     const char *renderer = (const char *)glGetString(GL_RENDERER);
     p->chunks.enabled = renderer && strstr(renderer, "llvmpipe");
-    glCreateBuffers(1, &p->light_buffer);
     glCreateBuffers(1, &p->camera_buffer);
     glNamedBufferStorage(p->camera_buffer, sizeof(em_camera_block), NULL, GL_DYNAMIC_STORAGE_BIT);
-    glNamedBufferStorage(p->light_buffer, p->light_buffer_capacity, NULL, GL_DYNAMIC_STORAGE_BIT);
-    if (create_light_block(p, err))
-        return -1;
+    create_light_buffer(p);
     em_stage_add(&p->stages, EM_STAGE_UPLOAD, start, em_wall_seconds());
     /* Writes to the sRGB albedo target are encoded, reads decoded; other targets are
      * linear formats and unaffected. */
@@ -359,7 +368,7 @@ void em_pipeline_destroy(em_pipeline *p)
     glDeleteFramebuffers(sizeof framebuffers / sizeof framebuffers[0], framebuffers);
     glDeleteBuffers(1, &p->light_buffer);
     glDeleteBuffers(1, &p->camera_buffer);
-    glDeleteBuffers(1, &p->light_block);
+    glDeleteTextures(1, &p->light_texture);
     glDeleteBuffers(1, &p->tile_light_masks);
     glDeleteBuffers(2, p->pack_buffers);
     glDeleteVertexArrays(1, &p->empty_vertex_array);

@@ -100,9 +100,9 @@ typedef struct em_pipeline {
     GLuint pack_buffers[2];           /* asynchronous read-back, two frames alternating */
     GLsizeiptr pack_sizes[2];
     GLuint camera_buffer; /* gbuffer.h: the camera block, once per frame */
-    GLuint light_buffer;
+    GLuint light_buffer;              /* the lights in view, read through light_texture */
     GLsizeiptr light_buffer_capacity; /* bytes */
-    GLuint light_block;               /* EM_MAX_BLOCK_LIGHTS lights, fragment lighting */
+    GLuint light_texture;             /* shaders/shading.glsl: a buffer texture over it */
     GLuint tile_light_masks; /* the tiled lighting's: one bit per light per tile */
     em_lighting lit_by; /* the last frame's lighting pass; AUTO where none ran (forward, floor) */
     bool lighting_resolved; /* the last frame's lighting pass wrote the output target (passes.c,

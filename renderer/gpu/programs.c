@@ -14,21 +14,18 @@ static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
 static const char *const GEOMETRY_LIBRARIES[] = {"material.glsl", "gbuffer.glsl", NULL};
 static const char *const GEOMETRY_IDS_LIBRARIES[] = {"#define EM_GEOMETRY_IDS\n", "material.glsl",
                                                      "gbuffer.glsl", NULL};
-static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl",
-                                                "light_buffer.glsl", NULL};
-/* The culling pass of the tiled lighting reads the lights from the storage buffer and
- * the G-buffer's depth, and writes the masks (MASKS: their layout). The lighting programs
- * (lighting.frag.glsl) are shading.glsl with the lights in a uniform block or in the
- * storage buffer, untiled or (TILES) reading the masks, (HALF_AO) upsampling the
- * half-size AO term, and (RESOLVES) tone-mapping into the output target (programs.h). */
+static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl", NULL};
+/* The culling pass of the tiled lighting reads the lights (shading.glsl) and the
+ * G-buffer's depth, and writes the masks (MASKS: their layout). The lighting programs
+ * (lighting.frag.glsl) are shading.glsl untiled or (TILES) reading the masks, (HALF_AO)
+ * upsampling the half-size AO term, and (RESOLVES) tone-mapping into the output target
+ * (programs.h). */
 #define TILES "#define EM_LIGHT_TILES\n"
 #define HALF_AO "#define EM_AO_HALF\n", "half_store.glsl"
 #define RESOLVES "#define EM_LIGHTING_RESOLVES\n", "half_store.glsl", "tonemap.glsl"
-#define BLOCK "shading.glsl", "light_block.glsl", "gbuffer.glsl", "ao_term.glsl"
-#define BUFFER "shading.glsl", "light_buffer.glsl", "gbuffer.glsl", "ao_term.glsl"
+#define LIT "shading.glsl", "gbuffer.glsl", "ao_term.glsl"
 #define MASKS "tile_lights.glsl", NULL
-static const char *const LIGHT_CULL_LIBRARIES[] = {"shading.glsl", "light_buffer.glsl",
-                                                   "gbuffer.glsl", MASKS};
+static const char *const LIGHT_CULL_LIBRARIES[] = {"shading.glsl", "gbuffer.glsl", MASKS};
 /* A family's library lists, one per variant in the variants' order (programs.h), each
  * NULL-padded to VARIANT_LIST entries; `...` is the family's own, NULL-terminated. */
 enum { VARIANT_LIST = 12 };
@@ -38,11 +35,8 @@ enum { VARIANT_LIST = 12 };
 _Static_assert(EM_LIGHTING_HALF_AO_VARIANT == 1 && EM_LIGHTING_RESOLVES_VARIANT == 2 &&
                    EM_LIGHTING_VARIANTS == 4,
                "VARIANT_LISTS and LIGHTING below are in the variants' order");
-static const char *const TILED_BLOCK_LIBRARIES[][VARIANT_LIST] =
-    VARIANT_LISTS(TILES, BLOCK, MASKS);
-static const char *const TILED_BUFFER_LIBRARIES[][VARIANT_LIST] =
-    VARIANT_LISTS(TILES, BUFFER, MASKS);
-static const char *const BLOCK_LIBRARIES[][VARIANT_LIST] = VARIANT_LISTS(BLOCK, NULL);
+static const char *const TILED_LIBRARIES[][VARIANT_LIST] = VARIANT_LISTS(TILES, LIT, MASKS);
+static const char *const UNTILED_LIBRARIES[][VARIANT_LIST] = VARIANT_LISTS(LIT, NULL);
 static const char *const FLAT_RESOLVES_LIBRARIES[] = {RESOLVES, NULL};
 static const char *const RESOLVE_LIBRARIES[] = {"half_store.glsl", "tonemap.glsl", NULL};
 
@@ -160,12 +154,6 @@ static void locate_lighting(void *owner, GLuint program)
     lighting_uniforms(p->lighting, program, p->lighting_uniforms);
 }
 
-static void locate_lighting_buffer(void *owner, GLuint program)
-{
-    em_programs *p = owner;
-    lighting_uniforms(p->lighting_buffer, program, p->lighting_buffer_uniforms);
-}
-
 static void locate_lighting_fragment(void *owner, GLuint program)
 {
     em_programs *p = owner;
@@ -212,10 +200,8 @@ static const em_program_def PROGRAMS[EM_PROGRAM_COUNT] = {
     [id + 1] = {AT(slots[1]), SCREEN, "lighting.frag.glsl", libraries[1], locate},            \
     [id + 2] = {AT(slots[2]), SCREEN, "lighting.frag.glsl", libraries[2], locate},            \
     [id + 3] = {AT(slots[3]), SCREEN, "lighting.frag.glsl", libraries[3], locate}
-    LIGHTING(EM_PROGRAM_LIGHTING, lighting, TILED_BLOCK_LIBRARIES, locate_lighting),
-    LIGHTING(EM_PROGRAM_LIGHTING_BUFFER, lighting_buffer, TILED_BUFFER_LIBRARIES,
-             locate_lighting_buffer),
-    LIGHTING(EM_PROGRAM_LIGHTING_FRAGMENT, lighting_fragment, BLOCK_LIBRARIES,
+    LIGHTING(EM_PROGRAM_LIGHTING, lighting, TILED_LIBRARIES, locate_lighting),
+    LIGHTING(EM_PROGRAM_LIGHTING_FRAGMENT, lighting_fragment, UNTILED_LIBRARIES,
              locate_lighting_fragment),
     [EM_PROGRAM_RESOLVE] = {AT(resolve), SCREEN, "resolve.frag.glsl", RESOLVE_LIBRARIES,
                             locate_resolve},

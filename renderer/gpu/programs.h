@@ -113,8 +113,7 @@ typedef enum {
     EM_PROGRAM_FLAT, EM_PROGRAM_FLAT_RESOLVES, EM_PROGRAM_SSAO, EM_PROGRAM_BLUR,
     EM_PROGRAM_LIGHT_CULL,
     EM_PROGRAM_LIGHTING, /* + EM_LIGHTING_VARIANTS - 1 variants */
-    EM_PROGRAM_LIGHTING_BUFFER = EM_PROGRAM_LIGHTING + EM_LIGHTING_VARIANTS,
-    EM_PROGRAM_LIGHTING_FRAGMENT = EM_PROGRAM_LIGHTING_BUFFER + EM_LIGHTING_VARIANTS,
+    EM_PROGRAM_LIGHTING_FRAGMENT = EM_PROGRAM_LIGHTING + EM_LIGHTING_VARIANTS,
     EM_PROGRAM_RESOLVE = EM_PROGRAM_LIGHTING_FRAGMENT + EM_LIGHTING_VARIANTS, EM_PROGRAM_FLOOR,
     EM_PROGRAM_COUNT
 } em_program_id;
@@ -138,12 +137,9 @@ typedef struct {
     /* Each lighting program in EM_LIGHTING_VARIANTS variants, by compile-time switches:
      * a uniform branch would cost the full-size frames the half-size upsample too (demo
      * lighting 49 -> 57 ms). */
-    GLuint lighting[EM_LIGHTING_VARIANTS]; /* tiled: a pixel its tile's lights, from the block */
+    GLuint lighting[EM_LIGHTING_VARIANTS]; /* tiled: a pixel its tile's lights */
     em_lighting_uniforms lighting_uniforms[EM_LIGHTING_VARIANTS];
-    GLuint lighting_buffer[EM_LIGHTING_VARIANTS]; /* the same from the storage buffer (more
-                                                   * than the block holds) */
-    em_lighting_uniforms lighting_buffer_uniforms[EM_LIGHTING_VARIANTS];
-    GLuint lighting_fragment[EM_LIGHTING_VARIANTS]; /* untiled: every light in view, block */
+    GLuint lighting_fragment[EM_LIGHTING_VARIANTS]; /* untiled: every light in view */
     em_lighting_uniforms lighting_fragment_uniforms[EM_LIGHTING_VARIANTS];
 
     GLuint flat[2]; /* [1]: tone-mapped into the output target (EM_LIGHTING_RESOLVES) */

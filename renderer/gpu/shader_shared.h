@@ -9,18 +9,11 @@
 #define EM_MAX_SSAO_SAMPLES 256
 #define EM_LIGHT_TILE_SIZE 16
 
-/* Buffer binding of the light list (light_buffer.glsl, gpu/pipeline.c). */
-#define EM_LIGHT_BUFFER_BINDING 0
 /* Buffer binding of the tiles' light masks (light_cull.comp.glsl writes them, the tiled
  * lighting.frag.glsl reads them). */
 #define EM_TILE_LIGHTS_BINDING 1
-/* The fragment lighting pass's uniform block of lights (light_block.glsl): 512 lights of
- * 32 bytes are 16 KiB, the least GL_MAX_UNIFORM_BLOCK_SIZE GL 4.5 allows, so the block
- * links on every driver (pipeline.c checks the limit anyway). */
-#define EM_LIGHT_BLOCK_BINDING 0
-#define EM_MAX_BLOCK_LIGHTS 512
 /* Uniform buffer binding of the per-frame camera block (gbuffer.glsl, gpu/gbuffer.c). */
-#define EM_CAMERA_BLOCK_BINDING 1 /* 0: the lighting pass's block of lights */
+#define EM_CAMERA_BLOCK_BINDING 1
 
 /* Texture units. */
 #define EM_UNIT_VIEW_DEPTH 0 /* G-buffer: view depth, shininess (gbuffer.glsl) */
@@ -41,6 +34,9 @@
 #define EM_UNIT_OCCLUSION_MAP 13
 #define EM_UNIT_METALLIC_ROUGHNESS_MAP 14
 #define EM_UNIT_OPACITY_MAP 15
+/* The lights in view, two RGBA32F texels each (shading.glsl, passes.c upload_lights) */
+#define EM_UNIT_LIGHTS 16
+#define EM_LIGHT_TEXELS 2
 #define EM_UNIT_HDR 0 /* resolve pass: the lit image */
 
 /* What a material has, as bits of EM_MATERIAL_MAPS: the programs that draw meshes are

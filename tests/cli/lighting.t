@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # lighting.t: the two deferred lighting passes (issue 12, item 1): --lighting
-# fragment (full screen, lights in a uniform block) and tiled (a compute pass culls the
+# fragment (full screen, every light in view at every pixel) and tiled (a compute pass culls the
 # lights per tile, a full-screen pass shades with each tile's) give the same bytes; auto takes the fragment pass for few lights in view and the
 # tiled one for many, as -v says; bad values are errors with their exit status.
 source "$(dirname "$0")/tap.sh"
@@ -58,9 +58,10 @@ for frame in 0 9; do
     ok $? "400 small lights, frame $frame: fragment and tiled give the same bytes"
 done
 
-# More lights than the fragment pass holds, in more than one of the culling pass's chunks
-# (4096 lights) and summary words (1024): culled tiles against --no-cull, which keeps
-# every light in every tile. 5000 dim lights on a grid just in front of a quad, all in
+# More lights than one of the culling pass's chunks (4096 lights) and summary words
+# (1024): culled tiles against --no-cull, which keeps every light in every tile, and
+# against the fragment pass, which reads all 5000 from the same buffer texture. 5000 dim
+# lights on a grid just in front of a quad, all in
 # view, each reaching about 0.3 units with this falloff (about 50 at a pixel, none
 # saturating it).
 write_quad_scene "$tmp/quad"
@@ -77,6 +78,10 @@ for res in full half; do
         cmp -s "$tmp/t/quad.png" "$tmp/t/quad-all.png"
     ok $? "5000 small lights, AO at $res size: culled tiles and --no-cull give the same bytes"
 done
+render "$tmp/quad/lights.txt" --light-cutoff 0.004 --ssao-resolution half --lighting fragment \
+    -o "$tmp/f/quad.png" && # against the loop's last
+    cmp -s "$tmp/t/quad.png" "$tmp/f/quad.png"
+ok $? "5000 small lights: the fragment pass gives the tiled pass's bytes"
 "$EMERALD" render "$tmp/quad/lights.txt" --light-cutoff 0.004 -q -s 160x90 --no-write \
     --timings "$tmp/quad.csv" -o "$tmp/q.png" &&
     [ "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "lights_shaded") c = i }
@@ -99,13 +104,15 @@ is "$(passes "$MANY" -f 0-1 --lights 64 $SMALL)" "fragment in 0 frames, tiled in
 is "$(passes "$MANY" -f 0-1 --lights 64 --light-cutoff 0.001)" "fragment in 0 frames, tiled in 2" \
     "auto: 64 lights reaching 0.87 of the view each, tiled"
 # at the default cut-off they reach the whole view, where the tiles cannot cull
-is "$(passes "$MANY" -f 0-1 --lights 300)" "fragment in 2 frames, tiled in 0" \
-    "auto: 300 lights that cover the view, fragment"
+is "$(passes "$MANY" -f 0-1 --lights 128)" "fragment in 2 frames, tiled in 0" \
+    "auto: 128 lights that cover the view, fragment"
+is "$(passes "$MANY" -f 0-1 --lights 129)" "fragment in 0 frames, tiled in 2" \
+    "auto: 129 lights that cover the view, tiled (the tiles' loop is cheaper)"
 is "$(passes "$DEMO" -f 0 --lighting tiled)" "fragment in 0 frames, tiled in 1" "--lighting tiled"
 is "$(passes "$MANY" -f 0 --lights 8 --lighting fragment)" "fragment in 1 frames, tiled in 0" \
     "--lighting fragment"
-is "$(passes "$MANY" -f 0 --lighting fragment)" "fragment in 0 frames, tiled in 1" \
-    "--lighting fragment: over the block's 512 lights, tiled"
+is "$(passes "$MANY" -f 0 --lighting fragment)" "fragment in 1 frames, tiled in 0" \
+    "--lighting fragment: all 1024 lights, fragment"
 # the demo with "lighting tiled" in its [render] section; its models are found by --asset-root
 sed 's/^\[render\]$/[render]\nlighting tiled/' "$DEMO" >scene-tiled.txt
 ROOT="--asset-root $REPO_ROOT/scenes"
