@@ -32,14 +32,23 @@ vec3 em_shade_light(int i, vec3 position, vec3 normal, vec3 view_direction, vec3
                     float specular, float shininess, float occlusion)
 {
     Light light = em_light(i);
+    // The direction and distance from one inverse square root, and the reflection's dot
+    // product expanded, dot(V, reflect(-L, N)) = 2 (N.L)(V.N) - V.L, with V.N the pixel's
+    // (hoisted out of the light loop): side by side the demo's lighting 34.5 -> 31.8 ms,
+    // bench/sponza.txt 90.8 -> 85.3, against a division and reflect() (which differ from
+    // this by 1/255 at a few pixels of a frame).
     vec3 to_light = light.position.xyz - position;
-    float distance = length(to_light);
-    vec3 light_direction = to_light / max(distance, 1e-6);
+    float squared = dot(to_light, to_light);
+    float inverse = inversesqrt(max(squared, 1e-12));
+    float distance = squared * inverse;
+    vec3 light_direction = to_light * inverse;
     float attenuation = 1.0 / (u_attenuation.x + u_attenuation.y * distance +
-                               u_attenuation.z * distance * distance);
-    float diffuse = max(dot(normal, light_direction), 0.0);
-    vec3 reflected = reflect(-light_direction, normal);
-    float highlight = specular * pow(max(dot(view_direction, reflected), 0.0), shininess);
+                               u_attenuation.z * squared);
+    float facing = dot(normal, light_direction);
+    float diffuse = max(facing, 0.0);
+    float mirrored =
+        2.0 * facing * dot(view_direction, normal) - dot(view_direction, light_direction);
+    float highlight = specular * pow(max(mirrored, 0.0), shininess);
     vec3 lit = attenuation * (occlusion * diffuse + highlight) * light.color.rgb * albedo;
     // cut off by a select, not an early return: SIMD lanes shade every light anyway, and
     // the return's masks cost more (the demo's lighting 51.6 -> 50.0 ms, bench/lights.txt
