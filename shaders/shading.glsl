@@ -11,10 +11,9 @@ struct Light {
 // The lights in view, EM_LIGHT_TEXELS texels each in the order of Light's members, in a
 // buffer texture (passes.c, upload_lights). Not a uniform block or a storage buffer: a
 // light's index varies in a loop, and llvmpipe (Mesa 22) reads either at such an index
-// lane by lane, one float at a time, where a texel fetch reads a texel per lane. Measured
-// side by side, the lighting pass: the demo's fragment pass 64 -> 59 ms, bench/sponza.txt
-// 175 -> 155 ms (uniform block before); bench/lights.txt's 1024 lights, tiled, 392 -> 93
-// ms, and the demo in forward mode 332 -> 63 ms (storage buffer before). Same bytes.
+// lane by lane, one float at a time, where a texel fetch reads a texel per lane. Same
+// bytes; side by side the lighting pass 68.7 -> 62.4 ms on the demo, 194 -> 143 on
+// bench/sponza.txt, 108 -> 73 in forward mode (bench/README.md, (g)).
 layout(binding = EM_UNIT_LIGHTS) uniform samplerBuffer u_lights;
 
 Light em_light(int i)
@@ -34,9 +33,9 @@ vec3 em_shade_light(int i, vec3 position, vec3 normal, vec3 view_direction, vec3
     Light light = em_light(i);
     // The direction and distance from one inverse square root, and the reflection's dot
     // product expanded, dot(V, reflect(-L, N)) = 2 (N.L)(V.N) - V.L, with V.N the pixel's
-    // (hoisted out of the light loop): side by side the demo's lighting 34.5 -> 31.8 ms,
-    // bench/sponza.txt 90.8 -> 85.3, against a division and reflect() (which differ from
-    // this by 1/255 at a few pixels of a frame).
+    // (hoisted out of the light loop): side by side the demo's lighting 38.9 -> 35.4 ms,
+    // bench/sponza.txt 91.1 -> 86.0, against a division and reflect() (which differ from
+    // this by 1/255 at a few pixels of a frame; bench/README.md).
     vec3 to_light = light.position.xyz - position;
     float squared = dot(to_light, to_light);
     float inverse = inversesqrt(max(squared, 1e-12));

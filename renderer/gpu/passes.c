@@ -228,9 +228,9 @@ static void fullscreen_pass(GLuint fbo, GLuint program, const em_pipeline *p)
  * texture at EM_UNIT_LIGHTS (shaders/shading.glsl, em_light). */
 static void upload_lights(em_pipeline *p, const em_frame_state *state)
 {
-    GLsizeiptr bytes = (GLsizeiptr)sizeof(em_light) * state->light_count;
-    if (bytes > 0 && bytes <= p->light_buffer_capacity)
-        glNamedBufferSubData(p->light_buffer, 0, bytes, state->lights);
+    if (state->light_count > 0 && state->light_count <= p->light_capacity)
+        glNamedBufferSubData(p->light_buffer, 0,
+                             (GLsizeiptr)sizeof(em_light) * state->light_count, state->lights);
     glBindTextureUnit(EM_UNIT_LIGHTS, p->light_texture);
 }
 

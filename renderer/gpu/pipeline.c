@@ -143,9 +143,8 @@ int em_pipeline_tile_rows(const em_pipeline *p)
  * the light buffer holds (each frame's lights in view are at most those). */
 static GLsizeiptr tile_light_mask_bytes(const em_pipeline *p)
 {
-    GLsizeiptr max_lights = p->light_buffer_capacity / (GLsizeiptr)sizeof(em_light);
     GLsizeiptr tiles = (GLsizeiptr)em_pipeline_tile_columns(p) * em_pipeline_tile_rows(p);
-    GLsizeiptr words = (max_lights + 31) / 32, summaries = (words + 31) / 32;
+    GLsizeiptr words = (p->light_capacity + 31) / 32, summaries = (words + 31) / 32;
     return tiles * (summaries + words) * (GLsizeiptr)sizeof(GLuint);
 }
 
@@ -162,9 +161,7 @@ static int check_tile_light_masks(const em_pipeline *p, em_error *err)
                         "--size %dx%d: %ld lights need %ld bytes of tile light masks for "
                         "the tiled lighting pass, over GL_MAX_SHADER_STORAGE_BLOCK_SIZE "
                         "(%d); render smaller or with fewer lights",
-                        p->out_width, p->out_height,
-                        (long)(p->light_buffer_capacity / (GLsizeiptr)sizeof(em_light)),
-                        (long)bytes, limit);
+                        p->out_width, p->out_height, p->light_capacity, (long)bytes, limit);
 }
 
 void em_pipeline_need_tile_light_masks(em_pipeline *p)
@@ -202,13 +199,12 @@ static int check_light_texels(const em_pipeline *p, em_error *err)
 {
     GLint limit = 0;
     glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &limit);
-    long lights = (long)(p->light_buffer_capacity / (GLsizeiptr)sizeof(em_light));
-    if (lights * EM_LIGHT_TEXELS <= limit)
+    if (p->light_capacity * EM_LIGHT_TEXELS <= limit)
         return 0;
     return em_error_set(err, EM_EXIT_USAGE, NULL, 0, 0,
                         "%ld lights are more than this OpenGL can shade: "
                         "GL_MAX_TEXTURE_BUFFER_SIZE is %d texels, %d per light",
-                        lights, limit, EM_LIGHT_TEXELS);
+                        p->light_capacity, limit, EM_LIGHT_TEXELS);
 }
 
 /* The light buffer, for as many lights as the scene has (each frame's lights in view are
@@ -216,7 +212,8 @@ static int check_light_texels(const em_pipeline *p, em_error *err)
 static void create_light_buffer(em_pipeline *p)
 {
     glCreateBuffers(1, &p->light_buffer);
-    glNamedBufferStorage(p->light_buffer, p->light_buffer_capacity, NULL, GL_DYNAMIC_STORAGE_BIT);
+    glNamedBufferStorage(p->light_buffer, (GLsizeiptr)sizeof(em_light) * p->light_capacity, NULL,
+                         GL_DYNAMIC_STORAGE_BIT);
     glCreateTextures(GL_TEXTURE_BUFFER, 1, &p->light_texture);
     glTextureBuffer(p->light_texture, GL_RGBA32F, p->light_buffer);
 }
@@ -233,7 +230,7 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets 
     p->height = desc.height * p->ssaa;
     p->bit_depth = desc.bit_depth;
     em_programs_init(&p->programs); /* each program is built when a frame first uses it */
-    p->light_buffer_capacity = (GLsizeiptr)sizeof(em_light) * (max_lights > 0 ? max_lights : 1);
+    p->light_capacity = max_lights > 0 ? max_lights : 1;
     if (check_tile_light_masks(p, err) || check_light_texels(p, err))
         return -1;
     /* The upload stage: the scene, then the targets. In that order the decoded images,

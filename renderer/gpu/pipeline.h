@@ -101,7 +101,7 @@ typedef struct em_pipeline {
     GLsizeiptr pack_sizes[2];
     GLuint camera_buffer; /* gbuffer.h: the camera block, once per frame */
     GLuint light_buffer;              /* the lights in view, read through light_texture */
-    GLsizeiptr light_buffer_capacity; /* bytes */
+    long light_capacity;              /* lights: the scene's, at least 1 */
     GLuint light_texture;             /* shaders/shading.glsl: a buffer texture over it */
     GLuint tile_light_masks; /* the tiled lighting's: one bit per light per tile */
     em_lighting lit_by; /* the last frame's lighting pass; AUTO where none ran (forward, floor) */

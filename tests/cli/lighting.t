@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# lighting.t: the two deferred lighting passes (issue 12, item 1): --lighting
-# fragment (full screen, every light in view at every pixel) and tiled (a compute pass culls the
-# lights per tile, a full-screen pass shades with each tile's) give the same bytes; auto takes the fragment pass for few lights in view and the
-# tiled one for many, as -v says; bad values are errors with their exit status.
+# lighting.t: the two deferred lighting passes (issue 12, item 1): --lighting fragment
+# (full screen, every light in view at every pixel) and tiled (a compute pass culls the
+# lights per tile, a full-screen pass shades with each tile's) give the same bytes; auto
+# takes the fragment pass for few lights in view and the tiled one for many, as -v says;
+# bad values are errors with their exit status.
 source "$(dirname "$0")/tap.sh"
 
 DEMO="$REPO_ROOT/scenes/demo.txt"
@@ -61,9 +62,8 @@ done
 # More lights than one of the culling pass's chunks (4096 lights) and summary words
 # (1024): culled tiles against --no-cull, which keeps every light in every tile, and
 # against the fragment pass, which reads all 5000 from the same buffer texture. 5000 dim
-# lights on a grid just in front of a quad, all in
-# view, each reaching about 0.3 units with this falloff (about 50 at a pixel, none
-# saturating it).
+# lights on a grid just in front of a quad, all in view, each reaching about 0.3 units
+# with this falloff (about 50 at a pixel, none saturating it).
 write_quad_scene "$tmp/quad"
 { printf '[render]\nattenuation 1 0 20\n[camera]\nposition 0 0 4\nlook_at 0 0 0\n'
   printf '[models]\nquad.obj 0 0 0 | 0 0 0 | 1 | -1 0 | 0\n[lights]\n'
@@ -72,15 +72,15 @@ write_quad_scene "$tmp/quad"
           -1.75 + int(i / 100) * 0.07, (i % 7) * 0.002, (i % 3) * 0.005 }'
 } >"$tmp/quad/lights.txt"
 for res in full half; do
-    render "$tmp/quad/lights.txt" --light-cutoff 0.004 --ssao-resolution $res -o "$tmp/t/quad.png" &&
+    render "$tmp/quad/lights.txt" --light-cutoff 0.004 --ssao-resolution $res \
+        -o "$tmp/t/quad-$res.png" &&
         render "$tmp/quad/lights.txt" --light-cutoff 0.004 --ssao-resolution $res --no-cull \
             -o "$tmp/t/quad-all.png" &&
-        cmp -s "$tmp/t/quad.png" "$tmp/t/quad-all.png"
+        cmp -s "$tmp/t/quad-$res.png" "$tmp/t/quad-all.png"
     ok $? "5000 small lights, AO at $res size: culled tiles and --no-cull give the same bytes"
 done
-render "$tmp/quad/lights.txt" --light-cutoff 0.004 --ssao-resolution half --lighting fragment \
-    -o "$tmp/f/quad.png" && # against the loop's last
-    cmp -s "$tmp/t/quad.png" "$tmp/f/quad.png"
+render "$tmp/quad/lights.txt" --light-cutoff 0.004 --lighting fragment -o "$tmp/f/quad.png" &&
+    cmp -s "$tmp/t/quad-full.png" "$tmp/f/quad.png"
 ok $? "5000 small lights: the fragment pass gives the tiled pass's bytes"
 "$EMERALD" render "$tmp/quad/lights.txt" --light-cutoff 0.004 -q -s 160x90 --no-write \
     --timings "$tmp/quad.csv" -o "$tmp/q.png" &&
