@@ -2,6 +2,19 @@
 // constants shared with C (renderer/gpu/shader_shared.h) and then this file in front of
 // each shader source.
 
+// em_read_once(u, alive): the uniform value u, read where this is called and nowhere else,
+// for the loops. llvmpipe (Mesa 22.3) reads a uniform lane by lane, about 20 instructions
+// a component, wherever it cannot count on the first lane being alive (anywhere in a
+// fragment shader, inside a compute shader's branches and loops), at each place the code
+// uses it; and the GLSL compiler moves a plain copy of a uniform back to its uses, into
+// the loops. A select on a condition it cannot decide keeps the read here: alive is a
+// condition of the invocation that is true wherever the value is used. Side by side the
+// demo's lighting pass 38.7 -> 36.2 ms, its forward pass 60.0 -> 52.9 (bench/README.md).
+float em_read_once(float u, bool alive) { return alive ? u : 0.0; }
+int em_read_once(int u, bool alive) { return alive ? u : 0; }
+vec3 em_read_once(vec3 u, bool alive) { return alive ? u : vec3(0.0); }
+vec4 em_read_once(vec4 u, bool alive) { return alive ? u : vec4(0.0); }
+
 float em_linear_to_srgb(float linear)
 {
     linear = clamp(linear, 0.0, 1.0);

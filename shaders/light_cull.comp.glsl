@@ -40,12 +40,12 @@ float ordered_float(uint u)
 
 // Whether light i's sphere reaches the box. The padding covers the rounding between this
 // view-space test and the shading's world-space one (em_shade_light's cut-off).
-bool light_reaches_box(int i, vec3 box_low, vec3 box_high)
+bool light_reaches_box(int i, mat4 view, bool cull, vec3 box_low, vec3 box_high)
 {
-    if (!u_cull)
+    if (!cull)
         return true;
     Light light = em_light(i);
-    vec3 center = (em_camera.view * vec4(light.position.xyz, 1.0)).xyz;
+    vec3 center = (view * vec4(light.position.xyz, 1.0)).xyz;
     vec3 outside = center - clamp(center, box_low, box_high);
     float reach = light.position.w * 1.0001 + 1e-4 * abs(box_low.z);
     return dot(outside, outside) <= reach * reach;
@@ -93,6 +93,12 @@ void main()
                          -ordered_float(s_min_depth));
     int summaries = em_tile_summaries();
     int first = em_tile_first_word(ivec2(gl_WorkGroupID.xy));
+    // read before the loops (em_read_once)
+    mat4 view = mat4(em_read_once(em_camera.view[0], tile_has_geometry),
+                     em_read_once(em_camera.view[1], tile_has_geometry),
+                     em_read_once(em_camera.view[2], tile_has_geometry),
+                     em_read_once(em_camera.view[3], tile_has_geometry));
+    bool cull = em_read_once(int(u_cull), tile_has_geometry) != 0;
 
     for (int base = 0; base < u_light_count; base += CHUNK) {
         int count = min(CHUNK, u_light_count - base);
@@ -100,7 +106,7 @@ void main()
             s_mask[w] = 0u;
         barrier();
         for (int i = int(local); tile_has_geometry && i < count; i += EM_LIGHT_TILE_SIZE)
-            if (light_reaches_box(base + i, box_low, box_high))
+            if (light_reaches_box(base + i, view, cull, box_low, box_high))
                 atomicOr(s_mask[i >> 5], 1u << uint(i & 31));
         barrier();
         int chunk_words = (count + 31) / 32;

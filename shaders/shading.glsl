@@ -27,8 +27,10 @@ uniform vec3 u_camera_position;
 uniform vec3 u_attenuation; // constant, linear, quadratic
 uniform float u_ambient;
 
-vec3 em_shade_light(int i, vec3 position, vec3 normal, vec3 view_direction, vec3 albedo,
-                    float specular, float shininess, float occlusion)
+// attenuation_terms: u_attenuation, read once (em_read_once) before the light loop
+vec3 em_shade_light(int i, vec3 attenuation_terms, vec3 position, vec3 normal,
+                    vec3 view_direction, vec3 albedo, float specular, float shininess,
+                    float occlusion)
 {
     Light light = em_light(i);
     // The direction and distance from one inverse square root, and the reflection's dot
@@ -41,8 +43,8 @@ vec3 em_shade_light(int i, vec3 position, vec3 normal, vec3 view_direction, vec3
     float inverse = inversesqrt(max(squared, 1e-12));
     float distance = squared * inverse;
     vec3 light_direction = to_light * inverse;
-    float attenuation = 1.0 / (u_attenuation.x + u_attenuation.y * distance +
-                               u_attenuation.z * squared);
+    float attenuation = 1.0 / (attenuation_terms.x + attenuation_terms.y * distance +
+                               attenuation_terms.z * squared);
     float facing = dot(normal, light_direction);
     float diffuse = max(facing, 0.0);
     float mirrored =
@@ -60,13 +62,16 @@ vec3 em_ambient(vec3 albedo, float occlusion)
     return u_ambient * occlusion * albedo;
 }
 
+// alive: em_read_once's condition
 vec3 em_shade(vec3 position, vec3 normal, vec3 albedo, float specular, float shininess,
-              float occlusion)
+              float occlusion, bool alive)
 {
     vec3 view_direction = normalize(u_camera_position - position);
     vec3 color = em_ambient(albedo, occlusion);
-    for (int i = 0; i < u_light_count; i++)
-        color += em_shade_light(i, position, normal, view_direction, albedo, specular,
-                                shininess, occlusion);
+    vec3 attenuation = em_read_once(u_attenuation, alive);
+    int count = em_read_once(u_light_count, alive);
+    for (int i = 0; i < count; i++)
+        color += em_shade_light(i, attenuation, position, normal, view_direction, albedo,
+                                specular, shininess, occlusion);
     return color;
 }

@@ -364,8 +364,6 @@ static bool ssao_pass(em_pipeline *p, const em_pass_inputs *in)
     em_ao_target into = em_ao_pass_output(&p->ao_pass, &targets, ao_half(params));
     const em_programs *g = &p->programs;
     em_programs_use(&p->programs, EM_PROGRAM_SSAO);
-    glUniform3fv(g->ssao_kernel, p->kernel_samples, (const float *)p->kernel);
-    glUniform1i(g->ssao_sample_count, p->kernel_samples);
     glUniform1f(g->ssao_radius, params->ssao_radius);
     glUniform1f(g->ssao_bias, params->ssao_bias);
     glUniform2f(g->ssao_noise_scale, into.width / (float)EM_SSAO_NOISE_SIZE,

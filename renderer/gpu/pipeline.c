@@ -174,9 +174,9 @@ void em_pipeline_need_tile_light_masks(em_pipeline *p)
 
 static void create_ssao_data(em_pipeline *p, int samples)
 {
-    float noise[EM_SSAO_NOISE_SIZE * EM_SSAO_NOISE_SIZE][3];
-    em_ssao_generate(samples, p->kernel, noise);
-    p->kernel_samples = samples;
+    float kernel[EM_MAX_SSAO_SAMPLES][3], noise[EM_SSAO_NOISE_SIZE * EM_SSAO_NOISE_SIZE][3];
+    em_ssao_generate(samples, kernel, noise);
+    em_programs_set_ssao_kernel(&p->programs, kernel, samples);
     glCreateTextures(GL_TEXTURE_2D, 1, &p->noise_texture);
     glTextureStorage2D(p->noise_texture, 1, GL_RGBA32F, EM_SSAO_NOISE_SIZE, EM_SSAO_NOISE_SIZE);
     float rgba[EM_SSAO_NOISE_SIZE * EM_SSAO_NOISE_SIZE][4];

@@ -115,8 +115,6 @@ typedef struct em_pipeline {
     em_programs programs;
     em_ao_pass ao_pass; /* --ao gtao */
     em_gpu_scene gpu;
-    float kernel[EM_MAX_SSAO_SAMPLES][3];
-    int kernel_samples; /* how many of kernel were generated */
     em_stage_times stages; /* upload (em_pipeline_create); the shaders' are programs.book */
 } em_pipeline;
 

@@ -121,8 +121,6 @@ static void locate_flat(void *owner, GLuint program)
 static void locate_ssao(void *owner, GLuint program)
 {
     em_programs *p = owner;
-    p->ssao_kernel = uniform(program, "u_kernel");
-    p->ssao_sample_count = uniform(program, "u_sample_count");
     p->ssao_radius = uniform(program, "u_radius");
     p->ssao_bias = uniform(program, "u_bias");
     p->ssao_noise_scale = uniform(program, "u_noise_scale");
@@ -329,11 +327,44 @@ void em_programs_init(em_programs *programs)
     memset(programs, 0, sizeof *programs);
 }
 
+/* "%.9e" prints a float exactly (9 significant digits), and always as a GLSL float
+ * literal (a point and an exponent). */
+void em_programs_set_ssao_kernel(em_programs *programs, const float (*kernel)[3], int count)
+{
+    char *out = programs->ssao_kernel_library;
+    char *end = out + sizeof programs->ssao_kernel_library;
+    out += snprintf(out, (size_t)(end - out),
+                    "#define EM_SSAO_SAMPLES %d\nconst vec3 EM_SSAO_KERNEL[%d] = vec3[%d](",
+                    count, count, count);
+    for (int i = 0; i < count && out < end; i++)
+        out += snprintf(out, (size_t)(end - out), "%svec3(%.9e, %.9e, %.9e)", i ? ", " : "",
+                        (double)kernel[i][0], (double)kernel[i][1], (double)kernel[i][2]);
+    if (out < end)
+        snprintf(out, (size_t)(end - out), ");\n");
+}
+
+/* A program's table entry; the SSAO program's with its kernel's source in front of the
+ * G-buffer's (em_programs_set_ssao_kernel). */
+static em_program_def with_kernel(const em_programs *programs, em_program_id id,
+                                  const char *libraries[3])
+{
+    em_program_def def = PROGRAMS[id];
+    if (id == EM_PROGRAM_SSAO) {
+        libraries[0] = programs->ssao_kernel_library;
+        libraries[1] = GBUFFER_LIBRARY[0];
+        libraries[2] = NULL;
+        def.libraries = libraries;
+    }
+    return def;
+}
+
 bool em_programs_need(em_programs *programs, em_program_id id)
 {
     if (!programs->tried[id]) { /* a failed build is not tried again every frame */
         programs->tried[id] = true;
-        em_program_need(&programs->book, programs, &PROGRAMS[id]);
+        const char *libraries[3];
+        em_program_def def = with_kernel(programs, id, libraries);
+        em_program_need(&programs->book, programs, &def);
     }
     return *(const GLuint *)((const char *)programs + PROGRAMS[id].field) != 0;
 }

@@ -118,6 +118,11 @@ typedef enum {
     EM_PROGRAM_COUNT
 } em_program_id;
 
+/* The SSAO kernel's source: a #define and an array of EM_MAX_SSAO_SAMPLES vec3 at the
+ * most, each component printed in at most 16 characters ("-1.234567890e-05"). */
+#define EM_SSAO_KERNEL_SAMPLE_BYTES (sizeof "vec3(, , ), " - 1 + 3 * 16)
+#define EM_SSAO_KERNEL_LIBRARY_BYTES (256 + EM_MAX_SSAO_SAMPLES * EM_SSAO_KERNEL_SAMPLE_BYTES)
+
 typedef struct {
     em_program_book book;
     bool tried[EM_PROGRAM_COUNT];
@@ -126,8 +131,9 @@ typedef struct {
     em_mesh_variant meshes[EM_MESH_PROGRAM_KINDS][EM_MATERIAL_VARIANTS];
 
     GLuint ssao;
-    GLint ssao_kernel, ssao_sample_count, ssao_radius, ssao_bias, ssao_noise_scale,
-        ssao_scale;
+    GLint ssao_radius, ssao_bias, ssao_noise_scale, ssao_scale;
+    /* its kernel as GLSL constants (em_programs_set_ssao_kernel), put in front of it */
+    char ssao_kernel_library[EM_SSAO_KERNEL_LIBRARY_BYTES];
 
     GLuint blur;
 
@@ -158,6 +164,10 @@ typedef struct {
 
 /* Nothing is compiled yet. */
 void em_programs_init(em_programs *programs);
+/* The kernel the SSAO program is built with, kernel[0 .. count-1] (count at most
+ * EM_MAX_SSAO_SAMPLES), written as GLSL constants: EM_SSAO_SAMPLES and the array
+ * EM_SSAO_KERNEL (shaders/ssao.frag.glsl). Before the program's first use. */
+void em_programs_set_ssao_kernel(em_programs *programs, const float (*kernel)[3], int count);
 /* The programs built, for a pass about to use them: each built on its first need.
  * Returns false when one fails (its id stays 0, so the pass draws nothing; the error is
  * in programs->book). */
