@@ -327,8 +327,8 @@ void em_programs_init(em_programs *programs)
     memset(programs, 0, sizeof *programs);
 }
 
-/* "%.9e" prints a float exactly (9 significant digits), and always as a GLSL float
- * literal (a point and an exponent). */
+/* "%.9e" prints ten significant digits, more than the nine that read a float back
+ * exactly, and always a GLSL float literal (a point and an exponent). */
 void em_programs_set_ssao_kernel(em_programs *programs, const float (*kernel)[3], int count)
 {
     char *out = programs->ssao_kernel_library;
