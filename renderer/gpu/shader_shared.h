@@ -5,7 +5,8 @@
 #ifndef EM_SHADER_SHARED_H
 #define EM_SHADER_SHARED_H
 
-/* Sizes of uniform arrays and tiles. */
+/* The largest SSAO kernel (ssao.frag.glsl's EM_SSAO_KERNEL, written by programs.c), and
+ * the tiles' size. */
 #define EM_MAX_SSAO_SAMPLES 256
 #define EM_LIGHT_TILE_SIZE 16
 
