@@ -10,10 +10,12 @@
 // the loops. A select on a condition it cannot decide keeps the read here: alive is a
 // condition of the invocation that is true wherever the value is used. Side by side the
 // demo's lighting pass 38.7 -> 36.2 ms, its forward pass 60.0 -> 52.9 (bench/README.md).
+bool em_read_once(bool u, bool alive) { return alive && u; }
 float em_read_once(float u, bool alive) { return alive ? u : 0.0; }
 int em_read_once(int u, bool alive) { return alive ? u : 0; }
 vec3 em_read_once(vec3 u, bool alive) { return alive ? u : vec3(0.0); }
 vec4 em_read_once(vec4 u, bool alive) { return alive ? u : vec4(0.0); }
+mat4 em_read_once(mat4 u, bool alive) { return alive ? u : mat4(0.0); }
 
 float em_linear_to_srgb(float linear)
 {

@@ -94,11 +94,8 @@ void main()
     int summaries = em_tile_summaries();
     int first = em_tile_first_word(ivec2(gl_WorkGroupID.xy));
     // read before the loops (em_read_once)
-    mat4 view = mat4(em_read_once(em_camera.view[0], tile_has_geometry),
-                     em_read_once(em_camera.view[1], tile_has_geometry),
-                     em_read_once(em_camera.view[2], tile_has_geometry),
-                     em_read_once(em_camera.view[3], tile_has_geometry));
-    bool cull = em_read_once(int(u_cull), tile_has_geometry) != 0;
+    mat4 view = em_read_once(em_camera.view, tile_has_geometry);
+    bool cull = em_read_once(u_cull, tile_has_geometry);
 
     for (int base = 0; base < u_light_count; base += CHUNK) {
         int count = min(CHUNK, u_light_count - base);

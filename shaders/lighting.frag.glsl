@@ -21,7 +21,7 @@ uniform vec3 u_background;
 void add_lights(inout vec3 color, ivec2 pixel, EmGeometry g, vec3 view_direction,
                 vec4 albedo_specular, float occlusion)
 {
-    vec3 attenuation = em_read_once(u_attenuation, g.covered);
+    EmLightLoop loop = em_light_loop(g.covered);
     int summaries = em_tile_summaries();
     int first = em_tile_first_word(pixel / EM_LIGHT_TILE_SIZE);
     for (int j = 0; j < summaries; j++) {
@@ -33,7 +33,7 @@ void add_lights(inout vec3 color, ivec2 pixel, EmGeometry g, vec3 view_direction
             while (bits != 0u) {
                 int b = findLSB(bits);
                 bits &= bits - 1u;
-                color += em_shade_light(w * 32 + b, attenuation, g.position, g.normal,
+                color += em_shade_light(w * 32 + b, loop, g.position, g.normal,
                                         view_direction, albedo_specular.rgb,
                                         albedo_specular.a, g.shininess, occlusion);
             }
@@ -44,10 +44,9 @@ void add_lights(inout vec3 color, ivec2 pixel, EmGeometry g, vec3 view_direction
 void add_lights(inout vec3 color, ivec2 pixel, EmGeometry g, vec3 view_direction,
                 vec4 albedo_specular, float occlusion)
 {
-    vec3 attenuation = em_read_once(u_attenuation, g.covered);
-    int count = em_read_once(u_light_count, g.covered);
-    for (int i = 0; i < count; i++)
-        color += em_shade_light(i, attenuation, g.position, g.normal, view_direction,
+    EmLightLoop loop = em_light_loop(g.covered);
+    for (int i = 0; i < loop.light_count; i++)
+        color += em_shade_light(i, loop, g.position, g.normal, view_direction,
                                 albedo_specular.rgb, albedo_specular.a, g.shininess,
                                 occlusion);
 }

@@ -27,10 +27,20 @@ uniform vec3 u_camera_position;
 uniform vec3 u_attenuation; // constant, linear, quadratic
 uniform float u_ambient;
 
-// attenuation_terms: u_attenuation, read once (em_read_once) before the light loop
-vec3 em_shade_light(int i, vec3 attenuation_terms, vec3 position, vec3 normal,
-                    vec3 view_direction, vec3 albedo, float specular, float shininess,
-                    float occlusion)
+// What a light loop reads of the frame, read once before it (em_read_once; alive: its
+// condition).
+struct EmLightLoop {
+    int light_count;
+    vec3 attenuation; // u_attenuation
+};
+
+EmLightLoop em_light_loop(bool alive)
+{
+    return EmLightLoop(em_read_once(u_light_count, alive), em_read_once(u_attenuation, alive));
+}
+
+vec3 em_shade_light(int i, EmLightLoop loop, vec3 position, vec3 normal, vec3 view_direction,
+                    vec3 albedo, float specular, float shininess, float occlusion)
 {
     Light light = em_light(i);
     // The direction and distance from one inverse square root, and the reflection's dot
@@ -43,8 +53,8 @@ vec3 em_shade_light(int i, vec3 attenuation_terms, vec3 position, vec3 normal,
     float inverse = inversesqrt(max(squared, 1e-12));
     float distance = squared * inverse;
     vec3 light_direction = to_light * inverse;
-    float attenuation = 1.0 / (attenuation_terms.x + attenuation_terms.y * distance +
-                               attenuation_terms.z * squared);
+    float attenuation = 1.0 / (loop.attenuation.x + loop.attenuation.y * distance +
+                               loop.attenuation.z * squared);
     float facing = dot(normal, light_direction);
     float diffuse = max(facing, 0.0);
     float mirrored =
@@ -62,16 +72,15 @@ vec3 em_ambient(vec3 albedo, float occlusion)
     return u_ambient * occlusion * albedo;
 }
 
-// alive: em_read_once's condition
+// alive: em_light_loop's condition
 vec3 em_shade(vec3 position, vec3 normal, vec3 albedo, float specular, float shininess,
               float occlusion, bool alive)
 {
     vec3 view_direction = normalize(u_camera_position - position);
     vec3 color = em_ambient(albedo, occlusion);
-    vec3 attenuation = em_read_once(u_attenuation, alive);
-    int count = em_read_once(u_light_count, alive);
-    for (int i = 0; i < count; i++)
-        color += em_shade_light(i, attenuation, position, normal, view_direction, albedo,
-                                specular, shininess, occlusion);
+    EmLightLoop loop = em_light_loop(alive);
+    for (int i = 0; i < loop.light_count; i++)
+        color += em_shade_light(i, loop, position, normal, view_direction, albedo, specular,
+                                shininess, occlusion);
     return color;
 }

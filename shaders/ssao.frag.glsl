@@ -37,8 +37,8 @@ void main()
     mat3 tbn = mat3(tangent, bitangent, normal);
 
     vec2 focal = em_camera.focal_size.xy; // projection[0][0], [1][1]
-    float radius = em_read_once(u_radius, view_depth != 0.0);
-    float bias = em_read_once(u_bias, view_depth != 0.0);
+    bool covered = view_depth != 0.0; // em_read_once's condition
+    float radius = em_read_once(u_radius, covered), bias = em_read_once(u_bias, covered);
     float occlusion = 0.0;
     for (int i = 0; i < EM_SSAO_SAMPLES; i++) {
         vec3 sample_position = position + (tbn * EM_SSAO_KERNEL[i]) * radius;

@@ -228,8 +228,21 @@ static const em_program_def MESH_PROGRAMS[EM_MESH_PROGRAM_KINDS] = {
 static const em_program_def BUFFER_PROGRAM =
     KEYED(em_buffer_variant, SCREEN, "buffer.frag.glsl", GBUFFER_LIBRARY, locate_buffer);
 
-/* the most libraries a family lists (the geometry program's with ids) */
-enum { EM_KEYED_LIBRARIES = 3 };
+/* the most libraries a def lists (the geometry program's with ids) */
+enum { EM_MOST_LIBRARIES = 3 };
+
+/* Builds def's program into owner with the source `first` (written at run time) in front
+ * of its libraries. */
+static void need_with_first(em_program_book *book, void *owner, const em_program_def *def,
+                            const char *first)
+{
+    const char *libraries[EM_MOST_LIBRARIES + 2] = {first};
+    for (int i = 0; def->libraries && i < EM_MOST_LIBRARIES && def->libraries[i]; i++)
+        libraries[i + 1] = def->libraries[i];
+    em_program_def with_first = *def;
+    with_first.libraries = libraries;
+    em_program_need(book, owner, &with_first);
+}
 
 /* Builds family's program into variant (its `tried` says whether that was done), the
  * fragment shader given "#define NAME key" before the family's libraries. */
@@ -241,12 +254,7 @@ static void need_keyed(em_program_book *book, void *variant, bool *tried,
     *tried = true;
     char define[64];
     snprintf(define, sizeof define, "#define %s %u\n", name, key);
-    const char *libraries[EM_KEYED_LIBRARIES + 2] = {define};
-    for (int i = 0; i < EM_KEYED_LIBRARIES && family->libraries[i]; i++)
-        libraries[i + 1] = family->libraries[i];
-    em_program_def def = *family;
-    def.libraries = libraries;
-    em_program_need(book, variant, &def);
+    need_with_first(book, variant, family, define);
 }
 
 unsigned em_material_maps(const em_material *m)
@@ -343,28 +351,15 @@ void em_programs_set_ssao_kernel(em_programs *programs, const float (*kernel)[3]
         snprintf(out, (size_t)(end - out), ");\n");
 }
 
-/* A program's table entry; the SSAO program's with its kernel's source in front of the
- * G-buffer's (em_programs_set_ssao_kernel). */
-static em_program_def with_kernel(const em_programs *programs, em_program_id id,
-                                  const char *libraries[3])
-{
-    em_program_def def = PROGRAMS[id];
-    if (id == EM_PROGRAM_SSAO) {
-        libraries[0] = programs->ssao_kernel_library;
-        libraries[1] = GBUFFER_LIBRARY[0];
-        libraries[2] = NULL;
-        def.libraries = libraries;
-    }
-    return def;
-}
-
 bool em_programs_need(em_programs *programs, em_program_id id)
 {
     if (!programs->tried[id]) { /* a failed build is not tried again every frame */
         programs->tried[id] = true;
-        const char *libraries[3];
-        em_program_def def = with_kernel(programs, id, libraries);
-        em_program_need(&programs->book, programs, &def);
+        if (id == EM_PROGRAM_SSAO) /* its kernel's source first */
+            need_with_first(&programs->book, programs, &PROGRAMS[id],
+                            programs->ssao_kernel_library);
+        else
+            em_program_need(&programs->book, programs, &PROGRAMS[id]);
     }
     return *(const GLuint *)((const char *)programs + PROGRAMS[id].field) != 0;
 }
