@@ -57,9 +57,9 @@ vec4 raw_value(EmGeometry g)
     if (em_aov == EM_AOV_NORMAL)
         return vec4(g.normal, 1.0);
     if (em_aov == EM_AOV_ALBEDO)
-        return vec4(at(g_albedo_specular).rgb, 1.0);
+        return vec4(em_gbuffer_decode_albedo_specular(at(g_albedo_specular)).rgb, 1.0);
     if (em_aov == EM_AOV_SPECULAR)
-        return vec4(vec3(at(g_albedo_specular).a), 1.0);
+        return vec4(vec3(em_gbuffer_decode_albedo_specular(at(g_albedo_specular)).a), 1.0);
     if (em_aov == EM_AOV_SHININESS)
         return vec4(vec3(g.shininess), 1.0);
     if (em_aov == EM_AOV_DEPTH)

@@ -1,11 +1,12 @@
 // gbuffer.glsl: the one place that knows how the G-buffer's geometry is stored
 // (renderer/gpu/pipeline.h has the table): every pass that reads or writes position,
-// view depth, normal or shininess goes through these functions, so that the layout can
-// change here and in pipeline.c/gbuffer.c only.
+// view depth, normal, shininess or albedo goes through these functions, so that the
+// layout can change here and in pipeline.c/gbuffer.c only.
 //
 //   view depth + shininess  RG32F        linear view depth (distance along the camera's
 //                                        forward axis, 0 = background), shininess
 //   normal                  RG16_SNORM   octahedral world normal
+//   albedo + specular       RGBA8        the albedo's square root (gamma 2), specular
 //
 // World position is not stored: it is camera + ray(pixel) * view depth, where ray has
 // forward component 1 and passes through the pixel's centre, where the geometry pass
@@ -51,7 +52,25 @@ vec2 em_gbuffer_depth_shininess(vec3 world, float shininess)
     return vec2(dot(world - em_camera.position.xyz, em_camera.forward.xyz), shininess);
 }
 
+// Albedo is stored as its square root in 8 bits, a gamma-2 curve that spends its codes
+// much as sRGB's does: above albedo 0.003 its steps are 0.75-1.34 times an sRGB8 code's,
+// finer below, and a value is within 0.0039 of the one written (sRGB8: 0.0045). It
+// replaces an SRGB8_ALPHA8 target, whose conversions llvmpipe runs as a function call per
+// read and a long one per write: side by side (bench/README.md) the demo's geometry pass
+// 23.7 -> 22.0 ms and lighting 56.5 -> 49.7, bench/sponza.txt's 172 -> 158 and 131 -> 121.
+// Against the albedo kept in floats, the demo's beauty is within 1/255 (mean 0.00065),
+// where the sRGB8 target's was within 2/255 (mean 0.00092).
+vec4 em_gbuffer_encode_albedo_specular(vec3 albedo, float specular)
+{
+    return vec4(sqrt(max(albedo, 0.0)), specular);
+}
+
 // ---------------------------------------------------------------- reading
+
+vec4 em_gbuffer_decode_albedo_specular(vec4 stored)
+{
+    return vec4(stored.rgb * stored.rgb, stored.a);
+}
 
 vec2 em_gbuffer_size()
 {

@@ -9,7 +9,7 @@ in vec4 v_clip_next;
 
 layout(location = 0) out vec2 g_depth_shininess;    // gbuffer.glsl
 layout(location = 1) out vec2 g_normal;             // gbuffer.glsl: octahedral
-layout(location = 2) out vec4 g_albedo_specular;    // sRGB-stored albedo, specular
+layout(location = 2) out vec4 g_albedo_specular;    // gbuffer.glsl
 #ifdef EM_GEOMETRY_IDS
 layout(location = 3) out uvec4 g_ids;               // instance, mesh, material (from 1)
 layout(location = 4) out vec2 g_motion;             // to the next frame, pixels, +Y down
@@ -24,7 +24,7 @@ void main()
     Surface surface = em_surface();
     g_depth_shininess = em_gbuffer_depth_shininess(surface.position, surface.shininess);
     g_normal = em_gbuffer_encode_normal(surface.normal);
-    g_albedo_specular = vec4(surface.albedo, surface.specular);
+    g_albedo_specular = em_gbuffer_encode_albedo_specular(surface.albedo, surface.specular);
 #ifdef EM_GEOMETRY_IDS
     g_ids = uvec4(u_ids, 0u);
     // NDC y grows up, image rows down: the flow convention has +Y down

@@ -57,7 +57,9 @@ void main()
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     EmGeometry g = em_gbuffer_geometry(pixel); // gbuffer.glsl
     bool covered = g.covered;
-    vec4 albedo_specular = covered ? texelFetch(g_albedo_specular, pixel, 0) : vec4(0.0);
+    vec4 albedo_specular =
+        covered ? em_gbuffer_decode_albedo_specular(texelFetch(g_albedo_specular, pixel, 0))
+                : vec4(0.0);
     ivec2 emission_size = textureSize(g_emission_occlusion, 0);
     vec4 emission_occlusion = covered ? texelFetch(g_emission_occlusion, min(pixel, emission_size - 1), 0) : vec4(0.0, 0.0, 0.0, 1.0);
     float occlusion = covered ? em_ao_term(pixel, g) * emission_occlusion.a : 1.0;

@@ -52,7 +52,7 @@ static int create_targets(em_pipeline *p, em_error *err)
     int w = p->width, h = p->height;
     p->view_depth_texture = em_gl_texture(EM_GBUFFER_VIEW_DEPTH_FORMAT, w, h);
     p->normal_texture = em_gl_texture(EM_GBUFFER_NORMAL_FORMAT, w, h);
-    p->albedo_texture = em_gl_texture(GL_SRGB8_ALPHA8, w, h);
+    p->albedo_texture = em_gl_texture(GL_RGBA8, w, h);
     p->depth_texture = em_gl_texture(GL_DEPTH_COMPONENT32F, w, h);
     p->hdr_texture = em_gl_texture(GL_RGBA16F, w, h);
     static const float no_emission[4] = {0, 0, 0, 1}; /* and the material's occlusion 1 */

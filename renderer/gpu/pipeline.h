@@ -6,7 +6,8 @@
  *   view_depth RG32F   linear view depth along the camera's forward axis (0 = background:
  *                      coverage), shininess; world position = camera + ray * depth
  *   normal    RG16_SNORM octahedral world normal (within 0.004 degrees, gpu/gbuffer.h)
- *   albedo    SRGB8_A8 albedo (sRGB storage keeps dark tones), specular intensity in A
+ *   albedo    RGBA8    albedo's square root (gamma 2 keeps dark tones: gbuffer.glsl),
+ *                      specular intensity in A
  *   emission  RGBA16F  emission (added unlit), the material's occlusion in A (made when
  *                      a material emits or has an occlusion map, or for AOVs and views;
  *                      a 1 x 1 texture of no emission stands in for it elsewhere)

@@ -115,4 +115,18 @@ static inline double srgb_decode(double code)
     return code <= 0.04045 ? code / 12.92 : pow((code + 0.055) / 1.055, 2.4);
 }
 
+/* What the G-buffer's albedo target keeps of a linear albedo (shaders/gbuffer.glsl): the
+ * nearest 8-bit code of its square root, squared. */
+static inline double stored_albedo(double linear)
+{
+    double code = round(sqrt(linear) * 255.0) / 255.0;
+    return code * code;
+}
+
+/* What it keeps of a specular intensity: the nearest 8-bit code. */
+static inline double stored_specular(double intensity)
+{
+    return round(intensity * 255.0) / 255.0;
+}
+
 #endif

@@ -58,9 +58,16 @@ static vec plane_point(int px, int py)
     return add(eye(), scale(ray, along));
 }
 
+/* the material's Kd */
 static double linear_albedo(int c)
 {
     return srgb_decode(ALBEDO_CODE[c] / 255.0);
+}
+
+/* Kd as the G-buffer keeps it: what the albedo channels and the lighting read */
+static double albedo_answer(int c)
+{
+    return stored_albedo(linear_albedo(c));
 }
 
 /* SCENE-FORMAT.md's lighting for one light: ambient 0.05, Phong with the specular
@@ -76,7 +83,7 @@ static double lit(vec point, int c)
     double specular = ALBEDO_CODE[0] / 255.0;
     double attenuation = 1.0 / (1.0 + 0.001 * d + 0.0008 * d * d);
     double highlight = specular * pow(fmax(dot(view, reflected), 0), NS / 3);
-    double albedo = linear_albedo(c);
+    double albedo = albedo_answer(c);
     return 0.05 * albedo + attenuation * (fmax(n_dot_l, 0) + highlight) * LIGHT_COLOR[c] * albedo;
 }
 
@@ -134,24 +141,25 @@ static int answers_at(int px, int py, channel_answer out[14])
     out[n++] = (channel_answer){"P.X", p.x};
     out[n++] = (channel_answer){"P.Y", p.y};
     out[n++] = (channel_answer){"P.Z", p.z};
-    out[n++] = (channel_answer){"albedo.R", linear_albedo(0)};
-    out[n++] = (channel_answer){"albedo.G", linear_albedo(1)};
-    out[n++] = (channel_answer){"albedo.B", linear_albedo(2)};
+    out[n++] = (channel_answer){"albedo.R", albedo_answer(0)};
+    out[n++] = (channel_answer){"albedo.G", albedo_answer(1)};
+    out[n++] = (channel_answer){"albedo.B", albedo_answer(2)};
     out[n++] = (channel_answer){"Z", depth};
     return n;
 }
 
 /* Tolerances: the normal and beauty targets are half floats (a normal comes back up to
- * 3e-4 short); llvmpipe's sRGB8 albedo conversions are approximate (the albedo reads back
- * up to 0.8% off its code), so colours get 1% of their value; positions and depths are
- * exact to far better than 0.01. */
+ * 3e-4 short), so the beauty gets 0.2% of its value; the albedo is its stored code,
+ * exactly, in float channels; positions and depths are exact to far better than 0.01. */
 static double tolerance(const char *name, double expected)
 {
     if (name[0] == 'P' || name[0] == 'Z')
         return 0.01;
     if (name[0] == 'N')
         return 2e-3;
-    return 1e-3 + 0.01 * fabs(expected);
+    if (name[0] == 'a') /* albedo.* */
+        return 1e-5;
+    return 1e-3 + 2e-3 * fabs(expected);
 }
 
 /* Within each group (R G B, N.*, P.*, albedo.*) every pair of answers is further apart

@@ -32,13 +32,13 @@ static void write_plane_scene(const char *name, const char *light_color)
 }
 
 /* Linear value of the centre pixel: ambient + attenuated diffuse + specular (N.L = V.R = 1),
- * albedo 0.5 (as stored in sRGB8: code 188), specular = sRGB code of the albedo. */
+ * Kd 0.5 as the G-buffer stores it, specular = the sRGB code of Kd's red (188). */
 static double centre_linear(double light)
 {
-    double code = 188.0 / 255.0;
-    double albedo = pow((code + 0.055) / 1.055, 2.4);
+    double albedo = stored_albedo(0.5);
+    double specular = stored_specular(srgb_encode(0.5));
     double attenuation = 1.0 / (1.0 + 0.001 * 4 + 0.0008 * 16);
-    return 0.05 * albedo + attenuation * (1.0 + code) * light * albedo;
+    return 0.05 * albedo + attenuation * (1.0 + specular) * light * albedo;
 }
 
 static int render(const char *arguments)
@@ -78,7 +78,8 @@ static void test_views(void)
     if (p)
         free(image.rgb);
     p = centre_of("aov.albedo.png", &image);
-    TAP_NEAR(p ? p[1] : -1, 188, 1.0, "the albedo AOV shows the sRGB-encoded albedo");
+    TAP_NEAR(p ? p[1] : -1, round(srgb_encode(stored_albedo(0.5)) * 255), 0.5,
+             "the albedo AOV shows the sRGB-encoded albedo");
     if (p)
         free(image.rgb);
 }
@@ -162,8 +163,8 @@ static void test_exr(void)
     TAP_NEAR(exr_centre(&image, "Z"), 10.0, 0.01, "Z is the linear view depth: 10");
     TAP_NEAR(exr_centre(&image, "P.X"), 0.0, 0.01, "P is the world position: the origin");
     TAP_NEAR(exr_centre(&image, "AO.Y"), 1.0, 1e-3, "AO.Y is 1 with SSAO off");
-    /* 0.008: llvmpipe may store the albedo 0.5 as sRGB code 187 rather than 188 */
-    TAP_NEAR(exr_centre(&image, "G"), centre_linear(0.5), 0.008, "G keeps the linear lit value");
+    /* 0.001: two steps of the half float it is stored in */
+    TAP_NEAR(exr_centre(&image, "G"), centre_linear(0.5), 0.001, "G keeps the linear lit value");
     TAP_NEAR(exr_centre(&image, "A"), 1.0, 1e-6, "A is coverage");
     em_image_free(&image);
     /* issue 14: data channels (P, Z) float by default, colour and the others half */

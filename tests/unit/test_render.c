@@ -28,14 +28,9 @@ static void write_plane(const char *obj_name, const char *mtl_name, const char *
     write_text_file(folder, mtl_name, mtl_text);
 }
 
-/* What the albedo target stores: the sRGB8 code nearest the linear value, decoded. */
-static double stored_albedo(double linear)
-{
-    return srgb_decode(round(srgb_encode(linear) * 255.0) / 255.0);
-}
-
-/* The lighting formula of SCENE-FORMAT.md for one light, camera on +Z at `eye`. */
-static double shade(double albedo, double shininess, const double normal[3],
+/* The lighting formula of SCENE-FORMAT.md for one light, camera on +Z at `eye`, for a
+ * material of diffuse colour `kd` (grey) as the G-buffer stores it. */
+static double shade(double kd, double shininess, const double normal[3],
                     const double light_position[3], double light_color, double eye_distance)
 {
     double to_light[3] = {light_position[0], light_position[1], light_position[2]};
@@ -47,7 +42,8 @@ static double shade(double albedo, double shininess, const double normal[3],
         r[i] = 2 * n_dot_l * normal[i] - l[i];
     double v_dot_r = r[2]; /* view direction is +Z from the plane's centre */
     (void)eye_distance;
-    double specular = srgb_encode(albedo); /* red of the diffuse colour as stored */
+    double albedo = stored_albedo(kd);
+    double specular = stored_specular(srgb_encode(kd)); /* kd's red, sRGB-encoded */
     double attenuation = 1.0 / (1.0 + 0.001 * d + 0.0008 * d * d);
     double diffuse = fmax(n_dot_l, 0);
     double highlight = specular * pow(fmax(v_dot_r, 0), shininess);
@@ -93,7 +89,7 @@ static int render_centre(const char *scene_name, const char *model, const char *
 static double plane_answer(const double normal[3])
 {
     double light[3] = {3, 0, 4};
-    return srgb_encode(shade(stored_albedo(0.5), 10.0, normal, light, 0.8, 10)) * 255;
+    return srgb_encode(shade(0.5, 10.0, normal, light, 0.8, 10)) * 255;
 }
 
 static void test_plane_facing_light(void)
