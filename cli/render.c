@@ -62,6 +62,7 @@ static void print_settings(const frame_loop *loop, const em_device *device, long
 typedef struct {
     long culled, drawn;
     long fragment_lit, tiled_lit; /* frames by lighting pass */
+    long unrolled_lit;            /* of the fragment pass's, with the lights unrolled */
 } frame_totals;
 
 static void add_frame(frame_totals *t, const em_frame_info *info)
@@ -70,6 +71,7 @@ static void add_frame(frame_totals *t, const em_frame_info *info)
     t->drawn += info->meshes_drawn;
     t->fragment_lit += info->lighting == EM_LIGHTING_FRAGMENT;
     t->tiled_lit += info->lighting == EM_LIGHTING_TILED;
+    t->unrolled_lit += info->lights_unrolled;
 }
 
 static void print_summary(const frame_loop *loop, long frames, double seconds,
@@ -81,9 +83,12 @@ static void print_summary(const frame_loop *loop, long frames, double seconds,
                     "drawn, %.1f culled\n",
             frames, seconds, seconds / frames, (double)t->drawn / frames,
             (double)t->culled / frames);
-    if (t->fragment_lit + t->tiled_lit > 0) /* --lighting auto decides by the lights in view */
-        fprintf(stderr, "emerald: lighting pass: fragment in %ld frames, tiled in %ld\n",
-                t->fragment_lit, t->tiled_lit);
+    if (t->fragment_lit + t->tiled_lit == 0) /* --lighting auto decides by the lights in view */
+        return;
+    fprintf(stderr, "emerald: lighting pass: fragment in %ld frames", t->fragment_lit);
+    if (t->unrolled_lit > 0)
+        fprintf(stderr, " (%ld with the lights unrolled)", t->unrolled_lit);
+    fprintf(stderr, ", tiled in %ld\n", t->tiled_lit);
 }
 
 /* One line: each start-up stage's seconds, "-" where it was not measured (no texture to

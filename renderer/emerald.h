@@ -192,6 +192,8 @@ typedef struct {
     int lights_shaded;
     em_lighting lighting; /* the pass that lit it (after em_batch_render); AUTO: none, as
                            * in --mode forward */
+    bool lights_unrolled; /* the fragment pass lit it by its program with the lights
+                           * unrolled (after em_batch_render) */
 } em_frame_info;
 
 void em_world_evaluate(em_world *world, long frame, em_frame_info *info);

@@ -2,7 +2,9 @@
 // Untiled (few lights): every pixel is shaded with every light in view. Tiled
 // (EM_LIGHT_TILES, many lights): with the lights of its tile only, from the bit masks
 // light_cull.comp wrote; that costs the culling pass, so passes.c chooses. Both read the
-// lights through the buffer texture of shading.glsl. A light the tiles skip would add exactly
+// lights through the image of shading.glsl. Untiled with EM_UNROLLED_LIGHTS (for a light
+// count fixed when the program is built, programs.c): the lights one by one in
+// straight-line code, without a loop. A light the tiles skip would add exactly
 // 0 (em_shade_light cuts it off at its radius), and the rest are added in ascending order
 // by the same code, so both give the same bytes. Alpha is coverage. EM_LIGHTING_RESOLVES
 // (with tonemap.glsl): the pixel tone-mapped into the output target instead, where the
@@ -39,6 +41,21 @@ void add_lights(inout vec3 color, ivec2 pixel, EmGeometry g, vec3 view_direction
             }
         }
     }
+}
+#elif defined(EM_UNROLLED_LIGHTS)
+// EM_UNROLLED_LIGHTS is EM_LIGHT(0) EM_LIGHT(1) ... EM_LIGHT(count - 1). llvmpipe keeps a
+// loop's lanes apart with masks at every turn and reads a light at the loop's index lane
+// by lane; here each light's index is a constant. Same bytes; side by side the demo's
+// lighting pass 36.4 -> 27.2 ms (passes.c, fragment_lighting_pass).
+void add_lights(inout vec3 color, ivec2 pixel, EmGeometry g, vec3 view_direction,
+                vec4 albedo_specular, float occlusion)
+{
+    EmLightLoop loop = em_light_loop(g.covered);
+#define EM_LIGHT(i)                                                                        \
+    color += em_shade_light(i, loop, g.position, g.normal, view_direction,                 \
+                            albedo_specular.rgb, albedo_specular.a, g.shininess, occlusion);
+    EM_UNROLLED_LIGHTS
+#undef EM_LIGHT
 }
 #else
 void add_lights(inout vec3 color, ivec2 pixel, EmGeometry g, vec3 view_direction,

@@ -9,17 +9,21 @@ struct Light {
 };
 
 // The lights in view, EM_LIGHT_TEXELS texels each in the order of Light's members, in a
-// buffer texture (passes.c, upload_lights). Not a uniform block or a storage buffer: a
-// light's index varies in a loop, and llvmpipe (Mesa 22) reads either at such an index
-// lane by lane, one float at a time, where a texel fetch reads a texel per lane. Same
-// bytes; side by side the lighting pass 68.7 -> 62.4 ms on the demo, 194 -> 143 on
-// bench/sponza.txt, 108 -> 73 in forward mode (bench/README.md, (g)).
-layout(binding = EM_UNIT_LIGHTS) uniform samplerBuffer u_lights;
+// buffer bound as an image (passes.c, upload_lights). Not a uniform block or a storage
+// buffer: a light's index varies in a loop, and llvmpipe (Mesa 22) reads either at such
+// an index lane by lane, one float at a time, where an image load reads a texel per lane
+// (side by side the lighting pass 68.7 -> 62.4 ms on the demo, 194 -> 143 on
+// bench/sponza.txt, 108 -> 73 in forward mode; bench/README.md, (g)). An image load, not
+// a texel fetch, which costs the same in a loop: llvmpipe calls a function for a fetch
+// from a float texture but writes an image load in line, so that at a constant index (the
+// unrolled lighting pass, lighting.frag.glsl) the compiler makes the lanes' eight loads
+// one.
+layout(binding = EM_IMAGE_LIGHTS, rgba32f) readonly uniform imageBuffer u_lights;
 
 Light em_light(int i)
 {
-    return Light(texelFetch(u_lights, EM_LIGHT_TEXELS * i),
-                 texelFetch(u_lights, EM_LIGHT_TEXELS * i + 1));
+    return Light(imageLoad(u_lights, EM_LIGHT_TEXELS * i),
+                 imageLoad(u_lights, EM_LIGHT_TEXELS * i + 1));
 }
 
 uniform int u_light_count;

@@ -139,8 +139,10 @@ int em_batch_render(em_batch *b, em_world *world, long frame, em_frame_info *inf
     em_pass_inputs inputs = {&world->scene, &world->assets, &world->state, &b->options.frame,
                              b->need_gbuffer, b->need_ids, b->output.request.exr};
     em_pipeline_render(&b->renderer->pipeline, &inputs, timer);
-    if (info)
+    if (info) {
         info->lighting = b->renderer->pipeline.lit_by;
+        info->lights_unrolled = b->renderer->pipeline.lights_unrolled;
+    }
     if (em_frame_output_write(&b->output, &b->renderer->pipeline, &world->state, &world->scene,
                               &b->options, frame, err))
         return -1;

@@ -224,14 +224,15 @@ static void fullscreen_pass(GLuint fbo, GLuint program, const em_pipeline *p)
     fullscreen_pass_sized(fbo, program, p, false);
 }
 
-/* The frame's lights into the buffer every lighting program reads through the buffer
- * texture at EM_UNIT_LIGHTS (shaders/shading.glsl, em_light). */
+/* The frame's lights into the buffer every lighting program reads through image unit
+ * EM_IMAGE_LIGHTS (shaders/shading.glsl, em_light). */
 static void upload_lights(em_pipeline *p, const em_frame_state *state)
 {
     if (state->light_count > 0 && state->light_count <= p->light_capacity)
         glNamedBufferSubData(p->light_buffer, 0,
                              (GLsizeiptr)sizeof(em_light) * state->light_count, state->lights);
-    glBindTextureUnit(EM_UNIT_LIGHTS, p->light_texture);
+    glBindImageTexture(EM_IMAGE_LIGHTS, p->light_texture, 0, GL_FALSE, 0, GL_READ_ONLY,
+                       GL_RGBA32F);
 }
 
 /* The AO the lighting pass uses: blurred, or raw when the blur is off. */
@@ -520,25 +521,46 @@ static void set_tonemap(const em_pipeline *p, const em_tonemap_uniforms *u,
 
 static const float *resolved_background(em_pipeline *p, const em_pass_inputs *in);
 
-/* A full-screen pass by the lighting program family at `first` (the frame's variant,
- * lighting_variant) with its uniforms u; tile_columns for the
- * tiled ones. It shades the covered pixels into the HDR target, or tone-mapped into the
- * output target, the rest set to the background (the depth is left as it is). */
+/* Binds the frame's program of the lighting family at `first` (its uniforms `family`)
+ * and returns it, its uniforms in *u: the frame's variant (lighting_variant), or with
+ * `unroll` that variant with the frame's lights unrolled where there is one. */
+static GLuint use_lighting_program(em_pipeline *p, const em_pass_inputs *in,
+                                   em_program_id first,
+                                   const em_lighting_uniforms family[EM_LIGHTING_VARIANTS],
+                                   bool unroll, const em_lighting_uniforms **u)
+{
+    int v = lighting_variant(p, in->params);
+    const em_unrolled_lighting *unrolled =
+        unroll ? em_programs_unrolled_lighting(&p->programs, v, in->state->light_count) : NULL;
+    p->lights_unrolled = unrolled != NULL;
+    if (!unrolled) {
+        *u = &family[v];
+        return em_programs_use(&p->programs, (em_program_id)(first + v));
+    }
+    *u = &unrolled->uniforms;
+    glUseProgram(unrolled->program);
+    return unrolled->program;
+}
+
+/* A full-screen pass by the lighting program family at `first` (use_lighting_program);
+ * tile_columns for the tiled ones. It shades the covered pixels into the HDR target, or
+ * tone-mapped into the output target, the rest set to the background (the depth is left
+ * as it is). */
 static void shade_full_screen(em_pipeline *p, const em_pass_inputs *in, em_program_id first,
-                              const em_lighting_uniforms u[EM_LIGHTING_VARIANTS],
-                              int tile_columns)
+                              const em_lighting_uniforms family[EM_LIGHTING_VARIANTS],
+                              bool unroll, int tile_columns)
 {
     bool resolves = p->lighting_resolved;
     float background[4];
     hdr_background(in->params, background);
     /* before the lighting program is bound: it is found with the resolve program */
     const float *outside = resolves ? resolved_background(p, in) : background;
-    int v = lighting_variant(p, in->params);
-    GLuint program = em_programs_use(&p->programs, (em_program_id)(first + v));
-    set_shading(&u[v].shading, in->state, in->params);
-    set_tonemap(p, &u[v].tonemap, in->params);
-    glUniform3fv(u[v].background, 1, background_of(in->params));
-    glUniform1i(u[v].tile_columns, tile_columns);
+    const em_lighting_uniforms *u;
+    GLuint program = use_lighting_program(p, in, first, family, unroll, &u);
+    set_shading(&u->shading, in->state, in->params);
+    set_tonemap(p, &u->tonemap, in->params);
+    glUniform3fv(u->background, 1, background_of(in->params));
+    glUniform1i(u->tile_columns, tile_columns);
     bind_gbuffer(p, in->params);
     bind_lighting_ao(p, in->params);
     covered_pass(resolves ? p->output_fbo : p->hdr_fbo, program, p, outside);
@@ -560,15 +582,22 @@ static void tiled_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
     glUniform1i(g->light_cull_tile_columns, columns);
     glDispatchCompute((GLuint)columns, (GLuint)em_pipeline_tile_rows(p), 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    shade_full_screen(p, in, EM_PROGRAM_LIGHTING, g->lighting_uniforms, columns);
+    shade_full_screen(p, in, EM_PROGRAM_LIGHTING, g->lighting_uniforms, false, columns);
 }
 
-/* Untiled: every light in view at every pixel. */
+/* Untiled: every light in view at every pixel. From the second frame of a run with the
+ * same lights in view, by the program with them unrolled (lighting.frag.glsl): it takes
+ * the demo's lighting 36.4 -> 27.2 ms, bench/sponza.txt's 82.8 -> 61.4, 64 lights' 86.0
+ * -> 64.3 (bench/README.md), but building it costs a run without Mesa's shader cache
+ * 0.14 s for the demo's 18 lights, 0.18 s for 33, 0.7 s for 64: more than a single frame
+ * gains, and a count that keeps changing would build a program for each. */
 static void fragment_lighting_pass(em_pipeline *p, const em_pass_inputs *in)
 {
     upload_lights(p, in->state);
+    bool unroll = in->state->light_count == p->fragment_lit_count;
+    p->fragment_lit_count = in->state->light_count;
     shade_full_screen(p, in, EM_PROGRAM_LIGHTING_FRAGMENT,
-                      p->programs.lighting_fragment_uniforms, -1);
+                      p->programs.lighting_fragment_uniforms, unroll, -1);
 }
 
 static void set_resolve(em_pipeline *p, const em_pass_inputs *in, bool raw);

@@ -231,6 +231,7 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets 
     p->bit_depth = desc.bit_depth;
     em_programs_init(&p->programs); /* each program is built when a frame first uses it */
     p->light_capacity = max_lights > 0 ? max_lights : 1;
+    p->fragment_lit_count = -1;
     if (check_tile_light_masks(p, err) || check_light_texels(p, err))
         return -1;
     /* The upload stage: the scene, then the targets. In that order the decoded images,
@@ -249,9 +250,6 @@ int em_pipeline_create(em_pipeline *p, const em_renderer_desc *given, em_assets 
     glNamedBufferStorage(p->camera_buffer, sizeof(em_camera_block), NULL, GL_DYNAMIC_STORAGE_BIT);
     create_light_buffer(p);
     em_stage_add(&p->stages, EM_STAGE_UPLOAD, start, em_wall_seconds());
-    /* Writes to the sRGB albedo target are encoded, reads decoded; other targets are
-     * linear formats and unaffected. */
-    glEnable(GL_FRAMEBUFFER_SRGB);
     return em_gl_check_errors("pipeline set-up", err);
 }
 
@@ -262,6 +260,7 @@ void em_pipeline_render(em_pipeline *p, const em_pass_inputs *in, em_timer *time
     int count;
     const em_pass *passes = em_passes(&count);
     p->lit_by = EM_LIGHTING_AUTO; /* set by the lighting pass, where it runs */
+    p->lights_unrolled = false;
     p->lighting_resolved = false;
     em_gbuffer_upload_camera(p->camera_buffer, &in->state->camera, p->width, p->height);
     bool drew = false; /* in the current slot */

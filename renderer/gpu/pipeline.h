@@ -106,6 +106,9 @@ typedef struct em_pipeline {
     GLuint light_texture;             /* shaders/shading.glsl: a buffer texture over it */
     GLuint tile_light_masks; /* the tiled lighting's: one bit per light per tile */
     em_lighting lit_by; /* the last frame's lighting pass; AUTO where none ran (forward, floor) */
+    int fragment_lit_count; /* the lights in view of the last frame the fragment lighting
+                             * pass lit, -1 before one (passes.c, fragment_lighting_pass) */
+    bool lights_unrolled;   /* the last frame's fragment pass had them unrolled */
     bool lighting_resolved; /* the last frame's lighting pass wrote the output target (passes.c,
                              * lighting_resolves): its HDR target holds nothing of it */
     int hdr_rounding;       /* how the driver stores floats in half-float targets (passes.c);

@@ -135,15 +135,25 @@ static void locate_light_cull(void *owner, GLuint program)
     p->light_cull_tile_columns = uniform(program, "u_tile_columns");
 }
 
+static void lighting_uniforms_of(GLuint program, em_lighting_uniforms *u)
+{
+    shading_uniforms(program, &u->shading);
+    tonemap_uniforms(program, &u->tonemap);
+    u->background = uniform(program, "u_background");
+    u->tile_columns = uniform(program, "u_tile_columns");
+}
+
 /* slots' variant of program, its uniforms into u[variant] */
 static void lighting_uniforms(const GLuint slots[EM_LIGHTING_VARIANTS], GLuint program,
                               em_lighting_uniforms u[EM_LIGHTING_VARIANTS])
 {
-    em_lighting_uniforms *mine = &u[em_program_variant(slots, EM_LIGHTING_VARIANTS, program)];
-    shading_uniforms(program, &mine->shading);
-    tonemap_uniforms(program, &mine->tonemap);
-    mine->background = uniform(program, "u_background");
-    mine->tile_columns = uniform(program, "u_tile_columns");
+    lighting_uniforms_of(program, &u[em_program_variant(slots, EM_LIGHTING_VARIANTS, program)]);
+}
+
+static void locate_unrolled_lighting(void *owner, GLuint program)
+{
+    em_unrolled_lighting *unrolled = owner;
+    lighting_uniforms_of(program, &unrolled->uniforms);
 }
 
 static void locate_lighting(void *owner, GLuint program)
@@ -227,9 +237,15 @@ static const em_program_def MESH_PROGRAMS[EM_MESH_PROGRAM_KINDS] = {
 };
 static const em_program_def BUFFER_PROGRAM =
     KEYED(em_buffer_variant, SCREEN, "buffer.frag.glsl", GBUFFER_LIBRARY, locate_buffer);
+/* the untiled lighting program's variants, each built for light counts */
+#define UNROLLED(variant)                                                                  \
+    KEYED(em_unrolled_lighting, SCREEN, "lighting.frag.glsl", UNTILED_LIBRARIES[variant],   \
+          locate_unrolled_lighting)
+static const em_program_def UNROLLED_LIGHTING[EM_LIGHTING_VARIANTS] = {
+    UNROLLED(0), UNROLLED(1), UNROLLED(2), UNROLLED(3)};
 
-/* the most libraries a def lists (the geometry program's with ids) */
-enum { EM_MOST_LIBRARIES = 3 };
+/* the most libraries a def lists (a lighting variant's list, NULL-terminated) */
+enum { EM_MOST_LIBRARIES = VARIANT_LIST - 1 };
 
 /* Builds def's program into owner with the source `first` (written at run time) in front
  * of its libraries. */
@@ -297,6 +313,42 @@ const em_mesh_variant *em_programs_mesh(em_programs *programs, em_mesh_program k
     need_keyed(&programs->book, variant, &variant->tried, &MESH_PROGRAMS[kind],
                "EM_MATERIAL_MAPS", maps);
     return variant;
+}
+
+/* Whether light_count has unrolled programs or may get them now: the run's first
+ * EM_MOST_UNROLLED_COUNTS counts do. */
+static bool unrolled_count_allowed(em_programs *programs, int light_count)
+{
+    for (int i = 0; i < programs->unrolled_count_total; i++)
+        if (programs->unrolled_counts[i] == light_count)
+            return true;
+    if (programs->unrolled_count_total == EM_MOST_UNROLLED_COUNTS)
+        return false;
+    programs->unrolled_counts[programs->unrolled_count_total++] = light_count;
+    return true;
+}
+
+/* " EM_LIGHT(i)" for each light (lighting.frag.glsl) */
+_Static_assert(EM_MAX_UNROLLED_LIGHTS <= 100, "two digits a light index");
+enum { UNROLLED_LIGHT_BYTES = sizeof " EM_LIGHT(99)" - 1 };
+
+const em_unrolled_lighting *em_programs_unrolled_lighting(em_programs *programs, int variant,
+                                                          int light_count)
+{
+    if (light_count < 0 || light_count > EM_MAX_UNROLLED_LIGHTS ||
+        !unrolled_count_allowed(programs, light_count))
+        return NULL;
+    em_unrolled_lighting *unrolled = &programs->unrolled_lighting[variant][light_count];
+    if (unrolled->tried) /* a failed build is not tried again every frame */
+        return unrolled;
+    unrolled->tried = true;
+    char define[64 + EM_MAX_UNROLLED_LIGHTS * UNROLLED_LIGHT_BYTES];
+    int length = snprintf(define, sizeof define, "#define EM_UNROLLED_LIGHTS");
+    for (int i = 0; i < light_count; i++)
+        length += snprintf(define + length, sizeof define - (size_t)length, " EM_LIGHT(%d)", i);
+    snprintf(define + length, sizeof define - (size_t)length, "\n");
+    need_with_first(&programs->book, unrolled, &UNROLLED_LIGHTING[variant], define);
+    return unrolled;
 }
 
 const em_buffer_variant *em_programs_buffer(em_programs *programs, int aov)
@@ -381,5 +433,8 @@ void em_programs_destroy(em_programs *p)
             glDeleteProgram(p->meshes[kind][maps].program);
     for (int aov = 0; aov < EM_AOV_COUNT; aov++)
         glDeleteProgram(p->buffers[aov].program);
+    for (int v = 0; v < EM_LIGHTING_VARIANTS; v++)
+        for (int count = 0; count <= EM_MAX_UNROLLED_LIGHTS; count++)
+            glDeleteProgram(p->unrolled_lighting[v][count].program);
     memset(p, 0, sizeof *p);
 }

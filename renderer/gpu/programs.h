@@ -92,6 +92,18 @@ int em_program_variant(const GLuint *slots, int count, GLuint program);
  * target or tone-mapping into the output target (EM_LIGHTING_RESOLVES). */
 enum { EM_LIGHTING_HALF_AO_VARIANT = 1, EM_LIGHTING_RESOLVES_VARIANT = 2, EM_LIGHTING_VARIANTS = 4 };
 
+/* The untiled lighting program with its lights unrolled (EM_UNROLLED_LIGHTS) for one
+ * light count, in one of the EM_LIGHTING_VARIANTS (em_programs_unrolled_lighting). */
+typedef struct {
+    GLuint program; /* 0 until built, and where the build failed */
+    bool tried;
+    em_lighting_uniforms uniforms;
+} em_unrolled_lighting;
+
+/* The most light counts a run builds unrolled programs for: a count of lights in view
+ * that keeps changing would otherwise build a program for each value it takes. */
+#define EM_MOST_UNROLLED_COUNTS 4
+
 /* The programs that draw meshes with their materials: the G-buffer's, the same writing
  * the id and motion targets too (EM_GEOMETRY_IDS), GTAO's back faces
  * (shaders/back_depth.frag.glsl) and the forward pass's. Each is built in one variant
@@ -147,6 +159,10 @@ typedef struct {
     em_lighting_uniforms lighting_uniforms[EM_LIGHTING_VARIANTS];
     GLuint lighting_fragment[EM_LIGHTING_VARIANTS]; /* untiled: every light in view */
     em_lighting_uniforms lighting_fragment_uniforms[EM_LIGHTING_VARIANTS];
+    /* the same unrolled, by variant and light count (em_programs_unrolled_lighting) */
+    em_unrolled_lighting unrolled_lighting[EM_LIGHTING_VARIANTS][EM_MAX_UNROLLED_LIGHTS + 1];
+    int unrolled_counts[EM_MOST_UNROLLED_COUNTS]; /* the counts they were built for */
+    int unrolled_count_total;
 
     GLuint flat[2]; /* [1]: tone-mapped into the output target (EM_LIGHTING_RESOLVES) */
     em_flat_uniforms flat_uniforms[2];
@@ -180,6 +196,12 @@ unsigned em_material_maps(const em_material *material);
  * program 0 when that failed, the error in programs->book); the caller uses it. */
 const em_mesh_variant *em_programs_mesh(em_programs *programs, em_mesh_program kind,
                                         const em_material *material);
+/* The untiled lighting program of lighting variant `variant` with light_count lights
+ * unrolled, built on its first need in the same way; NULL where there is none: a count
+ * over EM_MAX_UNROLLED_LIGHTS, or a new count once EM_MOST_UNROLLED_COUNTS have programs
+ * (the caller then takes the program with the loop). */
+const em_unrolled_lighting *em_programs_unrolled_lighting(em_programs *programs, int variant,
+                                                          int light_count);
 /* The buffer program drawing quantity `aov` (an EM_AOV_* code), built on its first need
  * in the same way. */
 const em_buffer_variant *em_programs_buffer(em_programs *programs, int aov);

@@ -35,9 +35,13 @@
 #define EM_UNIT_OCCLUSION_MAP 13
 #define EM_UNIT_METALLIC_ROUGHNESS_MAP 14
 #define EM_UNIT_OPACITY_MAP 15
-/* The lights in view, two RGBA32F texels each (shading.glsl, passes.c upload_lights) */
-#define EM_UNIT_LIGHTS 16
+/* The lights in view, two RGBA32F texels each, an image unit's (shading.glsl, passes.c
+ * upload_lights) */
+#define EM_IMAGE_LIGHTS 0
 #define EM_LIGHT_TEXELS 2
+/* The most lights the fragment lighting pass shades one by one in straight-line code,
+ * without a loop (lighting.frag.glsl, EM_UNROLLED_LIGHTS) */
+#define EM_MAX_UNROLLED_LIGHTS 64
 #define EM_UNIT_HDR 0 /* resolve pass: the lit image */
 
 /* What a material has, as bits of EM_MATERIAL_MAPS: the programs that draw meshes are

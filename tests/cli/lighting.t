@@ -3,7 +3,9 @@
 # (full screen, every light in view at every pixel) and tiled (a compute pass culls the
 # lights per tile, a full-screen pass shades with each tile's) give the same bytes; auto
 # takes the fragment pass for few lights in view and the tiled one for many, as -v says;
-# bad values are errors with their exit status.
+# the fragment pass has the lights unrolled from a run's second frame with the same count
+# in view (at most 64 lights, 4 counts a run), with the same bytes; bad values are errors
+# with their exit status.
 source "$(dirname "$0")/tap.sh"
 
 DEMO="$REPO_ROOT/scenes/demo.txt"
@@ -59,6 +61,42 @@ for frame in 0 9; do
     ok $? "400 small lights, frame $frame: fragment and tiled give the same bytes"
 done
 
+# Sequences, where the fragment pass has the lights unrolled from the second frame:
+# both_sequences_alike SIZE SCENE ARGS...: the frames ARGS name rendered at SIZE with
+# --lighting fragment and with tiled; true where each pair of PNG files is the same bytes
+both_sequences_alike() {
+    local size=$1
+    shift
+    rm -rf "$tmp/fs" "$tmp/ts"
+    "$EMERALD" render "$@" -q -s "$size" --lighting fragment -o "$tmp/fs/x_###.png" &&
+        "$EMERALD" render "$@" -q -s "$size" --lighting tiled -o "$tmp/ts/x_###.png" &&
+        [ -n "$(ls "$tmp/fs")" ] && diff -r "$tmp/fs" "$tmp/ts" >/dev/null
+}
+both_sequences_alike 160x90 "$DEMO" -f 0-3
+ok $? "demo frames 0-3 (18 lights unrolled from frame 1): fragment and tiled give the same bytes"
+both_sequences_alike 160x90 "$DEMO" -f 0-2 --ssao-resolution half
+ok $? "demo frames 0-2, --ssao-resolution half: fragment and tiled give the same bytes"
+# 64 lights (the most unrolled) whose spheres leave the view one by one over frames 54-79:
+# unrolled where a count holds for two frames, while the run has programs for at most 4
+VARYING="--lights 64 --light-cutoff 0.02 -f 50-79"
+both_sequences_alike 96x54 "$MANY" $VARYING
+ok $? "64 to 53 lights in view, frames 50-79: fragment and tiled give the same bytes"
+"$EMERALD" render "$MANY" $VARYING --lighting fragment -s 64x36 --no-write -v \
+    --timings "$tmp/varying.csv" -o "$tmp/v_#.png" 2>"$tmp/varying.txt"
+# the frames the rule above unrolls, from the counts in view (lights_shaded)
+unrolled=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "lights_shaded") c = i; prev = -1 }
+    NR > 1 { n = $c
+             if (n == prev && n <= 64 && (n in built || built_count < 4)) {
+                 if (!(n in built)) { built[n] = 1; built_count++ }
+                 unrolled++
+             }
+             prev = n }
+    END { print unrolled + 0 }' "$tmp/varying.csv")
+[ "$unrolled" -gt 0 ] && [ "$unrolled" -lt 29 ]
+ok $? "frames 50-79: some frames unrolled, not all ($unrolled)"
+like "$tmp/varying.txt" "^emerald: lighting pass: fragment in 30 frames \($unrolled with the lights unrolled\), tiled in 0\$" \
+    "frames 50-79: -v counts the frames with the lights unrolled"
+
 # More lights than one of the culling pass's chunks (4096 lights) and summary words
 # (1024): culled tiles against --no-cull, which keeps every light in every tile, and
 # against the fragment pass, which reads all 5000 from the same buffer texture. 5000 dim
@@ -91,13 +129,20 @@ is "$(passes "$tmp/quad/lights.txt" --light-cutoff 0.004)" "fragment in 0 frames
     "5000 small lights: the tiled pass"
 
 # Which pass ran, as -v says.
-is "$(passes "$DEMO" -f 0-2)" "fragment in 3 frames, tiled in 0" "auto: the demo's 18 lights, fragment"
+is "$(passes "$DEMO" -f 0-2)" "fragment in 3 frames (2 with the lights unrolled), tiled in 0" \
+    "auto: the demo's 18 lights, fragment, unrolled from the second frame"
+is "$(passes "$DEMO" -f 0)" "fragment in 1 frames, tiled in 0" "one frame: the lights not unrolled"
+is "$(passes "$MANY" -f 0-1 --lights 64 --lighting fragment)" \
+    "fragment in 2 frames (1 with the lights unrolled), tiled in 0" "64 lights: unrolled"
+is "$(passes "$MANY" -f 0-1 --lights 65 --lighting fragment)" "fragment in 2 frames, tiled in 0" \
+    "65 lights: not unrolled"
 is "$(passes "$MANY" -f 0-1)" "fragment in 0 frames, tiled in 2" "auto: 1024 lights in view, tiled"
 is "$(passes "$MANY" -f 0 --lights 8)" "fragment in 1 frames, tiled in 0" "auto: 8 of them, fragment"
 # frames 0-1 of bench/lights.txt see each of its first 64 lights
 # with --light-cutoff 0.004 their spheres are small: the count decides
 SMALL="--light-cutoff 0.004"
-is "$(passes "$MANY" -f 0-1 --lights 8 $SMALL)" "fragment in 2 frames, tiled in 0" "auto: 8 small lights in view, fragment"
+is "$(passes "$MANY" -f 0-1 --lights 8 $SMALL)" "fragment in 2 frames (1 with the lights unrolled), tiled in 0" \
+    "auto: 8 small lights in view, fragment"
 is "$(passes "$MANY" -f 0-1 --lights 9 $SMALL)" "fragment in 0 frames, tiled in 2" "auto: 9 small lights in view, tiled"
 is "$(passes "$MANY" -f 0-1 --lights 64 $SMALL)" "fragment in 0 frames, tiled in 2" \
     "auto: 64 small lights (a third of the view each), tiled"
