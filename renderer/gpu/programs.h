@@ -4,7 +4,8 @@
  * what building them cost. A new program is one entry of the table in programs.c (its
  * shaders and its uniform look-up), its id in em_program_id and its fields here; the
  * programs built once per value of a key (the mesh programs by their materials' maps,
- * the buffer program by its quantity) are a family's def there and a variant here. */
+ * the buffer program by its quantity, the unrolled lighting by its light count) are a
+ * family's def there and a variant here. */
 #ifndef EM_PROGRAMS_H
 #define EM_PROGRAMS_H
 
