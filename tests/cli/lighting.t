@@ -28,15 +28,15 @@ ok $? "no output file after the errors"
 
 # Same bytes: PNG files byte for byte (same scene path, so the same metadata), and the
 # HDR image (32-bit float EXR) value for value.
-# both_paths_alike SIZE SCENE ARGS...: one frame (ARGS name it) rendered at SIZE with
-# --lighting fragment and with tiled; true where the two PNG files are the same bytes
+# both_paths_alike SIZE SCENE ARGS...: the frames ARGS name rendered at SIZE with
+# --lighting fragment and with tiled; true where each pair of PNG files is the same bytes
 both_paths_alike() {
     local size=$1
     shift
-    rm -f "$tmp/f/x.png" "$tmp/t/x.png"
-    "$EMERALD" render "$@" -q -s "$size" --lighting fragment -o "$tmp/f/x.png" &&
-        "$EMERALD" render "$@" -q -s "$size" --lighting tiled -o "$tmp/t/x.png" &&
-        cmp -s "$tmp/f/x.png" "$tmp/t/x.png"
+    rm -rf "$tmp/fs" "$tmp/ts"
+    "$EMERALD" render "$@" -q -s "$size" --lighting fragment -o "$tmp/fs/x_###.png" &&
+        "$EMERALD" render "$@" -q -s "$size" --lighting tiled -o "$tmp/ts/x_###.png" &&
+        [ -n "$(ls "$tmp/fs")" ] && diff -r "$tmp/fs" "$tmp/ts" >/dev/null
 }
 for frame in 0 7; do
     both_paths_alike 160x90 "$DEMO" -f $frame
@@ -61,25 +61,15 @@ for frame in 0 9; do
     ok $? "400 small lights, frame $frame: fragment and tiled give the same bytes"
 done
 
-# Sequences, where the fragment pass has the lights unrolled from the second frame:
-# both_sequences_alike SIZE SCENE ARGS...: the frames ARGS name rendered at SIZE with
-# --lighting fragment and with tiled; true where each pair of PNG files is the same bytes
-both_sequences_alike() {
-    local size=$1
-    shift
-    rm -rf "$tmp/fs" "$tmp/ts"
-    "$EMERALD" render "$@" -q -s "$size" --lighting fragment -o "$tmp/fs/x_###.png" &&
-        "$EMERALD" render "$@" -q -s "$size" --lighting tiled -o "$tmp/ts/x_###.png" &&
-        [ -n "$(ls "$tmp/fs")" ] && diff -r "$tmp/fs" "$tmp/ts" >/dev/null
-}
-both_sequences_alike 160x90 "$DEMO" -f 0-3
+# Sequences, where the fragment pass has the lights unrolled from the second frame
+both_paths_alike 160x90 "$DEMO" -f 0-3
 ok $? "demo frames 0-3 (18 lights unrolled from frame 1): fragment and tiled give the same bytes"
-both_sequences_alike 160x90 "$DEMO" -f 0-2 --ssao-resolution half
+both_paths_alike 160x90 "$DEMO" -f 0-2 --ssao-resolution half
 ok $? "demo frames 0-2, --ssao-resolution half: fragment and tiled give the same bytes"
 # 64 lights (the most unrolled) whose spheres leave the view one by one over frames 54-79:
 # unrolled where a count holds for two frames, while the run has programs for at most 4
 VARYING="--lights 64 --light-cutoff 0.02 -f 50-79"
-both_sequences_alike 96x54 "$MANY" $VARYING
+both_paths_alike 96x54 "$MANY" $VARYING
 ok $? "64 to 53 lights in view, frames 50-79: fragment and tiled give the same bytes"
 "$EMERALD" render "$MANY" $VARYING --lighting fragment -s 64x36 --no-write -v \
     --timings "$tmp/varying.csv" -o "$tmp/v_#.png" 2>"$tmp/varying.txt"
