@@ -2,13 +2,14 @@
 // Untiled (few lights): every pixel is shaded with every light in view. Tiled
 // (EM_LIGHT_TILES, many lights): with the lights of its tile only, from the bit masks
 // light_cull.comp wrote; that costs the culling pass, so passes.c chooses. Both read the
-// lights through the image of shading.glsl. Untiled with EM_UNROLLED_LIGHTS (for a light
-// count fixed when the program is built, programs.c): the lights one by one in
-// straight-line code, without a loop. A light the tiles skip would add exactly
-// 0 (em_shade_light cuts it off at its radius), and the rest are added in ascending order
-// by the same code, so both give the same bytes. Alpha is coverage. EM_LIGHTING_RESOLVES
-// (with tonemap.glsl): the pixel tone-mapped into the output target instead, where the
-// frame keeps no HDR image (passes.c, lighting_resolves).
+// lights through the image of shading.glsl. A light the tiles skip would add exactly 0
+// (em_shade_light cuts it off at its radius), and the rest are added in ascending order
+// by the same code, so both give the same bytes. The untiled one also comes with its
+// lights unrolled (EM_UNROLLED_LIGHTS, for a light count fixed when the program is built:
+// programs.c), one after another in straight-line code, the same bytes again. Alpha is
+// coverage. EM_LIGHTING_RESOLVES (with tonemap.glsl): the pixel tone-mapped into the
+// output target instead, where the frame keeps no HDR image (passes.c,
+// lighting_resolves).
 layout(location = 0) out vec4 out_color;
 
 layout(binding = EM_UNIT_ALBEDO) uniform sampler2D g_albedo_specular;
