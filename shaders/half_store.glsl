@@ -8,11 +8,18 @@
 // above 65504 to 65504. Included by both where a program has both.
 #ifndef EM_HALF_STORE
 #define EM_HALF_STORE
+// EM_FIXED_HALF_TRUNCATES: a program built for one driver's rounding (the unrolled
+// lighting, programs.c), where llvmpipe would otherwise run both branches
+#ifdef EM_FIXED_HALF_TRUNCATES
+bool em_half_truncates() { return EM_FIXED_HALF_TRUNCATES; }
+#else
 uniform bool u_half_truncates;
+bool em_half_truncates() { return u_half_truncates; }
+#endif
 
 float em_as_stored_half(float c)
 {
-    if (!u_half_truncates)
+    if (!em_half_truncates())
         return unpackHalf2x16(packHalf2x16(vec2(c, 0.0))).x;
     float magnitude = min(abs(c), 65504.0);
     float normal = uintBitsToFloat(floatBitsToUint(magnitude) & 0xFFFFE000u); // 10-bit mantissa

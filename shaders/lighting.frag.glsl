@@ -78,8 +78,12 @@ void main()
     vec4 albedo_specular =
         covered ? em_gbuffer_decode_albedo_specular(texelFetch(g_albedo_specular, pixel, 0))
                 : vec4(0.0);
+#ifdef EM_NO_EMISSION // built where no material emits (programs.c): the 1 x 1 texture's
+    vec4 emission_occlusion = vec4(0.0, 0.0, 0.0, 1.0);
+#else
     ivec2 emission_size = textureSize(g_emission_occlusion, 0);
     vec4 emission_occlusion = covered ? texelFetch(g_emission_occlusion, min(pixel, emission_size - 1), 0) : vec4(0.0, 0.0, 0.0, 1.0);
+#endif
     float occlusion = covered ? em_ao_term(pixel, g) * emission_occlusion.a : 1.0;
     vec3 view_direction = normalize(u_camera_position - g.position);
     vec3 color = covered ? em_ambient(albedo_specular.rgb, occlusion) : u_background;

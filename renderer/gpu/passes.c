@@ -523,15 +523,19 @@ static const float *resolved_background(em_pipeline *p, const em_pass_inputs *in
 
 /* Binds the frame's program of the lighting family at `first` (its uniforms `family`)
  * and returns it, its uniforms in *u: the frame's variant (lighting_variant), or with
- * `unroll` that variant with the frame's lights unrolled where there is one. */
+ * `unroll` that variant with the frame's lights unrolled where there is one, which has
+ * the frame's tone mapping, transfer, half-float rounding and emission as constants
+ * (the demo's lighting 39.2 -> 36.2 ms side by side against them as uniforms). */
 static GLuint use_lighting_program(em_pipeline *p, const em_pass_inputs *in,
                                    em_program_id first,
                                    const em_lighting_uniforms family[EM_LIGHTING_VARIANTS],
                                    bool unroll, const em_lighting_uniforms **u)
 {
     int v = lighting_variant(p, in->params);
+    em_unrolled_key key = {in->state->light_count, (int)in->params->tonemap, in->params->srgb,
+                           p->hdr_rounding == HDR_TRUNCATES, p->emission_texture != 0};
     const em_unrolled_lighting *unrolled =
-        unroll ? em_programs_unrolled_lighting(&p->programs, v, in->state->light_count) : NULL;
+        unroll ? em_programs_unrolled_lighting(&p->programs, v, &key) : NULL;
     p->lights_unrolled = unrolled != NULL;
     if (!unrolled) {
         *u = &family[v];

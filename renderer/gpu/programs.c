@@ -328,26 +328,47 @@ static bool unrolled_count_allowed(em_programs *programs, int light_count)
     return true;
 }
 
-/* " EM_LIGHT(i)" for each light (lighting.frag.glsl) */
+static bool same_unrolled_key(const em_unrolled_key *a, const em_unrolled_key *b)
+{
+    return a->light_count == b->light_count && a->tonemap == b->tonemap &&
+           a->srgb == b->srgb && a->half_truncates == b->half_truncates &&
+           a->emission == b->emission;
+}
+
+/* The source a key puts in front of the program (lighting.frag.glsl, tonemap.glsl,
+ * half_store.glsl): the constants, then " EM_LIGHT(i)" for each light. */
 _Static_assert(EM_MAX_UNROLLED_LIGHTS <= 100, "two digits a light index");
 enum { UNROLLED_LIGHT_BYTES = sizeof " EM_LIGHT(99)" - 1 };
+enum { UNROLLED_SOURCE_BYTES = 256 + EM_MAX_UNROLLED_LIGHTS * UNROLLED_LIGHT_BYTES };
+
+static void unrolled_source(const em_unrolled_key *key, char source[UNROLLED_SOURCE_BYTES])
+{
+    size_t size = UNROLLED_SOURCE_BYTES;
+    int length = snprintf(source, size,
+                          "#define EM_FIXED_TONEMAP %d\n#define EM_FIXED_SRGB %s\n"
+                          "#define EM_FIXED_HALF_TRUNCATES %s\n%s#define EM_UNROLLED_LIGHTS",
+                          key->tonemap, key->srgb ? "true" : "false",
+                          key->half_truncates ? "true" : "false",
+                          key->emission ? "" : "#define EM_NO_EMISSION\n");
+    for (int i = 0; i < key->light_count; i++)
+        length += snprintf(source + length, size - (size_t)length, " EM_LIGHT(%d)", i);
+    snprintf(source + length, size - (size_t)length, "\n");
+}
 
 const em_unrolled_lighting *em_programs_unrolled_lighting(em_programs *programs, int variant,
-                                                          int light_count)
+                                                          const em_unrolled_key *key)
 {
-    if (light_count < 0 || light_count > EM_MAX_UNROLLED_LIGHTS ||
-        !unrolled_count_allowed(programs, light_count))
+    int count = key->light_count;
+    if (count < 0 || count > EM_MAX_UNROLLED_LIGHTS || !unrolled_count_allowed(programs, count))
         return NULL;
-    em_unrolled_lighting *unrolled = &programs->unrolled_lighting[variant][light_count];
+    em_unrolled_lighting *unrolled = &programs->unrolled_lighting[variant][count];
     if (unrolled->tried) /* a failed build is not tried again every frame */
-        return unrolled;
+        return same_unrolled_key(&unrolled->key, key) ? unrolled : NULL;
     unrolled->tried = true;
-    char define[64 + EM_MAX_UNROLLED_LIGHTS * UNROLLED_LIGHT_BYTES];
-    int length = snprintf(define, sizeof define, "#define EM_UNROLLED_LIGHTS");
-    for (int i = 0; i < light_count; i++)
-        length += snprintf(define + length, sizeof define - (size_t)length, " EM_LIGHT(%d)", i);
-    snprintf(define + length, sizeof define - (size_t)length, "\n");
-    need_with_first(&programs->book, unrolled, &UNROLLED_LIGHTING[variant], define);
+    unrolled->key = *key;
+    char source[UNROLLED_SOURCE_BYTES];
+    unrolled_source(key, source);
+    need_with_first(&programs->book, unrolled, &UNROLLED_LIGHTING[variant], source);
     return unrolled;
 }
 

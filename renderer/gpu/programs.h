@@ -93,11 +93,23 @@ int em_program_variant(const GLuint *slots, int count, GLuint program);
  * target or tone-mapping into the output target (EM_LIGHTING_RESOLVES). */
 enum { EM_LIGHTING_HALF_AO_VARIANT = 1, EM_LIGHTING_RESOLVES_VARIANT = 2, EM_LIGHTING_VARIANTS = 4 };
 
+/* What an unrolled lighting program is built for: constants of its source where the
+ * other lighting programs read uniforms (llvmpipe runs every side of a branch on a
+ * uniform). */
+typedef struct {
+    int light_count;
+    int tonemap;         /* EM_TONEMAP_* */
+    bool srgb;           /* the sRGB transfer */
+    bool half_truncates; /* half_store.glsl: the driver's rounding into half floats */
+    bool emission;       /* a material emits: the emission target is read */
+} em_unrolled_key;
+
 /* The untiled lighting program with its lights unrolled (EM_UNROLLED_LIGHTS) for one
- * light count, in one of the EM_LIGHTING_VARIANTS (em_programs_unrolled_lighting). */
+ * key, in one of the EM_LIGHTING_VARIANTS (em_programs_unrolled_lighting). */
 typedef struct {
     GLuint program; /* 0 until built, and where the build failed */
     bool tried;
+    em_unrolled_key key; /* what it was built for */
     em_lighting_uniforms uniforms;
 } em_unrolled_lighting;
 
@@ -197,12 +209,13 @@ unsigned em_material_maps(const em_material *material);
  * program 0 when that failed, the error in programs->book); the caller uses it. */
 const em_mesh_variant *em_programs_mesh(em_programs *programs, em_mesh_program kind,
                                         const em_material *material);
-/* The untiled lighting program of lighting variant `variant` with light_count lights
- * unrolled, built on its first need in the same way; NULL where there is none: a count
- * over EM_MAX_UNROLLED_LIGHTS, or a new count once EM_MOST_UNROLLED_COUNTS have programs
- * (the caller then takes the program with the loop). */
+/* The untiled lighting program of lighting variant `variant` built for key (its lights
+ * unrolled), built on its first need in the same way; NULL where there is none: a count
+ * over EM_MAX_UNROLLED_LIGHTS, a new count once EM_MOST_UNROLLED_COUNTS have programs, or
+ * a key that differs in the rest from the one the count's program was built for (the
+ * caller then takes the program with the loop). */
 const em_unrolled_lighting *em_programs_unrolled_lighting(em_programs *programs, int variant,
-                                                          int light_count);
+                                                          const em_unrolled_key *key);
 /* The buffer program drawing quantity `aov` (an EM_AOV_* code), built on its first need
  * in the same way. */
 const em_buffer_variant *em_programs_buffer(em_programs *programs, int aov);

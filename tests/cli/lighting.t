@@ -4,8 +4,8 @@
 # lights per tile, a full-screen pass shades with each tile's) give the same bytes; auto
 # takes the fragment pass for few lights in view and the tiled one for many, as -v says;
 # the fragment pass has the lights unrolled from a run's second frame with the same count
-# in view (at most 64 lights, 4 counts a run), with the same bytes; bad values are errors
-# with their exit status.
+# in view (at most 64 lights, 4 counts a run; its tone mapping, transfer and emission as
+# constants), with the same bytes; bad values are errors with their exit status.
 source "$(dirname "$0")/tap.sh"
 
 DEMO="$REPO_ROOT/scenes/demo.txt"
@@ -66,6 +66,14 @@ both_paths_alike 160x90 "$DEMO" -f 0-3
 ok $? "demo frames 0-3 (18 lights unrolled from frame 1): fragment and tiled give the same bytes"
 both_paths_alike 160x90 "$DEMO" -f 0-2 --ssao-resolution half
 ok $? "demo frames 0-2, --ssao-resolution half: fragment and tiled give the same bytes"
+# the unrolled program is built with the tone mapping, transfer and emission as constants
+# (programs.c), where the tiled pass reads uniforms
+for args in "--tonemap aces --exposure 1" "--tonemap reinhard" "--transfer linear"; do
+    both_paths_alike 160x90 "$DEMO" -f 0-2 $args
+    ok $? "demo frames 0-2 ($args): fragment and tiled give the same bytes"
+done
+both_paths_alike 160x90 "$REPO_ROOT/../shared/models/lantern/Lantern.gltf" --orbit 3
+ok $? "Lantern's orbit (an emissive map), 3 frames: fragment and tiled give the same bytes"
 # 64 lights (the most unrolled) whose spheres leave the view one by one over frames 54-79:
 # unrolled where a count holds for two frames, while the run has programs for at most 4
 VARYING="--lights 64 --light-cutoff 0.02 -f 50-79"
