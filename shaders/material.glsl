@@ -19,11 +19,17 @@ const bool em_has_occlusion_map = (EM_MATERIAL_MAPS & EM_MAP_OCCLUSION) != 0;
 const bool em_has_metallic_roughness_map = (EM_MATERIAL_MAPS & EM_MAP_METALLIC_ROUGHNESS) != 0;
 const bool em_alpha_from_opacity_map = (EM_MATERIAL_MAPS & EM_MAP_OPACITY) != 0;
 const bool em_alpha_from_base_color = (EM_MATERIAL_MAPS & EM_MAP_BASE_ALPHA) != 0;
+// The same for what else a material is: metallic-roughness (glTF: its base colour factor
+// tints its texture, its Phong terms come from metallic and roughness) or not, emitting
+// or not. As uniforms, their branches cost the demo's geometry pass 27.8 against 22.8 ms
+// (bench/README.md).
+const bool em_metallic_model = (EM_MATERIAL_MAPS & EM_MAP_METALLIC_MODEL) != 0;
+const bool em_emits = (EM_MATERIAL_MAPS & EM_MAP_EMISSION) != 0;
 
 uniform sampler2D u_diffuse_map;
 uniform sampler2D u_specular_map;
 uniform sampler2D u_normal_map;
-uniform vec3 u_diffuse_color;
+uniform vec3 u_diffuse_color; // a metallic-roughness material's tints its diffuse map
 uniform float u_shininess;
 
 // The file's fields beyond the original's (man/emerald.1, MATERIALS).
@@ -32,9 +38,7 @@ uniform sampler2D u_occlusion_map;
 uniform sampler2D u_metallic_roughness_map;
 uniform sampler2D u_opacity_map;
 uniform float u_specular_intensity; // Ks
-uniform bool u_tint_diffuse_map;    // glTF: base colour factor times the texture
 uniform vec3 u_emissive_color;
-uniform bool u_metallic_roughness;
 uniform float u_metallic;
 uniform float u_roughness;
 uniform bool u_opacity_has_alpha;   // the opacity map's alpha cuts, else its red
@@ -106,7 +110,7 @@ Surface em_surface()
 {
     vec3 normal = dot(v_normal, v_normal) > 1e-12 ? normalize(v_normal) : vec3(0.0, 1.0, 0.0);
     vec4 diffuse = em_has_diffuse_map ? texture(u_diffuse_map, v_uv) : vec4(u_diffuse_color, 1.0);
-    if (em_has_diffuse_map && u_tint_diffuse_map)
+    if (em_has_diffuse_map && em_metallic_model)
         diffuse.rgb *= u_diffuse_color;
     em_alpha_test(diffuse);
     // The original's rule: specular intensity is the specular map's red channel, or the
@@ -116,10 +120,10 @@ Surface em_surface()
                      (em_has_specular_map ? texture(u_specular_map, v_uv).r
                                          : em_linear_to_srgb(diffuse.r));
     float shininess = u_shininess;
-    if (u_metallic_roughness)
+    if (em_metallic_model)
         em_metallic_roughness(diffuse.rgb, specular, shininess);
-    vec3 emission = u_emissive_color;
-    if (em_has_emissive_map)
+    vec3 emission = em_emits ? u_emissive_color : vec3(0.0);
+    if (em_has_emissive_map) // only with em_emits (programs.c)
         emission *= texture(u_emissive_map, v_uv).rgb;
     float occlusion = em_has_occlusion_map ? texture(u_occlusion_map, v_uv).r : 1.0;
     return Surface(v_world_position, em_mapped_normal(normal), diffuse.rgb, specular,

@@ -16,9 +16,7 @@ static void set_file_material(const em_pipeline *p, const em_material_uniforms *
 {
     const em_gpu_scene *gpu = &p->gpu;
     glUniform1f(u->specular_intensity, m->specular_intensity);
-    glUniform1i(u->tint_diffuse_map, m->tint_diffuse_map);
     glUniform3fv(u->emissive_color, 1, m->emissive_color);
-    glUniform1i(u->metallic_roughness, m->metallic_roughness);
     glUniform1f(u->metallic, m->metallic);
     glUniform1f(u->roughness, m->roughness);
     glUniform1f(u->opacity, m->opacity);

@@ -53,9 +53,7 @@ static void material_uniforms(GLuint program, em_material_uniforms *u)
     u->diffuse_color = uniform(program, "u_diffuse_color");
     u->shininess = uniform(program, "u_shininess");
     u->specular_intensity = uniform(program, "u_specular_intensity");
-    u->tint_diffuse_map = uniform(program, "u_tint_diffuse_map");
     u->emissive_color = uniform(program, "u_emissive_color");
-    u->metallic_roughness = uniform(program, "u_metallic_roughness");
     u->metallic = uniform(program, "u_metallic");
     u->roughness = uniform(program, "u_roughness");
     u->opacity_has_alpha = uniform(program, "u_opacity_has_alpha");
@@ -282,12 +280,17 @@ unsigned em_material_maps(const em_material *m)
         maps |= EM_MAP_SPECULAR;
     if (m->normal_image != EM_NO_IMAGE)
         maps |= EM_MAP_NORMAL;
-    if (m->emissive_image != EM_NO_IMAGE)
-        maps |= EM_MAP_EMISSIVE;
+    bool emits = m->emissive_color[0] != 0.0f || m->emissive_color[1] != 0.0f ||
+                 m->emissive_color[2] != 0.0f;
+    if (emits) /* zero times its map is zero: the map is not read */
+        maps |= m->emissive_image != EM_NO_IMAGE ? EM_MAP_EMISSION | EM_MAP_EMISSIVE
+                                                 : EM_MAP_EMISSION;
     if (m->occlusion_image != EM_NO_IMAGE)
         maps |= EM_MAP_OCCLUSION;
-    if (m->metallic_roughness && m->metallic_roughness_image != EM_NO_IMAGE)
-        maps |= EM_MAP_METALLIC_ROUGHNESS;
+    if (m->metallic_roughness)
+        maps |= m->metallic_roughness_image != EM_NO_IMAGE
+                    ? EM_MAP_METALLIC_MODEL | EM_MAP_METALLIC_ROUGHNESS
+                    : EM_MAP_METALLIC_MODEL;
     if (m->alpha_source == EM_ALPHA_OPACITY_MAP)
         maps |= EM_MAP_OPACITY;
     else if (m->alpha_source == EM_ALPHA_BASE_COLOR)

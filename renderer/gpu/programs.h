@@ -22,8 +22,8 @@
 typedef struct {
     GLint model, normal_matrix, view_projection;
     GLint diffuse_color, shininess;
-    GLint specular_intensity, tint_diffuse_map, emissive_color, metallic_roughness,
-        metallic, roughness, opacity_has_alpha, opacity, alpha_cutoff;
+    GLint specular_intensity, emissive_color, metallic, roughness, opacity_has_alpha, opacity,
+        alpha_cutoff;
     GLint ids, frame_size, next_model, next_view_projection; /* id and motion targets */
 } em_material_uniforms;
 
@@ -120,7 +120,8 @@ typedef struct {
 /* The programs that draw meshes with their materials: the G-buffer's, the same writing
  * the id and motion targets too (EM_GEOMETRY_IDS), GTAO's back faces
  * (shaders/back_depth.frag.glsl) and the forward pass's. Each is built in one variant
- * per set of maps and alpha test (EM_MAP_* bits) that the materials it draws have. */
+ * per set of maps, alpha test, model and emission (EM_MAP_* bits) that the materials it
+ * draws have. */
 typedef enum {
     EM_MESH_GEOMETRY, EM_MESH_GEOMETRY_IDS, EM_MESH_BACK_DEPTH, EM_MESH_FORWARD,
     EM_MESH_PROGRAM_KINDS
@@ -203,7 +204,8 @@ void em_programs_set_ssao_kernel(em_programs *programs, const float (*kernel)[3]
 bool em_programs_need(em_programs *programs, em_program_id id);
 /* em_programs_need, then glUseProgram of it (0 when it failed: the pass draws nothing). */
 GLuint em_programs_use(em_programs *programs, em_program_id id);
-/* The EM_MAP_* bits of a material: the maps it has and what its alpha test reads. */
+/* The EM_MAP_* bits of a material: the maps it has, what its alpha test reads, whether
+ * it is metallic-roughness and whether it emits. */
 unsigned em_material_maps(const em_material *material);
 /* The variant of `kind` that draws meshes of `material`, built on its first need (its
  * program 0 when that failed, the error in programs->book); the caller uses it. */

@@ -66,15 +66,16 @@ typedef struct {
     int diffuse_image;  /* index into em_assets.images, or EM_NO_IMAGE */
     int specular_image;
     int normal_image;
-    float diffuse_color[3]; /* used when there is no diffuse image */
+    float diffuse_color[3]; /* used when there is no diffuse image (metallic_roughness: and
+                             * times it) */
     float shininess;        /* already divided by 3 (original's rule) */
     /* read from the file beyond the original's fields (man/emerald.1, MATERIALS) */
     float specular_intensity; /* Ks: scales the original's specular term */
-    bool tint_diffuse_map;    /* glTF: base colour factor times the texture */
     int emissive_image;       /* sRGB, times emissive_color */
     float emissive_color[3];
     int occlusion_image;      /* glTF occlusion (red), times SSAO */
-    bool metallic_roughness;  /* glTF: Phong terms from metallic and roughness */
+    bool metallic_roughness;  /* glTF: Phong terms from metallic and roughness, and the base
+                               * colour factor times the texture */
     int metallic_roughness_image; /* G roughness, B metallic, times the factors */
     float metallic, roughness;
     em_alpha_source alpha_source;

@@ -113,7 +113,6 @@ static void read_metallic_roughness(const struct aiMaterial *source, em_material
         return;
     read_float(source, AI_MATKEY_ROUGHNESS_FACTOR, &roughness);
     material->metallic_roughness = true;
-    material->tint_diffuse_map = true;
     material->metallic = clamp01(metallic);
     material->roughness = clamp01(roughness);
     struct aiColor4D base = {1, 1, 1, 1};
