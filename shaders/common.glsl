@@ -2,6 +2,18 @@
 // constants shared with C (renderer/gpu/shader_shared.h) and then this file in front of
 // each shader source.
 
+// The per-frame camera (renderer/gpu/gbuffer.h mirrors it in C, std140): gbuffer.glsl's
+// uniform block, which fullscreen.vert hands on to full-screen passes as flat outputs.
+struct EmCameraData {
+    mat4 view;
+    mat4 projection;
+    vec4 position;   // world, w unused
+    vec4 right;      // world axes of the view, unit
+    vec4 up;
+    vec4 forward;
+    vec4 focal_size; // projection[0][0], projection[1][1], render target width, height
+};
+
 // em_read_once(u, alive): the uniform value u, read where this is called and nowhere else,
 // for the loops. llvmpipe (Mesa 22.3) reads a uniform lane by lane, about 20 instructions
 // a component, wherever it cannot count on the first lane being alive (anywhere in a

@@ -15,17 +15,19 @@
 // degrees of the unit normal written (renderer/gpu/gbuffer.h), finer than the half
 // floats it replaces (up to 0.023 degrees).
 //
-// The camera block (renderer/gpu/gbuffer.c, uploaded once per frame) carries what the
-// reconstruction and the screen-space passes need.
+// The camera block (EmCameraData, common.glsl; renderer/gpu/gbuffer.c uploads it once per
+// frame) carries what the reconstruction and the screen-space passes need. Full-screen
+// passes (EM_CAMERA_VARYINGS, programs.h EM_SCREEN_GBUFFER) take it as flat inputs that
+// fullscreen.vert copies from the block: llvmpipe reads a uniform block lane by lane in a
+// fragment shader (about 20 instructions a component, common.glsl em_read_once) and an
+// input in one; side by side the demo's SSAO pass 34.5 -> 29.1 ms (bench/README.md).
+#ifdef EM_CAMERA_VARYINGS
+flat in EmCameraData em_camera;
+#else
 layout(std140, binding = EM_CAMERA_BLOCK_BINDING) uniform EmCamera {
-    mat4 view;
-    mat4 projection;
-    vec4 position;   // world, w unused
-    vec4 right;      // world axes of the view, unit
-    vec4 up;
-    vec4 forward;
-    vec4 focal_size; // projection[0][0], projection[1][1], render target width, height
-} em_camera;
+    EmCameraData em_camera;
+};
+#endif
 
 layout(binding = EM_UNIT_VIEW_DEPTH) uniform sampler2D g_view_depth_shininess;
 layout(binding = EM_UNIT_NORMAL) uniform sampler2D g_octahedral_normal;

@@ -7,8 +7,8 @@
 #include "gl_util.h"
 #include "programs.h"
 
-static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
-static const char *const UPSAMPLE_LIBRARIES[] = {"gbuffer.glsl", "ao_term.glsl", NULL};
+static const char *const GBUFFER_LIBRARY[] = {EM_SCREEN_GBUFFER, NULL};
+static const char *const UPSAMPLE_LIBRARIES[] = {EM_SCREEN_GBUFFER, "ao_term.glsl", NULL};
 
 static int create_target(em_ao_target *t, GLenum format, int width, int height, GLuint depth,
                          const char *what, em_error *err)
@@ -69,14 +69,15 @@ static void locate_denoise(void *owner, GLuint program)
 }
 
 /* Each built the first time a frame uses it (programs.h). */
-static const char *const GTAO_HALF_LIBRARIES[] = {"#define GTAO_HALF\n", "gbuffer.glsl", NULL};
+static const char *const GTAO_HALF_LIBRARIES[] = {"#define GTAO_HALF\n", EM_SCREEN_GBUFFER, NULL};
 static const em_program_def GTAO[2] = {
     {offsetof(em_ao_pass, gtao[0]), "fullscreen.vert.glsl", "gtao.frag.glsl",
      GTAO_HALF_LIBRARIES, locate_gtao},
     {offsetof(em_ao_pass, gtao[1]), "fullscreen.vert.glsl", "gtao.frag.glsl", GBUFFER_LIBRARY,
      locate_gtao},
 };
-static const char *const DENOISE_3_LIBRARIES[] = {"#define AO_DENOISE_3\n", "gbuffer.glsl", NULL};
+static const char *const DENOISE_3_LIBRARIES[] = {"#define AO_DENOISE_3\n", EM_SCREEN_GBUFFER,
+                                                    NULL};
 static const em_program_def DENOISE[2] = {
     {offsetof(em_ao_pass, denoise[0]), "fullscreen.vert.glsl", "ao_denoise.frag.glsl",
      GBUFFER_LIBRARY, locate_denoise},
@@ -89,8 +90,8 @@ static void locate_coverage(void *owner, GLuint program)
     pass->coverage_radius = glGetUniformLocation(program, "u_radius");
 }
 
-static const char *const COVERAGE_BACK_LIBRARIES[] = {"#define AO_COVERAGE_BACK\n", "gbuffer.glsl",
-                                                      NULL};
+static const char *const COVERAGE_BACK_LIBRARIES[] = {"#define AO_COVERAGE_BACK\n",
+                                                      EM_SCREEN_GBUFFER, NULL};
 static const em_program_def COVERAGE[2] = {
     {offsetof(em_ao_pass, coverage[0]), "fullscreen.vert.glsl", "ao_coverage.frag.glsl",
      GBUFFER_LIBRARY, NULL},

@@ -7,7 +7,7 @@
 #include "gl_util.h"
 #include "timing.h"
 
-static const char *const GBUFFER_LIBRARY[] = {"gbuffer.glsl", NULL};
+static const char *const GBUFFER_LIBRARY[] = {EM_SCREEN_GBUFFER, NULL};
 /* The programs that draw meshes (programs.h, em_mesh_program). Without the ids the
  * vertex shader's two clip positions are not interpolated, which on Sponza at 1280x720
  * keeps llvmpipe's binned triangles 21-25 MB smaller. */
@@ -23,7 +23,7 @@ static const char *const FORWARD_LIBRARIES[] = {"material.glsl", "shading.glsl",
 #define TILES "#define EM_LIGHT_TILES\n"
 #define HALF_AO "#define EM_AO_HALF\n", "half_store.glsl"
 #define RESOLVES "#define EM_LIGHTING_RESOLVES\n", "half_store.glsl", "tonemap.glsl"
-#define LIT "shading.glsl", "gbuffer.glsl", "ao_term.glsl"
+#define LIT "shading.glsl", EM_SCREEN_GBUFFER, "ao_term.glsl"
 #define MASKS "tile_lights.glsl", NULL
 static const char *const LIGHT_CULL_LIBRARIES[] = {"shading.glsl", "gbuffer.glsl", MASKS};
 /* A family's library lists, one per variant in the variants' order (programs.h), each

@@ -144,6 +144,10 @@ typedef enum {
     EM_PROGRAM_COUNT
 } em_program_id;
 
+/* The G-buffer library of a full-screen pass's fragment shader: the camera as
+ * fullscreen.vert's flat outputs instead of the uniform block (shaders/gbuffer.glsl). */
+#define EM_SCREEN_GBUFFER "#define EM_CAMERA_VARYINGS\n", "gbuffer.glsl"
+
 /* The SSAO kernel's source: a #define and an array of EM_MAX_SSAO_SAMPLES vec3 at the
  * most, each component printed in at most 16 characters ("-1.234567890e-05"). */
 #define EM_SSAO_KERNEL_SAMPLE_BYTES (sizeof "vec3(, , ), " - 1 + 3 * 16)
