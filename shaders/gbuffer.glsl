@@ -20,7 +20,8 @@
 // passes (EM_CAMERA_VARYINGS, programs.h EM_SCREEN_GBUFFER) take it as flat inputs that
 // fullscreen.vert copies from the block: llvmpipe reads a uniform block lane by lane in a
 // fragment shader (about 20 instructions a component, common.glsl em_read_once) and an
-// input in one; side by side the demo's SSAO pass 34.5 -> 29.1 ms (bench/README.md).
+// input in one; side by side the demo's frame 105.5 -> 99.9 ms, GTAO's at half size
+// 131.7 -> 107.6 (bench/README.md).
 #ifdef EM_CAMERA_VARYINGS
 flat in EmCameraData em_camera;
 #else
