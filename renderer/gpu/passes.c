@@ -530,10 +530,13 @@ static GLuint use_lighting_program(em_pipeline *p, const em_pass_inputs *in,
                                    bool unroll, const em_lighting_uniforms **u)
 {
     int v = lighting_variant(p, in->params);
-    em_unrolled_key key = {in->state->light_count, (int)in->params->tonemap, in->params->srgb,
-                           p->hdr_rounding == HDR_TRUNCATES, p->emission_texture != 0};
-    const em_unrolled_lighting *unrolled =
-        unroll ? em_programs_unrolled_lighting(&p->programs, v, &key) : NULL;
+    const em_unrolled_lighting *unrolled = NULL;
+    if (unroll) {
+        em_unrolled_key key = {in->state->light_count, (int)in->params->tonemap,
+                               in->params->srgb, p->hdr_rounding == HDR_TRUNCATES,
+                               p->emission_texture != 0};
+        unrolled = em_programs_unrolled_lighting(&p->programs, v, &key);
+    }
     p->lights_unrolled = unrolled != NULL;
     if (!unrolled) {
         *u = &family[v];

@@ -103,7 +103,8 @@ typedef struct em_pipeline {
     GLuint camera_buffer; /* gbuffer.h: the camera block, once per frame */
     GLuint light_buffer;              /* the lights in view, read through light_texture */
     long light_capacity;              /* lights: the scene's, at least 1 */
-    GLuint light_texture;             /* shaders/shading.glsl: a buffer texture over it */
+    GLuint light_texture;             /* a buffer texture over it, which shaders/shading.glsl
+                                       * reads as an image (passes.c, upload_lights) */
     GLuint tile_light_masks; /* the tiled lighting's: one bit per light per tile */
     em_lighting lit_by; /* the last frame's lighting pass; AUTO where none ran (forward, floor) */
     int fragment_lit_count; /* the lights in view of the last frame the fragment lighting

@@ -36,7 +36,8 @@ static const vec LOOK_AT = {1.5, -0.75, 2.25};
 static const vec NORMAL = {2.0 / 7, 3.0 / 7, 6.0 / 7};
 static const vec LIGHT = {2.5, 1.0, 5.0};
 static const double LIGHT_COLOR[3] = {0.9, 0.8, 0.7};
-static const int ALBEDO_CODE[3] = {203, 149, 89}; /* exact sRGB8 codes: no rounding doubt */
+/* Kd: these sRGB codes decoded (albedo_answer: as the G-buffer keeps them) */
+static const int ALBEDO_CODE[3] = {203, 149, 89};
 static const double NS = 3; /* shininess Ns / 3 = 1: a half-float normal moves it little */
 
 static vec eye(void)

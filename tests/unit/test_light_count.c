@@ -106,8 +106,8 @@ static double tolerance(double expected)
 }
 
 /* Checks G and B of every pixel under a light against the sum of all lights, with the
- * pixel's own position and albedo as the file holds them (llvmpipe's sRGB8 albedo is
- * approximate; the place and colour of each pixel are not what is tested here). */
+ * pixel's own position and albedo as the file holds them (the G-buffer rounds the albedo
+ * to 8 bits; the place and colour of each pixel are not what is tested here). */
 static void check_lit_pixels(const em_image *image)
 {
     int wrong = 0, weak = 0, worst_light = -1;
