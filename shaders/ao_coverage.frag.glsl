@@ -1,15 +1,13 @@
 // ao_coverage.frag: marks in the half-size AO targets' depth buffer the texels a surface
 // covers. Texel q is made from the G-buffer's texel 2q (gtao.frag, ssao.frag): its depth
 // is 0 where that texel is covered and 1 at the background, which the AO passes at half
-// size then skip (gpu/gl_util.h, em_gl_draw_covered). Its colour is that texel's view
-// depth (0: background), which half-size GTAO samples instead of the G-buffer, and for
-// GTAO (AO_COVERAGE_BACK) the view depth of the back it guesses behind the texel, where
-// the back faces are not drawn (0: none guessed), and the texel's octahedral normal as
-// the G-buffer stores it (decoded, it is the G-buffer's normal bit for bit). One fetch
-// of this texel then gives GTAO and its denoise all they read of a sample: the demo's
-// AO pass 40.0 -> 33.8 ms and its denoise 5.8 -> 5.1 at 1280x720 on llvmpipe, the same
-// bytes (bench/README.md).
-layout(location = 0) out vec4 out_low_geometry;
+// size then skip (gpu/gl_util.h, em_gl_draw_covered). Its colour is the texel half-size
+// GTAO samples instead of the G-buffer (ao_texel.glsl): that texel's view depth (0:
+// background) and, for GTAO (AO_COVERAGE_BACK), the back it guesses behind the texel,
+// where the back faces are not drawn (none guessed: 0), and the texel's normal. One fetch
+// of this texel then gives GTAO all it reads of a sample: the demo's AO pass 40.0 -> 33.8
+// ms at 1280x720 on llvmpipe against the G-buffer's (bench/README.md).
+layout(location = 0) out uvec2 out_low_geometry;
 
 #ifdef AO_COVERAGE_BACK
 uniform float u_radius; // GTAO's
@@ -75,5 +73,5 @@ void main()
     vec3 normal = covered != 0.0 ? em_gbuffer_decode_normal(octahedral) : vec3(0.0);
     back = guessed_back_depth(em_gbuffer_ray(texel), view_depth, normal, covered);
 #endif
-    out_low_geometry = vec4(view_depth, back, octahedral);
+    out_low_geometry = em_ao_texel_pack(view_depth, back, octahedral);
 }

@@ -12,10 +12,13 @@ layout(location = 0) out vec2 out_occlusion;
 layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 
 #ifdef AO_DENOISE_3
-// GTAO's half-size texels' normals (ao_coverage.frag), near in memory where the
-// G-buffer's are not
-layout(binding = EM_UNIT_LOW_GEOMETRY) uniform sampler2D u_low_geometry;
+// GTAO's half-size texels (ao_texel.glsl), whose normals are near in memory where the
+// G-buffer's are not: the denoise 5.8 -> 5.1 ms on the demo. At 8 bits an axis a
+// neighbour's distance to the pixel's plane is off by about 3e-5 of the view depth (a tap
+// 2 pixels away at 1280x720), against a tolerance of EM_GBUFFER_SAME_SURFACE (0.02).
+layout(binding = EM_UNIT_LOW_GEOMETRY) uniform usampler2D u_low_geometry;
 #endif
+
 uniform ivec2 u_step;
 uniform int u_scale; // 1, or 2 at half size
 
@@ -42,7 +45,8 @@ void main()
     }
     vec3 world = em_gbuffer_position(pixel * u_scale, view_depth);
 #ifdef AO_DENOISE_3
-    vec3 normal = em_gbuffer_decode_normal(texelFetch(u_low_geometry, pixel, 0).ba);
+    vec4 texel = em_ao_texel_unpack(texelFetch(u_low_geometry, pixel, 0).xy);
+    vec3 normal = em_gbuffer_decode_normal(texel.zw);
 #else
     vec3 normal = em_gbuffer_normal(pixel * u_scale);
 #endif

@@ -150,12 +150,19 @@ vec3 em_gbuffer_position(ivec2 pixel)
     return em_gbuffer_position(pixel, em_gbuffer_view_depth(pixel));
 }
 
-vec3 em_gbuffer_decode_normal(vec2 e)
+// The direction an octahedral normal encodes, not of unit length: enough for which way
+// a surface faces.
+vec3 em_gbuffer_normal_direction(vec2 e)
 {
     vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
     float fold = max(-n.z, 0.0);
     n.xy -= fold * em_sign_not_zero(n.xy);
-    return normalize(n);
+    return n;
+}
+
+vec3 em_gbuffer_decode_normal(vec2 e)
+{
+    return normalize(em_gbuffer_normal_direction(e));
 }
 
 // Unit world normal of a covered pixel (on background: (0, 0, 1), meaningless).

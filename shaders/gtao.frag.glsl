@@ -17,8 +17,9 @@
 // G-buffer's: a quarter of the texels, an eighth of the bytes, which took the demo's AO
 // pass from 37 to 26 ms at 1280x720 on llvmpipe (the same pixels' fetches, from memory
 // that stays in the cache). The same fetch brings the back the coverage pass guessed
-// where a surface is a ball, as the back faces are not drawn at half size, and the
-// texel's normal (the pixel's own depth and normal are read there too).
+// where a surface is a ball, as the back faces are not drawn at half size, and which way
+// the texel faces (ao_texel.glsl; the pixel's own depth is read there too, its normal
+// from the G-buffer).
 in vec2 v_uv;
 // AO, and the view depth (0: background) that the half-size upsample tests texels by; a
 // full-size target keeps only the AO
@@ -26,8 +27,8 @@ layout(location = 0) out vec2 out_occlusion;
 
 uniform float u_radius;
 #ifdef GTAO_HALF
-// RGBA32F: view depth, guessed back depth, octahedral normal (ao_coverage.frag)
-layout(binding = EM_UNIT_LOW_GEOMETRY) uniform sampler2D u_low_geometry;
+// RG32UI: view depth, guessed back, normal (ao_texel.glsl, written by ao_coverage.frag)
+layout(binding = EM_UNIT_LOW_GEOMETRY) uniform usampler2D u_low_geometry;
 #else
 layout(binding = EM_UNIT_BACK_DEPTH) uniform sampler2D u_back_depth; // back_depth.frag
 #endif
@@ -101,24 +102,25 @@ float back_face_depth(ivec2 texel_at, vec2 depth_back, float ray_length)
 
 // What the samples (and the pixel itself) read of texel q: its view depth (0:
 // background) and, at half size, the back the coverage pass guessed there and its
-// octahedral normal as the G-buffer stores it, all in one fetch of the coverage pass's
-// texel (ao_coverage.frag), near the other samples' in memory. At full size the
-// G-buffer's view depth alone: texel_normal fetches the normal where a sample gets that
-// far.
+// octahedral normal, all in one fetch of the coverage pass's texel (ao_texel.glsl),
+// near the other samples' in memory. At full size the G-buffer's view depth alone:
+// sample_normal fetches the normal where a sample gets that far.
 vec4 geometry_texel(ivec2 q)
 {
 #ifdef GTAO_HALF
-    return texelFetch(u_low_geometry, q, 0);
+    return em_ao_texel_unpack(texelFetch(u_low_geometry, q, 0).xy);
 #else
     return vec4(em_gbuffer_view_depth(q), 0.0, 0.0, 0.0);
 #endif
 }
 
-// The unit normal of G-buffer texel texel_at, whose geometry_texel is texel.
-vec3 texel_normal(ivec2 texel_at, vec4 texel)
+// The normal of a sample's G-buffer texel texel_at, whose geometry_texel is texel, for
+// which way it faces: at half size the coverage texel's (8 bits an axis), not of unit
+// length (a square root and a division fewer a sample).
+vec3 sample_normal(ivec2 texel_at, vec4 texel)
 {
 #ifdef GTAO_HALF
-    return em_gbuffer_decode_normal(texel.ba);
+    return em_gbuffer_normal_direction(texel.ba);
 #else
     return em_gbuffer_normal(texel_at);
 #endif
@@ -225,7 +227,7 @@ vec2 sample_blocks(vec2 at, vec3 ray, float facing, Pixel px, float low)
     float thickness = measured ? (back - texel_depth) * ray_length : GTAO_THICKNESS * u_radius;
     if (b >= 0.0 || b * b < c || entry > thickness)
         return BLOCKS_NOTHING;
-    bool faces_away = dot(texel_normal(texel_at, texel), delta) > 0.0;
+    bool faces_away = dot(sample_normal(texel_at, texel), delta) > 0.0;
     // Far in front, only a surface that faces the pixel hides an underside near it (an
     // overhang), or one whose back faces reach back to about the pixel's depth; any
     // other facing away is the front of something standing between the pixel and the
@@ -295,7 +297,7 @@ void main()
     }
     vec3 centre_ray = em_gbuffer_ray(pixel);
     vec3 p_offset = centre_ray * view_depth;
-    vec3 normal = texel_normal(pixel, own_texel);
+    vec3 normal = em_gbuffer_normal(pixel);
     vec3 v = normalize(-p_offset);
     Pixel px = Pixel(centre_ray, view_depth, p_offset, normal, em_gbuffer_normal_ndc(normal),
                      dot(normal, p_offset), v);

@@ -8,6 +8,7 @@
 #include "programs.h"
 
 static const char *const GBUFFER_LIBRARY[] = {EM_SCREEN_GBUFFER, NULL};
+static const char *const AO_TEXEL_LIBRARIES[] = {EM_SCREEN_GBUFFER, "ao_texel.glsl", NULL};
 static const char *const UPSAMPLE_LIBRARIES[] = {EM_SCREEN_GBUFFER, "ao_term.glsl", NULL};
 
 static int create_target(em_ao_target *t, GLenum format, int width, int height, GLuint depth,
@@ -42,7 +43,7 @@ static int create_targets(em_ao_pass *pass, int width, int height, em_error *err
         create_target(&pass->low_denoised, GL_RG32F, low_width, low_height, pass->low_depth,
                       "half-size AO denoised", err))
         return -1;
-    pass->low_geometry = em_gl_texture(GL_RGBA32F, low_width, low_height);
+    pass->low_geometry = em_gl_texture(GL_RG32UI, low_width, low_height);
     glCreateFramebuffers(1, &pass->coverage_fbo);
     glNamedFramebufferTexture(pass->coverage_fbo, GL_DEPTH_ATTACHMENT, pass->low_depth, 0);
     glNamedFramebufferTexture(pass->coverage_fbo, GL_COLOR_ATTACHMENT0, pass->low_geometry, 0);
@@ -69,7 +70,8 @@ static void locate_denoise(void *owner, GLuint program)
 }
 
 /* Each built the first time a frame uses it (programs.h). */
-static const char *const GTAO_HALF_LIBRARIES[] = {"#define GTAO_HALF\n", EM_SCREEN_GBUFFER, NULL};
+static const char *const GTAO_HALF_LIBRARIES[] = {"#define GTAO_HALF\n", EM_SCREEN_GBUFFER,
+                                                   "ao_texel.glsl", NULL};
 static const em_program_def GTAO[2] = {
     {offsetof(em_ao_pass, gtao[0]), "fullscreen.vert.glsl", "gtao.frag.glsl",
      GTAO_HALF_LIBRARIES, locate_gtao},
@@ -77,7 +79,7 @@ static const em_program_def GTAO[2] = {
      locate_gtao},
 };
 static const char *const DENOISE_3_LIBRARIES[] = {"#define AO_DENOISE_3\n", EM_SCREEN_GBUFFER,
-                                                    NULL};
+                                                    "ao_texel.glsl", NULL};
 static const em_program_def DENOISE[2] = {
     {offsetof(em_ao_pass, denoise[0]), "fullscreen.vert.glsl", "ao_denoise.frag.glsl",
      GBUFFER_LIBRARY, locate_denoise},
@@ -91,10 +93,10 @@ static void locate_coverage(void *owner, GLuint program)
 }
 
 static const char *const COVERAGE_BACK_LIBRARIES[] = {"#define AO_COVERAGE_BACK\n",
-                                                      EM_SCREEN_GBUFFER, NULL};
+                                                      EM_SCREEN_GBUFFER, "ao_texel.glsl", NULL};
 static const em_program_def COVERAGE[2] = {
     {offsetof(em_ao_pass, coverage[0]), "fullscreen.vert.glsl", "ao_coverage.frag.glsl",
-     GBUFFER_LIBRARY, NULL},
+     AO_TEXEL_LIBRARIES, NULL},
     {offsetof(em_ao_pass, coverage[1]), "fullscreen.vert.glsl", "ao_coverage.frag.glsl",
      COVERAGE_BACK_LIBRARIES, locate_coverage},
 };

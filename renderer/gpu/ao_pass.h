@@ -59,10 +59,10 @@ typedef struct {
     GLuint low_depth;          /* DEPTH16 at half size: 0 where the G-buffer's texel 2q is
                                   covered, 1 elsewhere (ao_coverage.frag), attached to
                                   the three low targets so their passes skip the rest */
-    GLuint low_geometry;       /* RGBA32F at half size, written by the coverage pass: the
+    GLuint low_geometry;       /* RG32UI at half size, written by the coverage pass: the
                                   view depth of the G-buffer's texel 2q and, for GTAO, the
-                                  view depth of the back it guesses there (0: none) and
-                                  its octahedral normal (as stored), which GTAO and its
+                                  back it guesses there and its octahedral normal at 8
+                                  bits an axis (shaders/ao_texel.glsl), which GTAO and its
                                   denoise read instead of the G-buffer */
     GLuint coverage_fbo;       /* low_depth, low_geometry */
     GLuint coverage[2];        /* its programs: [1] guesses the back */
@@ -107,8 +107,8 @@ void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *targets,
 /* Half size: marks which low texels a surface covers, for the AO pass and the denoise
  * that follow in the frame (they skip the others), and writes their view depth into
  * low_geometry, which GTAO samples; with guess_radius, GTAO's radius (0 for the
- * hemisphere, which needs none), also the back depth it guesses and their normal
- * (ao_coverage.frag). */
+ * hemisphere, which needs none), also the back it guesses and their normal
+ * (ao_coverage.frag, ao_texel.glsl). */
 void em_ao_pass_mark_coverage(em_ao_pass *pass, const em_ao_targets *targets,
                               float guess_radius);
 
