@@ -13,7 +13,8 @@ layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 
 #ifdef AO_DENOISE_3
 // GTAO's half-size texels (ao_texel.glsl), whose normals are near in memory where the
-// G-buffer's are not: the denoise 5.8 -> 5.1 ms on the demo. At 8 bits an axis a
+// G-buffer's are not (when they were first read here, from 16-byte texels: the demo's
+// denoise 5.8 -> 5.1 ms; bench/README.md). At 8 bits an axis a
 // neighbour's distance to the pixel's plane is off by about 3e-5 of the view depth (a tap
 // 2 pixels away at 1280x720), against a tolerance of EM_GBUFFER_SAME_SURFACE (0.02).
 layout(binding = EM_UNIT_LOW_GEOMETRY) uniform usampler2D u_low_geometry;

@@ -16,12 +16,14 @@
 // shifts and products: with unpackHalf2x16 and unpackSnorm4x8 the slot gained about half
 // as much in one run.
 
-#define EM_AO_TEXEL_BEHIND_MOST 2.0
+#define EM_AO_TEXEL_BEHIND_MOST 2.0    // times the view depth
+#define EM_AO_TEXEL_BEHIND_CODES 65535.0 // the 16 bits' largest
 
 uvec2 em_ao_texel_pack(float view_depth, float back_depth, vec2 octahedral)
 {
     float behind = back_depth > view_depth ? (back_depth - view_depth) / view_depth : 0.0;
-    uint behind_code = uint(round(min(behind / EM_AO_TEXEL_BEHIND_MOST, 1.0) * 65535.0));
+    uint behind_code =
+        uint(round(min(behind / EM_AO_TEXEL_BEHIND_MOST, 1.0) * EM_AO_TEXEL_BEHIND_CODES));
     uint normal_bits = packSnorm4x8(vec4(octahedral, 0.0, 0.0)) & 0xffffu;
     return uvec2(floatBitsToUint(view_depth), behind_code | (normal_bits << 16));
 }
@@ -31,10 +33,8 @@ vec4 em_ao_texel_unpack(uvec2 texel)
 {
     float view_depth = uintBitsToFloat(texel.x);
     uint behind_code = texel.y & 0xffffu;
-    float back = behind_code == 0u
-                     ? 0.0
-                     : view_depth * (1.0 + float(behind_code) *
-                                               (EM_AO_TEXEL_BEHIND_MOST / 65535.0));
+    float per_code = EM_AO_TEXEL_BEHIND_MOST / EM_AO_TEXEL_BEHIND_CODES;
+    float back = behind_code == 0u ? 0.0 : view_depth * (1.0 + float(behind_code) * per_code);
     // the two signed bytes, sign-extended by the arithmetic shifts
     vec2 octahedral = vec2(float(int(texel.y << 8) >> 24), float(int(texel.y) >> 24)) / 127.0;
     return vec4(view_depth, back, octahedral);

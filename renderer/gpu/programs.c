@@ -318,9 +318,9 @@ const em_mesh_variant *em_programs_mesh(em_programs *programs, em_mesh_program k
     return variant;
 }
 
-/* Whether light_count has unrolled programs or may get them now: the run's first
- * EM_MOST_UNROLLED_COUNTS counts do. */
-static bool unrolled_count_allowed(em_programs *programs, int light_count)
+/* Whether light_count has unrolled programs or may get them now, and if it may, counts it
+ * in: the run's first EM_MOST_UNROLLED_COUNTS counts do. */
+static bool claim_unrolled_count(em_programs *programs, int light_count)
 {
     for (int i = 0; i < programs->unrolled_count_total; i++)
         if (programs->unrolled_counts[i] == light_count)
@@ -362,7 +362,7 @@ const em_unrolled_lighting *em_programs_unrolled_lighting(em_programs *programs,
                                                           const em_unrolled_key *key)
 {
     int count = key->light_count;
-    if (count < 0 || count > EM_MAX_UNROLLED_LIGHTS || !unrolled_count_allowed(programs, count))
+    if (count < 0 || count > EM_MAX_UNROLLED_LIGHTS || !claim_unrolled_count(programs, count))
         return NULL;
     em_unrolled_lighting *unrolled = &programs->unrolled_lighting[variant][count];
     if (unrolled->tried) /* a failed build is not tried again every frame */
