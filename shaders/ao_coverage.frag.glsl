@@ -7,7 +7,11 @@
 // where the back faces are not drawn (none guessed: 0), and the texel's normal. One fetch
 // of this texel then gives GTAO all it reads of a sample: the demo's AO pass 40.0 -> 33.8
 // ms at 1280x720 on llvmpipe against the G-buffer's (bench/README.md).
-layout(location = 0) out uvec2 out_low_geometry;
+//
+// AO_TEXELS_FULL: GTAO's texels at full size instead, one per G-buffer texel, with the
+// back the back faces' pass measured there (back_depth.frag); nothing is marked (the
+// G-buffer's depth buffer does that at full size).
+layout(location = 0) out uvec2 out_ao_texel;
 
 #ifdef AO_COVERAGE_BACK
 uniform float u_radius; // GTAO's
@@ -57,6 +61,17 @@ float guessed_back_depth(vec3 ray, float view_depth, vec3 n, float covered)
 }
 #endif
 
+#ifdef AO_TEXELS_FULL
+layout(binding = EM_UNIT_BACK_DEPTH) uniform sampler2D u_back_depth;
+
+void main()
+{
+    ivec2 texel = ivec2(gl_FragCoord.xy);
+    out_ao_texel = em_ao_texel_pack(em_gbuffer_view_depth(texel),
+                                    texelFetch(u_back_depth, texel, 0).r,
+                                    texelFetch(g_octahedral_normal, texel, 0).rg);
+}
+#else
 void main()
 {
     // clamped: the quad's helpers beyond the edge read the edge (no curvature), not
@@ -73,5 +88,6 @@ void main()
     vec3 normal = covered != 0.0 ? em_gbuffer_decode_normal(octahedral) : vec3(0.0);
     back = guessed_back_depth(em_gbuffer_ray(texel), view_depth, normal, covered);
 #endif
-    out_low_geometry = em_ao_texel_pack(view_depth, back, octahedral);
+    out_ao_texel = em_ao_texel_pack(view_depth, back, octahedral);
 }
+#endif

@@ -6,9 +6,14 @@
 // leaves no halo. At --ssao-resolution half it runs on the half-size term (u_scale 2:
 // texel q was made from the G-buffer's texel 2q), before the upsample.
 in vec2 v_uv;
-// AO, and the view depth (0: background) for the half-size upsample (as gtao.frag)
+// AO, and the view depth (0: background) for the y pass and the half-size upsample (as
+// gtao.frag)
 layout(location = 0) out vec2 out_occlusion;
 
+// The term and its texel's view depth (0: background), as the AO passes write it at half
+// size (gtao.frag, ssao.frag) and GTAO's own at full size: one fetch for both, where
+// the G-buffer's depth was a second fetch, far away in memory (at full size GTAO's
+// denoise 21 -> 17 ms on the demo at 1280x720, bench/README.md).
 layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 
 #ifdef AO_DENOISE_3
@@ -17,22 +22,16 @@ layout(binding = EM_UNIT_AO) uniform sampler2D u_occlusion;
 // denoise 5.8 -> 5.1 ms; bench/README.md). At 8 bits an axis a
 // neighbour's distance to the pixel's plane is off by about 3e-5 of the view depth (a tap
 // 2 pixels away at 1280x720), against a tolerance of EM_GBUFFER_SAME_SURFACE (0.02).
-layout(binding = EM_UNIT_LOW_GEOMETRY) uniform usampler2D u_low_geometry;
+layout(binding = EM_UNIT_AO_TEXELS) uniform usampler2D u_ao_texels;
 #endif
 
 uniform ivec2 u_step;
 uniform int u_scale; // 1, or 2 at half size
 
-// A texel's term and view depth. GTAO's half-size term carries the view depth of the
-// G-buffer's texel 2q (gtao.frag; so does the x pass's output), one fetch for both where
-// the G-buffer's depth is a second fetch, far away in memory.
+// A texel's term and view depth (at half size that of the G-buffer's texel 2q).
 vec2 term_and_depth(ivec2 q)
 {
-#ifdef AO_DENOISE_3
     return texelFetch(u_occlusion, q, 0).rg;
-#else
-    return vec2(texelFetch(u_occlusion, q, 0).r, em_gbuffer_view_depth(q * u_scale));
-#endif
 }
 
 void main()
@@ -46,7 +45,7 @@ void main()
     }
     vec3 world = em_gbuffer_position(pixel * u_scale, view_depth);
 #ifdef AO_DENOISE_3
-    vec4 texel = em_ao_texel_unpack(texelFetch(u_low_geometry, pixel, 0).xy);
+    vec4 texel = em_ao_texel_unpack(texelFetch(u_ao_texels, pixel, 0).xy);
     vec3 normal = em_gbuffer_decode_normal(texel.zw);
 #else
     vec3 normal = em_gbuffer_normal(pixel * u_scale);

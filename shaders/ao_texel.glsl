@@ -1,15 +1,19 @@
-// ao_texel.glsl: the texel the coverage pass leaves at half size for GTAO (ao_coverage.frag
-// writes one per G-buffer texel 2q, gtao.frag reads one per sample), in 8 bytes (RG32UI):
+// ao_texel.glsl: the texel GTAO reads one of per sample (gtao.frag), in 8 bytes (RG32UI),
+// written by ao_coverage.frag: at half size one per G-buffer texel 2q by the coverage
+// pass, at full size one per texel (AO_TEXELS_FULL) after the back faces are drawn.
 //
 //   x  the view depth, its float's bits (0: background)
-//   y  low 16 bits: how far behind it the guessed back lies, in 65535ths of twice the
-//      view depth (0: none guessed; one farther is kept there);
+//   y  low 16 bits: how far behind it the back lies (at half size guessed, at full size
+//      the nearest back face's), in 65535ths of twice the view depth (0: none; one
+//      farther is kept there, which leaves ao-check's figures at full size the same);
 //      high 16 bits: its octahedral normal at 8 bits an axis (snorm)
 //
 // The samples' fetches are scattered, and their memory was about a tenth of the pass:
 // against the RGBA32F texel this replaces (the view depth, the back's view depth and the
 // normal as the G-buffer stores it, 16 bytes), the demo's AO slot (coverage and GTAO) at
-// 1280x720 on llvmpipe 33.7 -> 29.5 ms, side by side (bench/README.md). A sample only
+// 1280x720 on llvmpipe 33.7 -> 29.5 ms, side by side (bench/README.md); at full size,
+// against the G-buffer's view depth with the normal and the back target each a fetch of
+// its own, the demo's GTAO pass 157 -> 106 ms (the pack pass included). A sample only
 // tests which way the normal faces, where 8 bits an axis is within a degree, and the
 // denoise's plane tests are off by far less than their tolerance; the pixel's own
 // normal, which GTAO integrates against, is read from the G-buffer. The unpacking is

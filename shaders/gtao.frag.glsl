@@ -12,26 +12,27 @@
 // on screen is a world direction along the camera's right and up axes (the camera block
 // of gbuffer.glsl).
 //
-// GTAO_HALF (--ssao-resolution half) samples the view depth the coverage pass left at
-// half size (ao_coverage.frag: texel q is the G-buffer's texel 2q) instead of the
-// G-buffer's: a quarter of the texels, an eighth of the bytes, which took the demo's AO
-// pass from 37 to 26 ms at 1280x720 on llvmpipe (the same pixels' fetches, from memory
-// that stays in the cache). The same fetch brings the back the coverage pass guessed
-// where a surface is a ball, as the back faces are not drawn at half size, and which way
-// the texel faces (ao_texel.glsl; the pixel's own depth is read there too, its normal
-// from the G-buffer).
+// A sample reads one texel of ao_texel.glsl: its view depth, the back behind it and which
+// way it faces, in one fetch of 8 bytes (the pixel's own depth is read there too, its
+// normal from the G-buffer). At full size ao_coverage.frag packs them from the G-buffer
+// and the back faces' pass (back_depth.frag). GTAO_HALF (--ssao-resolution half) reads
+// the coverage pass's texels at half size (texel q is the G-buffer's texel 2q): a
+// quarter of the texels, an eighth of the bytes of the G-buffer's view depth, which took
+// the demo's AO pass from 37 to 26 ms at 1280x720 on llvmpipe (the same pixels' fetches,
+// from memory that stays in the cache); its backs are guessed where a surface is a
+// ball, as the back faces are not drawn at half size.
 in vec2 v_uv;
-// AO, and the view depth (0: background) that the half-size upsample tests texels by; a
-// full-size target keeps only the AO
+// AO, and the view depth (0: background) that the denoise and the half-size upsample
+// test texels by; at full size the AO alone goes to the raw target too (the ssao-raw
+// AOV, the lighting without blur), and both to GTAO's own term, which the denoise reads
 layout(location = 0) out vec2 out_occlusion;
+#ifndef GTAO_HALF
+layout(location = 1) out vec2 out_term;
+#endif
 
 uniform float u_radius;
-#ifdef GTAO_HALF
-// RG32UI: view depth, guessed back, normal (ao_texel.glsl, written by ao_coverage.frag)
-layout(binding = EM_UNIT_LOW_GEOMETRY) uniform usampler2D u_low_geometry;
-#else
-layout(binding = EM_UNIT_BACK_DEPTH) uniform sampler2D u_back_depth; // back_depth.frag
-#endif
+// RG32UI: view depth, back, normal (ao_texel.glsl, written by ao_coverage.frag)
+layout(binding = EM_UNIT_AO_TEXELS) uniform usampler2D u_ao_texels;
 uniform float u_pixel_scale; // pixels per world unit at view depth 1
 uniform int u_scale;  // 1, or 2 at half size: a fragment stands for G-buffer texel 2 x its own
 
@@ -81,7 +82,8 @@ const float ROTATION_ORDER[16] = float[16](0.0, 8.0, 2.0, 10.0, 12.0, 4.0, 14.0,
 #endif
 
 // The view depth of the nearest back face behind a G-buffer texel, 0 where there is none
-// (passes.c, back_depth_pass). At half size, where the back faces are not drawn, the one
+// (passes.c, back_depth_pass), as its texel holds it (depth_back: its view depth and
+// back). At half size, where the back faces are not drawn, the one
 // the coverage pass guessed where the surface is a ball (ao_coverage.frag), where that
 // is thicker along the sample's ray than the assumed thickness (ray_length: the ray's
 // length per unit of view depth). Against no guess (make ao-check, half size): the
@@ -90,40 +92,29 @@ const float ROTATION_ORDER[16] = float[16](0.0, 8.0, 2.0, 10.0, 12.0, 4.0, 14.0,
 // the surface is convex along either axis, not only where it curves alike both ways,
 // made the figure's halo -0.044 and the demo's -0.052 (the figure's belly is a tube, far
 // thinner than a ball of its girth).
-float back_face_depth(ivec2 texel_at, vec2 depth_back, float ray_length)
+float back_face_depth(vec2 depth_back, float ray_length)
 {
 #ifdef GTAO_HALF
     float thickness = (depth_back.y - depth_back.x) * ray_length;
     return thickness > GTAO_THICKNESS * u_radius ? depth_back.y : 0.0;
 #else
-    return texelFetch(u_back_depth, texel_at, 0).r;
+    return depth_back.y;
 #endif
 }
 
 // What the samples (and the pixel itself) read of texel q: its view depth (0:
-// background) and, at half size, the back the coverage pass guessed there and its
-// octahedral normal, all in one fetch of the coverage pass's texel (ao_texel.glsl),
-// near the other samples' in memory. At full size the G-buffer's view depth alone:
-// sample_normal fetches the normal where a sample gets that far.
+// background), the back behind it and its octahedral normal, all in one fetch
+// (ao_texel.glsl), near the other samples' in memory.
 vec4 geometry_texel(ivec2 q)
 {
-#ifdef GTAO_HALF
-    return em_ao_texel_unpack(texelFetch(u_low_geometry, q, 0).xy);
-#else
-    return vec4(em_gbuffer_view_depth(q), 0.0, 0.0, 0.0);
-#endif
+    return em_ao_texel_unpack(texelFetch(u_ao_texels, q, 0).xy);
 }
 
-// The normal of a sample's G-buffer texel texel_at, whose geometry_texel is texel, for
-// which way it faces: at half size the coverage texel's (8 bits an axis), not of unit
-// length (a square root and a division fewer a sample).
-vec3 sample_normal(ivec2 texel_at, vec4 texel)
+// The normal of a sample's texel, whose geometry_texel is texel, for which way it faces:
+// 8 bits an axis, not of unit length (a square root and a division fewer a sample).
+vec3 sample_normal(vec4 texel)
 {
-#ifdef GTAO_HALF
     return em_gbuffer_normal_direction(texel.ba);
-#else
-    return em_gbuffer_normal(texel_at);
-#endif
 }
 
 // What every sample of a pixel needs.
@@ -192,10 +183,11 @@ bool is_span(vec2 b)
 vec2 sample_blocks(vec2 at, vec3 ray, float facing, Pixel px, float low)
 {
 #ifdef GTAO_HALF
-    ivec2 q = ivec2(floor(at * 0.5)), texel_at = q * 2, bounds = textureSize(u_low_geometry, 0);
+    ivec2 q = ivec2(floor(at * 0.5)), texel_at = q * 2;
 #else
-    ivec2 q = ivec2(floor(at)), texel_at = q, bounds = ivec2(em_gbuffer_size());
+    ivec2 q = ivec2(floor(at)), texel_at = q;
 #endif
+    ivec2 bounds = textureSize(u_ao_texels, 0);
     if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, bounds)))
         return BLOCKS_NOTHING;
     vec4 texel = geometry_texel(q);
@@ -222,12 +214,12 @@ vec2 sample_blocks(vec2 at, vec3 ray, float facing, Pixel px, float low)
     float half_chord = sqrt(max(b * b - c, 0.0)); // of the ray's path through the radius
     float entry = -b - half_chord;
     float ray_length = length(ray);
-    float back = back_face_depth(texel_at, texel.xy, ray_length);
+    float back = back_face_depth(texel.xy, ray_length);
     bool measured = back > texel_depth;
     float thickness = measured ? (back - texel_depth) * ray_length : GTAO_THICKNESS * u_radius;
     if (b >= 0.0 || b * b < c || entry > thickness)
         return BLOCKS_NOTHING;
-    bool faces_away = dot(sample_normal(texel_at, texel), delta) > 0.0;
+    bool faces_away = dot(sample_normal(texel), delta) > 0.0;
     // Far in front, only a surface that faces the pixel hides an underside near it (an
     // overhang), or one whose back faces reach back to about the pixel's depth; any
     // other facing away is the front of something standing between the pixel and the
@@ -283,6 +275,15 @@ float hidden_by_spans(vec2 spans, float sign, float h_minus, float h_plus, float
     return to > from ? signed_arc(to, n, cos_n, sin_n) - signed_arc(from, n, cos_n, sin_n) : 0.0;
 }
 
+// term: AO, view depth
+void put_term(vec2 term)
+{
+    out_occlusion = term;
+#ifndef GTAO_HALF
+    out_term = term;
+#endif
+}
+
 void main()
 {
     // Positions are the G-buffer's pixels throughout; the rotation pattern tiles this
@@ -292,7 +293,7 @@ void main()
     vec4 own_texel = geometry_texel(own); // at full size own is pixel
     float view_depth = own_texel.x;
     if (view_depth == 0.0) {
-        out_occlusion = vec2(1.0, 0.0);
+        put_term(vec2(1.0, 0.0));
         return;
     }
     vec3 centre_ray = em_gbuffer_ray(pixel);
@@ -304,7 +305,7 @@ void main()
     float centre_facing = dot(px.centre_ray, normal);
     float radius_pixels = u_radius * u_pixel_scale / view_depth;
     if (radius_pixels < GTAO_MIN_PIXELS) {
-        out_occlusion = vec2(1.0, view_depth);
+        put_term(vec2(1.0, view_depth));
         return;
     }
     int cell = own.x % GTAO_PATTERN + GTAO_PATTERN * (own.y % GTAO_PATTERN);
@@ -357,5 +358,5 @@ void main()
         visibility += projected_length * max(seen, 0.0);
         open += projected_length * (cos_n + n * sin_n);
     }
-    out_occlusion = vec2(open > 0.0 ? clamp(visibility / open, 0.0, 1.0) : 1.0, view_depth);
+    put_term(vec2(open > 0.0 ? clamp(visibility / open, 0.0, 1.0) : 1.0, view_depth));
 }

@@ -75,7 +75,7 @@ static const char *const GTAO_HALF_LIBRARIES[] = {"#define GTAO_HALF\n", EM_SCRE
 static const em_program_def GTAO[2] = {
     {offsetof(em_ao_pass, gtao[0]), "fullscreen.vert.glsl", "gtao.frag.glsl",
      GTAO_HALF_LIBRARIES, locate_gtao},
-    {offsetof(em_ao_pass, gtao[1]), "fullscreen.vert.glsl", "gtao.frag.glsl", GBUFFER_LIBRARY,
+    {offsetof(em_ao_pass, gtao[1]), "fullscreen.vert.glsl", "gtao.frag.glsl", AO_TEXEL_LIBRARIES,
      locate_gtao},
 };
 static const char *const DENOISE_3_LIBRARIES[] = {"#define AO_DENOISE_3\n", EM_SCREEN_GBUFFER,
@@ -100,6 +100,11 @@ static const em_program_def COVERAGE[2] = {
     {offsetof(em_ao_pass, coverage[1]), "fullscreen.vert.glsl", "ao_coverage.frag.glsl",
      COVERAGE_BACK_LIBRARIES, locate_coverage},
 };
+static const char *const TEXELS_FULL_LIBRARIES[] = {"#define AO_TEXELS_FULL\n",
+                                                    EM_SCREEN_GBUFFER, "ao_texel.glsl", NULL};
+static const em_program_def TEXELS_FULL = {offsetof(em_ao_pass, texels_full_program),
+                                           "fullscreen.vert.glsl", "ao_coverage.frag.glsl",
+                                           TEXELS_FULL_LIBRARIES, NULL};
 static const em_program_def UPSAMPLE = {offsetof(em_ao_pass, upsample), "fullscreen.vert.glsl",
                                         "ao_upsample.frag.glsl", UPSAMPLE_LIBRARIES, NULL};
 
@@ -128,6 +133,7 @@ void em_ao_pass_destroy(em_ao_pass *pass)
     glDeleteProgram(pass->upsample);
     glDeleteProgram(pass->coverage[0]);
     glDeleteProgram(pass->coverage[1]);
+    glDeleteProgram(pass->texels_full_program);
     glDeleteFramebuffers(1, &pass->coverage_fbo);
     glDeleteTextures(1, &pass->low_depth);
     glDeleteTextures(1, &pass->low_geometry);
@@ -136,6 +142,9 @@ void em_ao_pass_destroy(em_ao_pass *pass)
     destroy_target(&pass->low_between);
     destroy_target(&pass->low_denoised);
     destroy_target(&pass->back);
+    destroy_target(&pass->full_texels);
+    destroy_target(&pass->full_term);
+    glDeleteFramebuffers(1, &pass->full_output_fbo);
     glDeleteTextures(1, &pass->back_depth_buffer);
     memset(pass, 0, sizeof *pass);
 }
@@ -150,10 +159,11 @@ static void draw_fullscreen(const em_ao_targets *t, em_ao_target into)
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
+static const float OUTSIDE[4] = {1, 0, 0, 0}; /* open, view depth 0 */
+
 void em_ao_pass_draw_covered(const em_ao_targets *t, em_ao_target into)
 {
-    static const float background[4] = {1, 0, 0, 0}; /* open, view depth 0 */
-    em_gl_draw_covered(into.fbo, into.width, into.height, t->empty_vertex_array, background);
+    em_gl_draw_covered(into.fbo, into.width, into.height, t->empty_vertex_array, OUTSIDE);
 }
 
 void em_ao_pass_mark_coverage(em_ao_pass *pass, const em_ao_targets *t, float guess_radius)
@@ -211,16 +221,48 @@ em_ao_target em_ao_pass_back_target(em_ao_pass *pass)
 static em_ao_target full_size_between(em_ao_pass *pass, const em_ao_targets *t)
 {
     if (!pass->between.fbo) {
-        make_full_size_target(&pass->between, pass, GL_R16F);
+        make_full_size_target(&pass->between, pass, GL_RG32F); /* AO, view depth */
         glNamedFramebufferTexture(pass->between.fbo, GL_DEPTH_ATTACHMENT, t->depth_texture, 0);
     }
     return pass->between;
+}
+
+/* GTAO's texels at full size, from the G-buffer and the back target (drawn before). */
+static void pack_full_texels(em_ao_pass *pass, const em_ao_targets *t)
+{
+    if (!pass->full_texels.fbo)
+        make_full_size_target(&pass->full_texels, pass, GL_RG32UI);
+    if (!use(pass, &TEXELS_FULL))
+        return;
+    glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
+    glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
+    glBindTextureUnit(EM_UNIT_BACK_DEPTH, em_ao_pass_back_target(pass).texture);
+    draw_fullscreen(t, pass->full_texels);
+}
+
+/* Full-size GTAO's output: the raw target (AO) and GTAO's own term (AO, view depth), with
+ * the G-buffer's depth; made the first time. */
+static em_ao_target full_output(em_ao_pass *pass, const em_ao_targets *t)
+{
+    if (!pass->full_output_fbo) {
+        make_full_size_target(&pass->full_term, pass, GL_RG32F);
+        glCreateFramebuffers(1, &pass->full_output_fbo);
+        glNamedFramebufferTexture(pass->full_output_fbo, GL_COLOR_ATTACHMENT0, t->raw_texture, 0);
+        glNamedFramebufferTexture(pass->full_output_fbo, GL_COLOR_ATTACHMENT1,
+                                  pass->full_term.texture, 0);
+        glNamedFramebufferTexture(pass->full_output_fbo, GL_DEPTH_ATTACHMENT, t->depth_texture, 0);
+        static const GLenum both[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+        glNamedFramebufferDrawBuffers(pass->full_output_fbo, 2, both);
+    }
+    return (em_ao_target){pass->full_output_fbo, t->raw_texture, t->width, t->height};
 }
 
 void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *t, const em_camera *camera,
                      float radius, bool half)
 {
     int v = !half;
+    if (!half)
+        pack_full_texels(pass, t);
     if (!use(pass, &GTAO[v]))
         return;
     glUniform1f(pass->gtao_radius[v], radius);
@@ -229,11 +271,14 @@ void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *t, const em_camera *
     glUniform1i(pass->gtao_scale[v], half ? 2 : 1);
     glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
-    if (half)
-        glBindTextureUnit(EM_UNIT_LOW_GEOMETRY, pass->low_geometry);
-    else
-        glBindTextureUnit(EM_UNIT_BACK_DEPTH, em_ao_pass_back_target(pass).texture);
-    em_ao_pass_draw_covered(t, em_ao_pass_output(pass, t, half));
+    glBindTextureUnit(EM_UNIT_AO_TEXELS, half ? pass->low_geometry : pass->full_texels.texture);
+    if (half) {
+        em_ao_pass_draw_covered(t, pass->low);
+        return;
+    }
+    em_ao_target into = full_output(pass, t);
+    glClearNamedFramebufferfv(into.fbo, GL_COLOR, 1, OUTSIDE); /* draw_covered clears 0 */
+    em_ao_pass_draw_covered(t, into);
 }
 
 /* The 2x2 upsample of a low target into a full-size one. */
@@ -258,9 +303,9 @@ void em_ao_pass_denoise(em_ao_pass *pass, const em_ao_targets *t, bool half, boo
     glUniform2i(pass->denoise_step[v], 1, 0);
     glBindTextureUnit(EM_UNIT_VIEW_DEPTH, t->view_depth_texture);
     glBindTextureUnit(EM_UNIT_NORMAL, t->normal_texture);
-    glBindTextureUnit(EM_UNIT_AO, half ? pass->low.texture : t->raw_texture);
+    glBindTextureUnit(EM_UNIT_AO, half ? pass->low.texture : pass->full_term.texture);
     if (v)
-        glBindTextureUnit(EM_UNIT_LOW_GEOMETRY, pass->low_geometry);
+        glBindTextureUnit(EM_UNIT_AO_TEXELS, pass->low_geometry);
     em_ao_pass_draw_covered(t, between);
     glUniform2i(pass->denoise_step[v], 0, 1);
     glBindTextureUnit(EM_UNIT_AO, between.texture);

@@ -39,9 +39,9 @@ typedef struct {
 } em_ao_target;
 
 typedef struct {
-    /* [0] half size (GTAO_HALF: thickness assumed, the half-size view depth, a 3x3
-     * rotation pattern), [1] full size: a uniform branch would cost every sample its
-     * test */
+    /* [0] half size (GTAO_HALF: the coverage pass's texels, a ball's back guessed, a
+     * 3x3 rotation pattern), [1] full size (full_texels, the backs measured): a
+     * uniform branch would cost every sample its test */
     GLuint gtao[2];
     GLint gtao_radius[2], gtao_pixel_scale[2], gtao_scale[2];
     /* [0] 4 taps each way, for a 4x4 pattern (GTAO at full size, the hemisphere's noise);
@@ -51,7 +51,7 @@ typedef struct {
     GLuint upsample;
     int width, height;         /* the G-buffer's: full size */
     em_ao_target between;     /* the full-size denoise along x, before the one along y
-                                  (made on first use) */
+                                  (made on first use): RG32F, AO and view depth */
     em_ao_target low;          /* the half-size AO term, RG32F: AO, view depth */
     em_ao_target low_between;  /* its denoise along x, RG32F as low (the y pass reads the
                                   view depth there) */
@@ -70,6 +70,13 @@ typedef struct {
     em_ao_target back;         /* R32F back-face view depth at full size (made on first
                                   use, with its depth buffer) */
     GLuint back_depth_buffer;
+    /* GTAO at full size, each made on first use: */
+    em_ao_target full_texels;  /* RG32UI, the texels its samples read, as low_geometry's
+                                  with the back measured (ao_coverage.frag,
+                                  AO_TEXELS_FULL) */
+    GLuint texels_full_program;
+    em_ao_target full_term;    /* RG32F, its AO and view depth, which its denoise reads */
+    GLuint full_output_fbo;    /* where it draws: the raw target (AO) and full_term */
     em_program_book *book;     /* where building its programs is accounted */
 } em_ao_pass;
 
@@ -96,10 +103,11 @@ em_ao_target em_ao_pass_output(const em_ao_pass *pass, const em_ao_targets *targ
  * to 0 (none) by the caller; made the first time. */
 em_ao_target em_ao_pass_back_target(em_ao_pass *pass);
 
-/* GTAO to `radius` world units into em_ao_pass_output (the SSAO pass's slot). At full
- * size its surfaces' thickness comes from the back target, drawn first; at half size
- * (the fast path) it is assumed, and its samples read the view depth the coverage pass
- * left at half size (shaders/gtao.frag.glsl). All three passes take the camera's
+/* GTAO to `radius` world units into em_ao_pass_output (the SSAO pass's slot). Its
+ * samples read the texels of shaders/ao_texel.glsl: at full size packed from the
+ * G-buffer and the back target (drawn first), whose thickness they then hold; at half
+ * size (the fast path) those the coverage pass left, with a ball's back guessed
+ * (shaders/gtao.frag.glsl). All three passes take the camera's
  * position and axes from the frame's camera block (gpu/gbuffer.h). */
 void em_ao_pass_gtao(em_ao_pass *pass, const em_ao_targets *targets,
                      const em_camera *camera, float radius, bool half);

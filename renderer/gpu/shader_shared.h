@@ -22,7 +22,7 @@
 #define EM_UNIT_ALBEDO 2
 #define EM_UNIT_BACK_DEPTH 2 /* the GTAO pass's: the back faces' view depth */
 #define EM_UNIT_AO 3
-#define EM_UNIT_LOW_GEOMETRY 2 /* half-size GTAO and its denoise: the coverage pass's texels */
+#define EM_UNIT_AO_TEXELS 2 /* GTAO and its half-size denoise: ao_texel.glsl's texels */
 #define EM_UNIT_NOISE 4
 #define EM_UNIT_DIFFUSE_MAP 5
 #define EM_UNIT_SPECULAR_MAP 6

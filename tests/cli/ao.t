@@ -85,6 +85,15 @@ ok $? "a model file's default is --ssao-resolution half"
     --exr-float -o odd.exr && "$EMERALD" render "$DEMO" -q -s 63x35 --ssao-resolution half --ao gtao \
     --ssao-blur off --aov ssao-raw -o odd.png
 ok $? "half resolution renders an odd size (ceil(w/2) x ceil(h/2)), AOVs and blur off included"
+# A frame's AO is its own: a target the frame does not clear would keep the frame
+# before's where the background now is
+for size in full half; do
+    "$EMERALD" render "$DEMO" -q -s 320x180 -f 0-60:20 --ao gtao --ssao-resolution $size \
+        -o "seq-$size-##.png" &&
+        "$EMERALD" render "$DEMO" -q -s 320x180 -f 60 --ao gtao --ssao-resolution $size \
+            -o "one-$size-##.png" && same "seq-$size-60.png" "one-$size-60.png"
+    ok $? "--ao gtao --ssao-resolution $size: frame 60 after frames 0-40 is frame 60 alone"
+done
 like help.txt '[-]-ssao-resolution full[|]half' "--help names --ssao-resolution"
 
 done_testing

@@ -116,8 +116,8 @@ is "$(programs_for --ao gtao --ssao-resolution half)" "10" \
     "GTAO at half size: coverage, gtao and its denoise instead of ssao and blur (lighting upsamples)"
 is "$(programs_for --ao gtao --ssao-resolution half --aov ssao)" "12" \
     "... and the ssao AOV adds the buffer program and the full-size upsample"
-is "$(programs_for --ao gtao --ssao-resolution full)" "10" \
-    "GTAO at full size: one back-face program for the four (nothing is cut out)"
+is "$(programs_for --ao gtao --ssao-resolution full)" "11" \
+    "GTAO at full size: one back-face program for the four (nothing is cut out), the pack of its texels, gtao and its denoise"
 
 # ... one for each set of maps, not for each material: generated quads whose materials
 # have a diffuse map (two different images), or a diffuse and a specular map
