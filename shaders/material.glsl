@@ -17,6 +17,10 @@ const bool em_has_normal_map = (EM_MATERIAL_MAPS & EM_MAP_NORMAL) != 0;
 const bool em_has_emissive_map = (EM_MATERIAL_MAPS & EM_MAP_EMISSIVE) != 0;
 const bool em_has_occlusion_map = (EM_MATERIAL_MAPS & EM_MAP_OCCLUSION) != 0;
 const bool em_has_metallic_roughness_map = (EM_MATERIAL_MAPS & EM_MAP_METALLIC_ROUGHNESS) != 0;
+// the normal map's texture holds the metallic-roughness map's G, B in its B, A
+// (gpu_scene.c, pair_maps): one fetch for both
+const bool em_metallic_roughness_in_normal_map =
+    (EM_MATERIAL_MAPS & EM_MAP_PACKED_METALLIC_ROUGHNESS) != 0;
 const bool em_alpha_from_opacity_map = (EM_MATERIAL_MAPS & EM_MAP_OPACITY) != 0;
 const bool em_alpha_from_base_color = (EM_MATERIAL_MAPS & EM_MAP_BASE_ALPHA) != 0;
 // The same for what else a material is: metallic-roughness (glTF: its base colour factor
@@ -55,8 +59,10 @@ struct Surface {
     float occlusion; // the material's, multiplied into SSAO
 };
 
-// Interpolated tangents can cancel out; never let that become a NaN normal.
-vec3 em_mapped_normal(vec3 normal)
+// Interpolated tangents can cancel out; never let that become a NaN normal. normal_texel:
+// the normal map's (x and y only: normal maps are stored as RG8, gpu_scene.c, or in the
+// R, G of a texture shared with the metallic-roughness map).
+vec3 em_mapped_normal(vec3 normal, vec4 normal_texel)
 {
     if (!em_has_normal_map)
         return normal;
@@ -66,9 +72,8 @@ vec3 em_mapped_normal(vec3 normal)
     tangent = normalize(tangent);
     // w = -1 where the texture is mirrored (glTF TANGENT.w, Assimp's bitangent)
     vec3 bitangent = (v_handedness < 0.0 ? -1.0 : 1.0) * cross(normal, tangent);
-    // x and y only (normal maps are stored as RG8, gpu_scene.c); z >= 0 rebuilt as the
-    // unit vector's, as engines reading BC5 normal maps do
-    vec2 xy = texture(u_normal_map, v_uv).rg * 2.0 - 1.0;
+    // z >= 0 rebuilt as the unit vector's, as engines reading BC5 normal maps do
+    vec2 xy = normal_texel.rg * 2.0 - 1.0;
     vec3 texel = vec3(xy, sqrt(max(1.0 - dot(xy, xy), 0.0)));
     vec3 mapped = mat3(tangent, bitangent, normal) * texel;
     return dot(mapped, mapped) > 1e-12 ? normalize(mapped) : normal;
@@ -92,13 +97,16 @@ void em_alpha_test(vec4 diffuse)
 // glTF metallic-roughness to the Phong terms: shininess = 2 / a^2 - 2 with a = roughness^2
 // (the Blinn-Phong exponent whose lobe matches a Beckmann/GGX lobe of that width), and
 // the specular intensity is the luminance of F0 = mix(0.04, base colour, metallic).
-void em_metallic_roughness(vec3 base, inout float specular, inout float shininess)
+void em_metallic_roughness(vec3 base, vec4 normal_texel, inout float specular,
+                           inout float shininess)
 {
     float metallic = u_metallic, roughness = u_roughness;
     if (em_has_metallic_roughness_map) {
-        vec4 texel = texture(u_metallic_roughness_map, v_uv);
-        roughness *= texel.g;
-        metallic *= texel.b;
+        vec2 roughness_metallic = em_metallic_roughness_in_normal_map
+                                      ? normal_texel.ba
+                                      : texture(u_metallic_roughness_map, v_uv).gb;
+        roughness *= roughness_metallic.x;
+        metallic *= roughness_metallic.y;
     }
     float a = max(roughness * roughness, 0.03);
     shininess = clamp(2.0 / (a * a) - 2.0, 1.0, 2048.0);
@@ -113,6 +121,7 @@ Surface em_surface()
     if (em_has_diffuse_map && em_metallic_model)
         diffuse.rgb *= u_diffuse_color;
     em_alpha_test(diffuse);
+    vec4 normal_texel = em_has_normal_map ? texture(u_normal_map, v_uv) : vec4(0.0);
     // The original's rule: specular intensity is the specular map's red channel, or the
     // diffuse colour's (as stored, i.e. sRGB-encoded) red channel when there is none;
     // scaled by the file's Ks, which the original ignored.
@@ -121,11 +130,11 @@ Surface em_surface()
                                          : em_linear_to_srgb(diffuse.r));
     float shininess = u_shininess;
     if (em_metallic_model)
-        em_metallic_roughness(diffuse.rgb, specular, shininess);
+        em_metallic_roughness(diffuse.rgb, normal_texel, specular, shininess);
     vec3 emission = em_emits ? u_emissive_color : vec3(0.0);
     if (em_has_emissive_map) // only with em_emits (programs.c)
         emission *= texture(u_emissive_map, v_uv).rgb;
     float occlusion = em_has_occlusion_map ? texture(u_occlusion_map, v_uv).r : 1.0;
-    return Surface(v_world_position, em_mapped_normal(normal), diffuse.rgb, specular,
-                   shininess, emission, occlusion);
+    return Surface(v_world_position, em_mapped_normal(normal, normal_texel), diffuse.rgb,
+                   specular, shininess, emission, occlusion);
 }

@@ -126,36 +126,166 @@ static void free_pixels(em_texture *image, size_t *freed)
     }
 }
 
-/* Image by image, each freed right after its upload when release: the GL's copy (with
- * its mipmaps, in main memory on llvmpipe) and the decoded one never all coexist. */
-static int upload_textures(em_gpu_scene *gpu, em_assets *assets, bool release)
+/* What each image is used as: image_roles, then pair_maps. */
+typedef struct {
+    bool *srgb;
+    unsigned *data_channels;
+    int *partner;     /* pair_maps' candidate: the one image it is read beside */
+    int *pair_normal; /* the normal map whose texture holds it (itself for that one), or
+                         EM_NO_IMAGE */
+} image_uses;
+
+enum { PARTNER_UNSET = -2 }; /* read beside nothing yet; EM_NO_IMAGE: alone, or beside several */
+
+/* One material reads `image` beside `beside` (EM_NO_IMAGE: alone). */
+static void propose_partner(int *partner, int image, int beside)
 {
-    int images = assets->image_count ? assets->image_count : 1;
-    bool *srgb = calloc((size_t)images, sizeof *srgb);
-    unsigned *data_channels = calloc((size_t)images, sizeof *data_channels);
-    int status = srgb && data_channels ? 0 : -1;
-    if (status == 0)
-        image_roles(assets, srgb, data_channels);
-    size_t freed = 0;
-    for (int i = 0; i < assets->image_count && status == 0; i++) {
-        em_texture *image = &assets->images[i];
-        gpu->opacity_has_alpha[i] = image->has_alpha;
-        if (image->same_as != EM_NO_IMAGE) { /* stored before: its textures serve both */
-            gpu->srgb_textures[i] = gpu->srgb_textures[image->same_as];
-            gpu->linear_textures[i] = gpu->linear_textures[image->same_as];
-            continue;
+    if (image == EM_NO_IMAGE)
+        return;
+    if (partner[image] == PARTNER_UNSET)
+        partner[image] = beside;
+    else if (partner[image] != beside)
+        partner[image] = EM_NO_IMAGE;
+}
+
+/* Whether normal map `normal` and its partner can share a texture: read only together,
+ * each for just the channels the pair keeps, of one size. */
+static bool packs_pair(const image_uses *u, const em_texture *images, int normal)
+{
+    int mr = u->partner[normal];
+    return mr >= 0 && mr != normal && u->partner[mr] == normal &&
+           u->data_channels[normal] == (RED | GREEN) && u->data_channels[mr] == (GREEN | BLUE) &&
+           !u->srgb[normal] && !u->srgb[mr] && images[normal].width == images[mr].width &&
+           images[normal].height == images[mr].height;
+}
+
+/* Most glTF materials read a normal map (R, G) and a metallic-roughness map (G, B) at
+ * the same texel. Where two images of the same size are read only as that pair, one
+ * RGBA8 texture holds both (the normal map's R, G, then the other's G, B), fetched once
+ * a pixel: the same texel values and mipmaps (GL makes them per channel) in the same
+ * memory as their two RG8 textures, and a trilinear fetch fewer (bench/sponza.txt's
+ * geometry pass at 1280x720 on llvmpipe 87.6 -> 70.6 ms, side by side; bench/README.md). */
+static void pair_maps(const em_assets *assets, image_uses *u)
+{
+    for (int i = 0; i < assets->image_count; i++)
+        u->partner[i] = PARTNER_UNSET;
+    for (int m = 0; m < assets->model_count; m++)
+        for (int i = 0; i < assets->models[m].material_count; i++) {
+            const em_material *material = &assets->models[m].materials[i];
+            int normal = material->normal_image, mr = material->metallic_roughness_image;
+            normal = normal == EM_NO_IMAGE ? EM_NO_IMAGE : em_stored_image(assets->images, normal);
+            mr = mr == EM_NO_IMAGE || !material->metallic_roughness
+                     ? EM_NO_IMAGE
+                     : em_stored_image(assets->images, mr);
+            propose_partner(u->partner, normal, mr);
+            propose_partner(u->partner, mr, normal);
         }
-        if (srgb[i])
+    for (int i = 0; i < assets->image_count; i++)
+        u->pair_normal[i] = EM_NO_IMAGE;
+    for (int i = 0; i < assets->image_count; i++)
+        if (packs_pair(u, assets->images, i))
+            u->pair_normal[i] = u->pair_normal[u->partner[i]] = i;
+}
+
+/* A normal map's R, G and a metallic-roughness map's G, B in one RGBA8 texture
+ * (pair_maps); in_place as upload_data_map's, in the normal map's pixels. */
+static GLuint upload_pair(const em_texture *normal, const em_texture *mr, bool in_place)
+{
+    size_t texels = (size_t)normal->width * (size_t)normal->height;
+    unsigned char *packed = in_place ? normal->pixels : malloc(texels * 4);
+    if (!packed)
+        return 0;
+    for (size_t t = 0; t < texels; t++) {
+        packed[t * 4] = normal->pixels[t * 4];
+        packed[t * 4 + 1] = normal->pixels[t * 4 + 1];
+        packed[t * 4 + 2] = mr->pixels[t * 4 + 1];
+        packed[t * 4 + 3] = mr->pixels[t * 4 + 2];
+    }
+    GLuint texture = upload_pixels(normal, packed, GL_RGBA8, GL_RGBA);
+    if (!in_place)
+        free(packed);
+    return texture;
+}
+
+/* Whether stored image i has a data texture made now: its own, or its pair's, made with
+ * the later of the two (both decoded by then). */
+static bool makes_data_texture(const image_uses *u, int i)
+{
+    int normal = u->pair_normal[i];
+    if (normal == EM_NO_IMAGE)
+        return u->data_channels[i] != 0;
+    int mr = u->partner[normal];
+    return i == (normal > mr ? normal : mr);
+}
+
+/* makes_data_texture's texture; false when it cannot be made */
+static bool upload_data(em_gpu_scene *gpu, em_assets *assets, const image_uses *u, int i,
+                        bool release)
+{
+    int normal = u->pair_normal[i];
+    if (normal == EM_NO_IMAGE)
+        return (gpu->linear_textures[i] =
+                    upload_data_map(&assets->images[i], u->data_channels[i], release)) != 0;
+    gpu->linear_textures[normal] =
+        upload_pair(&assets->images[normal], &assets->images[u->partner[normal]], release);
+    gpu->metallic_roughness_in_normal[normal] = true;
+    return gpu->linear_textures[normal] != 0;
+}
+
+/* Image by image, each freed right after its upload when release (a pair after the later
+ * of its two): the GL's copy (with its mipmaps, in main memory on llvmpipe) and the
+ * decoded one never all coexist. */
+static int upload_stored_images(em_gpu_scene *gpu, em_assets *assets, const image_uses *u,
+                                bool release)
+{
+    size_t freed = 0;
+    for (int i = 0; i < assets->image_count; i++) {
+        em_texture *image = &assets->images[i];
+        if (image->same_as != EM_NO_IMAGE)
+            continue;
+        if (u->srgb[i])
             gpu->srgb_textures[i] = upload_pixels(image, image->pixels, GL_SRGB8_ALPHA8, GL_RGBA);
-        if (data_channels[i] && !(gpu->linear_textures[i] = upload_data_map(image, data_channels[i], release)))
-            status = -1;
-        if (release)
+        int normal = u->pair_normal[i];
+        bool makes = makes_data_texture(u, i);
+        if (makes && !upload_data(gpu, assets, u, i, release))
+            return -1;
+        if (!release)
+            continue;
+        if (normal == EM_NO_IMAGE)
             free_pixels(image, &freed);
+        else if (makes) { /* the pair is uploaded: both go */
+            free_pixels(&assets->images[normal], &freed);
+            free_pixels(&assets->images[u->partner[normal]], &freed);
+        }
     }
     if (release)
         malloc_trim(0);
-    free(srgb);
-    free(data_channels);
+    return 0;
+}
+
+static int upload_textures(em_gpu_scene *gpu, em_assets *assets, bool release)
+{
+    size_t images = (size_t)(assets->image_count ? assets->image_count : 1);
+    image_uses u = {calloc(images, sizeof *u.srgb), calloc(images, sizeof *u.data_channels),
+                    calloc(images, sizeof *u.partner), calloc(images, sizeof *u.pair_normal)};
+    int status = u.srgb && u.data_channels && u.partner && u.pair_normal ? 0 : -1;
+    if (status == 0) {
+        image_roles(assets, u.srgb, u.data_channels);
+        pair_maps(assets, &u);
+        status = upload_stored_images(gpu, assets, &u, release);
+    }
+    for (int i = 0; i < assets->image_count && status == 0; i++) {
+        const em_texture *image = &assets->images[i];
+        gpu->opacity_has_alpha[i] = image->has_alpha;
+        int stored = em_stored_image(assets->images, i); /* its textures serve both */
+        gpu->srgb_textures[i] = gpu->srgb_textures[stored];
+        gpu->linear_textures[i] = gpu->linear_textures[stored];
+        gpu->metallic_roughness_in_normal[i] = gpu->metallic_roughness_in_normal[stored];
+    }
+    free(u.srgb);
+    free(u.data_channels);
+    free(u.partner);
+    free(u.pair_normal);
     return status;
 }
 
@@ -239,9 +369,11 @@ int em_gpu_scene_upload(em_gpu_scene *gpu, em_assets *assets, bool release, em_e
     gpu->srgb_textures = calloc(images, sizeof(GLuint));
     gpu->linear_textures = calloc(images, sizeof(GLuint));
     gpu->opacity_has_alpha = calloc(images, sizeof(bool));
+    gpu->metallic_roughness_in_normal = calloc(images, sizeof(bool));
     gpu->image_count = assets->image_count;
     gpu->has_emission = scene_has_emission(assets);
-    if (!gpu->models || !gpu->srgb_textures || !gpu->linear_textures || !gpu->opacity_has_alpha)
+    if (!gpu->models || !gpu->srgb_textures || !gpu->linear_textures ||
+        !gpu->opacity_has_alpha || !gpu->metallic_roughness_in_normal)
         return em_error_set(err, EM_EXIT_CONTEXT, NULL, 0, 0, "out of memory uploading the scene");
     for (int m = 0; m < assets->model_count; m++) {
         if (upload_model(&gpu->models[m], &assets->models[m], release))
@@ -259,10 +391,10 @@ int em_gpu_scene_upload(em_gpu_scene *gpu, em_assets *assets, bool release, em_e
 
 void em_gpu_scene_warm_up(void)
 {
-    /* sRGB colour maps and two-channel data maps (normal, metallic-roughness): glTF's */
+    /* sRGB colour maps and a normal map with its metallic-roughness map (pair_maps): glTF's */
     static const struct {
         GLenum internal_format, format;
-    } formats[] = {{GL_SRGB8_ALPHA8, GL_RGBA}, {GL_RG8, GL_RG}};
+    } formats[] = {{GL_SRGB8_ALPHA8, GL_RGBA}, {GL_RGBA8, GL_RGBA}};
     static const unsigned char texels[4 * 4 * 4] = {0};
     for (size_t f = 0; f < sizeof formats / sizeof formats[0]; f++) {
         em_texture image = {.width = 4, .height = 4};
@@ -290,5 +422,6 @@ void em_gpu_scene_free(em_gpu_scene *gpu)
     free(gpu->srgb_textures);
     free(gpu->linear_textures);
     free(gpu->opacity_has_alpha);
+    free(gpu->metallic_roughness_in_normal);
     memset(gpu, 0, sizeof *gpu);
 }

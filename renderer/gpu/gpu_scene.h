@@ -1,6 +1,7 @@
 /* gpu_scene: the scene's meshes and textures on the GPU, uploaded once before the first
  * frame: one vertex/index buffer pair per model, one texture per image and colour space
- * (diffuse and emissive maps are sRGB, the other maps linear), mipmapped. */
+ * (diffuse and emissive maps are sRGB, the other maps linear), mipmapped; a normal map
+ * and the metallic-roughness map read only beside it share one. */
 #ifndef EM_GPU_SCENE_H
 #define EM_GPU_SCENE_H
 
@@ -28,6 +29,10 @@ typedef struct {
     GLuint *srgb_textures;   /* per image; 0 where no material uses it as a diffuse map */
     GLuint *linear_textures; /* per image; 0 where no material uses it as data */
     bool *opacity_has_alpha; /* per image: a map_d's alpha (true) or red (false) cuts */
+    /* per image: its linear texture holds in B, A the G, B of the metallic-roughness map
+     * that every material reading it as a normal map reads (gpu_scene.c, pair_maps),
+     * which has no texture of its own */
+    bool *metallic_roughness_in_normal;
     int image_count;
     bool has_emission; /* a material emits or has an occlusion map: the geometry pass
                           fills the G-buffer's emission target */

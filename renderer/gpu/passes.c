@@ -10,6 +10,20 @@
 
 /* ---------------------------------------------------------------- drawing meshes */
 
+/* Whether a material's metallic-roughness map is read from its normal map's texture
+ * (gpu_scene.h). */
+static bool packs_metallic_roughness(const em_gpu_scene *gpu, const em_material *m)
+{
+    return m->normal_image != EM_NO_IMAGE && gpu->metallic_roughness_in_normal[m->normal_image];
+}
+
+/* The EM_MAP_* bits of the program that draws a material's meshes. */
+static unsigned material_maps(const em_pipeline *p, const em_material *m)
+{
+    return em_material_maps(m) |
+           (packs_metallic_roughness(&p->gpu, m) ? EM_MAP_PACKED_METALLIC_ROUGHNESS : 0u);
+}
+
 /* The fields beyond the original's (man/emerald.1, MATERIALS). */
 static void set_file_material(const em_pipeline *p, const em_material_uniforms *u,
                               const em_material *m)
@@ -25,7 +39,7 @@ static void set_file_material(const em_pipeline *p, const em_material_uniforms *
         glBindTextureUnit(EM_UNIT_EMISSIVE_MAP, gpu->srgb_textures[m->emissive_image]);
     if (m->occlusion_image != EM_NO_IMAGE)
         glBindTextureUnit(EM_UNIT_OCCLUSION_MAP, gpu->linear_textures[m->occlusion_image]);
-    if (m->metallic_roughness_image != EM_NO_IMAGE)
+    if (m->metallic_roughness_image != EM_NO_IMAGE && !packs_metallic_roughness(gpu, m))
         glBindTextureUnit(EM_UNIT_METALLIC_ROUGHNESS_MAP,
                           gpu->linear_textures[m->metallic_roughness_image]);
     if (m->opacity_image != EM_NO_IMAGE) {
@@ -139,7 +153,8 @@ static void draw_lit_meshes(em_pipeline *p, em_mesh_program kind, const em_pass_
         const em_model *model = &assets->models[model_index];
         const em_material *material =
             material_of(model, model->meshes[item.mesh].material, &default_material);
-        const em_mesh_variant *variant = em_programs_mesh(&p->programs, kind, material);
+        const em_mesh_variant *variant =
+            em_programs_mesh(&p->programs, kind, material_maps(p, material));
         if (!variant->program)
             continue; /* its build failed: the frame fails (programs->book) */
         if (variant != bound)

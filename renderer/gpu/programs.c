@@ -307,9 +307,8 @@ static unsigned alpha_test_maps(unsigned maps)
 }
 
 const em_mesh_variant *em_programs_mesh(em_programs *programs, em_mesh_program kind,
-                                        const em_material *material)
+                                        unsigned maps)
 {
-    unsigned maps = em_material_maps(material);
     if (kind == EM_MESH_BACK_DEPTH)
         maps = alpha_test_maps(maps);
     em_mesh_variant *variant = &programs->meshes[kind][maps];

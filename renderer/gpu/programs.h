@@ -211,10 +211,12 @@ GLuint em_programs_use(em_programs *programs, em_program_id id);
 /* The EM_MAP_* bits of a material: the maps it has, what its alpha test reads, whether
  * it is metallic-roughness and whether it emits. */
 unsigned em_material_maps(const em_material *material);
-/* The variant of `kind` that draws meshes of `material`, built on its first need (its
- * program 0 when that failed, the error in programs->book); the caller uses it. */
+/* The variant of `kind` that draws meshes of a material with the EM_MAP_* bits `maps`
+ * (em_material_maps, and where the scene's textures pack maps together), built on its
+ * first need (its program 0 when that failed, the error in programs->book); the caller
+ * uses it. */
 const em_mesh_variant *em_programs_mesh(em_programs *programs, em_mesh_program kind,
-                                        const em_material *material);
+                                        unsigned maps);
 /* The untiled lighting program of lighting variant `variant` built for key (its lights
  * unrolled), built on its first need in the same way; NULL where there is none: a count
  * over EM_MAX_UNROLLED_LIGHTS, a new count once EM_MOST_UNROLLED_COUNTS have programs, or

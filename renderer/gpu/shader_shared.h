@@ -56,7 +56,8 @@
 #define EM_MAP_BASE_ALPHA 128        /* alpha test: the base colour's alpha */
 #define EM_MAP_METALLIC_MODEL 256    /* a metallic-roughness (glTF) material */
 #define EM_MAP_EMISSION 512          /* a non-zero emissive colour (EM_MAP_EMISSIVE with it) */
-#define EM_MATERIAL_VARIANTS 1024    /* every set of the bits above */
+#define EM_MAP_PACKED_METALLIC_ROUGHNESS 1024 /* in the normal map's B, A (gpu_scene.h) */
+#define EM_MATERIAL_VARIANTS 2048    /* every set of the bits above */
 
 /* The G-buffer quantities a frame can write as AOVs (files/aov.c names them; the buffer
  * view shader computes them by these codes). */

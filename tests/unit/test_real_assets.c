@@ -330,41 +330,93 @@ static void test_gltf_material(void)
 }
 
 /* Data maps are stored with just the channels read (gpu/gpu_scene.c); they must read
- * back what the file holds: a metallic-roughness map alone (green and blue kept), and
- * the same image as the occlusion map too (red, green and blue kept). Its texels: red
+ * back what the file holds: a metallic-roughness map alone (green and blue kept), the
+ * same image as the occlusion map too (red, green and blue kept), and beside a normal map
+ * of its size (both in one texture, the normal's red and green first). Its texels: red
  * 30, green 128 (roughness), blue 64 (metallic), over a base colour of white x 0.5. */
 static void test_gltf_data_maps(void)
 {
     write_uniform_png("white.png", 255, 255, 255);
     write_uniform_png("mr.png", 30, 128, 64);
+    write_uniform_png("flat.png", 128, 128, 255);
     double roughness = 128 / 255.0, metallic = 64 / 255.0;
     double a = roughness * roughness > 0.03 ? roughness * roughness : 0.03;
     double shininess = 2 / (a * a) - 2, specular = 0.04 + (0.5 - 0.04) * metallic;
-    static const char *const materials[2][2] = {
+    static const char *const materials[3][2] = {
         {"", "a metallic-roughness map (2 channels kept)"},
-        {",\"occlusionTexture\":{\"index\":1}", "an ORM map, also the occlusion map (3 kept)"}};
+        {",\"occlusionTexture\":{\"index\":1}", "an ORM map, also the occlusion map (3 kept)"},
+        {",\"normalTexture\":{\"index\":2}", "a metallic-roughness map beside a normal map"}};
     int x, y;
     project((const float[]){1, 0, 0}, &x, &y);
-    for (int m = 0; m < 2; m++) {
+    for (int m = 0; m < 3; m++) {
         char material[512];
         snprintf(material, sizeof material,
                  "{\"pbrMetallicRoughness\":{\"baseColorFactor\":[0.5,0.5,0.5,1],"
                  "\"baseColorTexture\":{\"index\":0},"
                  "\"metallicRoughnessTexture\":{\"index\":1}}%s}", materials[m][0]);
-        write_half_gltf_with(material, "\"textures\":[{\"source\":0},{\"source\":1}],"
-                                       "\"images\":[{\"uri\":\"white.png\"},{\"uri\":\"mr.png\"}]");
+        write_half_gltf_with(material,
+                             "\"textures\":[{\"source\":0},{\"source\":1},{\"source\":2}],"
+                             "\"images\":[{\"uri\":\"white.png\"},{\"uri\":\"mr.png\"},"
+                             "{\"uri\":\"flat.png\"}]");
         write_scene("maps.txt", "half.gltf");
         em_image image;
         char exr[32];
         snprintf(exr, sizeof exr, "maps%d.exr", m);
-        TAP_OK(render_exr("maps.txt", "--aov specular,shininess", exr, &image) == 0,
+        TAP_OK(render_exr("maps.txt", "--aov specular,shininess,normal", exr, &image) == 0,
                "the quad with %s renders", materials[m][1]);
+        TAP_NEAR(em_image_value(&image, "N.Z", x, y), 1.0, 0.001,
+                 "%s: the normal +Z (no normal map, or a flat one)", materials[m][1]);
         TAP_NEAR(em_image_value(&image, "shininess.Y", x, y), shininess, 0.05,
                  "%s: roughness from green, shininess %.2f", materials[m][1], shininess);
         TAP_NEAR(em_image_value(&image, "specular.Y", x, y), specular, 0.004,
                  "%s: metallic from blue, specular %.4f", materials[m][1], specular);
         em_image_free(&image);
     }
+}
+
+/* Two models whose materials read one normal map (the same picture, stored once) beside
+ * different metallic-roughness maps: the normal map's texture cannot hold both, so each
+ * quad keeps its own roughness (gpu_scene.c packs a pair only where its two images are
+ * read only together). */
+static void test_gltf_shared_normal_map(void)
+{
+    write_uniform_png("flat.png", 128, 128, 255);
+    static const struct {
+        const char *model, *mr_image;
+        unsigned char roughness;
+        float x;
+    } quads[2] = {{"left.gltf", "mr.png", 128, -2.5f}, {"right.gltf", "mr2.png", 200, 2.5f}};
+    char scene[512] = "[camera]\nposition 0 0 10\nlook_at 0 0 0\n[models]\n";
+    for (int q = 0; q < 2; q++) {
+        write_uniform_png(quads[q].mr_image, 30, quads[q].roughness, 0);
+        char images[256], from[1024], to[1024];
+        snprintf(images, sizeof images,
+                 "\"textures\":[{\"source\":0},{\"source\":1}],"
+                 "\"images\":[{\"uri\":\"flat.png\"},{\"uri\":\"%s\"}]", quads[q].mr_image);
+        write_half_gltf_with("{\"pbrMetallicRoughness\":{\"metallicRoughnessTexture\":"
+                             "{\"index\":1}},\"normalTexture\":{\"index\":0}}",
+                             images);
+        snprintf(from, sizeof from, "%s/half.gltf", folder);
+        snprintf(to, sizeof to, "%s/%s", folder, quads[q].model);
+        TAP_OK(rename(from, to) == 0, "%s written", quads[q].model);
+        size_t used = strlen(scene);
+        snprintf(scene + used, sizeof scene - used, "%s 0 0 0 | %g 0 0 | 0.5 | -1 0 | 0\n",
+                 quads[q].model, (double)quads[q].x);
+    }
+    write_text_file(folder, "shared.txt", scene);
+    em_image image;
+    TAP_OK(render_exr("shared.txt", "--aov shininess", "shared.exr", &image) == 0,
+           "two quads sharing a normal map, each with its own metallic-roughness map, render");
+    for (int q = 0; q < 2; q++) {
+        double roughness = quads[q].roughness / 255.0, a = roughness * roughness;
+        double shininess = 2 / (a * a) - 2;
+        int x, y;
+        project((const float[]){quads[q].x, 0, 0}, &x, &y);
+        TAP_NEAR(em_image_value(&image, "shininess.Y", x, y), shininess, 0.05 * shininess,
+                 "%s: its own roughness %.3f, shininess %.2f", quads[q].model, roughness,
+                 shininess);
+    }
+    em_image_free(&image);
 }
 
 /* glTF's doubleSided: a single-sided quad (the default) seen from behind is not drawn,
@@ -520,6 +572,7 @@ int main(void)
     test_obj_masks();
     test_gltf_material();
     test_gltf_data_maps();
+    test_gltf_shared_normal_map();
     test_gltf_sides();
     test_gltf_occlusion();
     test_repeated_pictures();
