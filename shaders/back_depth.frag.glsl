@@ -9,5 +9,5 @@ void main()
 {
     vec4 diffuse = em_has_diffuse_map ? texture(u_diffuse_map, v_uv) : vec4(u_diffuse_color, 1.0);
     em_alpha_test(diffuse);
-    out_back_depth = em_gbuffer_depth_shininess(v_world_position, 0.0).x;
+    out_back_depth = em_fragment_view_depth();
 }

@@ -6,7 +6,7 @@ layout(location = 2) out vec4 g_albedo_specular;
 
 void main()
 {
-    g_depth_shininess = em_gbuffer_depth_shininess(em_camera.position.xyz + em_camera.forward.xyz, 10.0);
+    g_depth_shininess = vec2(1.0, 10.0); // a surface one unit ahead
     g_normal = em_gbuffer_encode_normal(vec3(0.0, 1.0, 0.0));
     g_albedo_specular = em_gbuffer_encode_albedo_specular(vec3(0.5), 0.5);
     gl_FragDepth = 0.5;

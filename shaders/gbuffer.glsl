@@ -47,14 +47,6 @@ vec2 em_gbuffer_encode_normal(vec3 n)
     return n.z >= 0.0 ? n.xy : (1.0 - abs(n.yx)) * em_sign_not_zero(n.xy);
 }
 
-// What the geometry pass writes into the view depth target for a surface point: its
-// distance along the camera's forward axis, computed as the depth AOV always was (from
-// the interpolated world position, not 1 / gl_FragCoord.w, which rounds differently).
-vec2 em_gbuffer_depth_shininess(vec3 world, float shininess)
-{
-    return vec2(dot(world - em_camera.position.xyz, em_camera.forward.xyz), shininess);
-}
-
 // Albedo is stored as its square root in 8 bits, a gamma-2 curve that spends its codes
 // much as sRGB's does: above albedo 0.003 its steps are 0.75-1.34 times an sRGB8 code's,
 // finer below, and a value is within 0.0039 of the one written (sRGB8: 0.0045). It

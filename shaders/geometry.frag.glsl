@@ -22,7 +22,7 @@ layout(location = 5) out vec4 g_emission_occlusion; // emission (unlit), materia
 void main()
 {
     Surface surface = em_surface();
-    g_depth_shininess = em_gbuffer_depth_shininess(surface.position, surface.shininess);
+    g_depth_shininess = vec2(em_fragment_view_depth(), surface.shininess);
     g_normal = em_gbuffer_encode_normal(surface.normal);
     g_albedo_specular = em_gbuffer_encode_albedo_specular(surface.albedo, surface.specular);
 #ifdef EM_GEOMETRY_IDS

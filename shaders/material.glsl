@@ -79,6 +79,18 @@ vec3 em_mapped_normal(vec3 normal, vec4 normal_texel)
     return dot(mapped, mapped) > 1e-12 ? normalize(mapped) : normal;
 }
 
+// The view depth of the surface a mesh's fragment is drawn for, which the geometry pass
+// writes into the view depth target (gbuffer.glsl): its distance along the camera's
+// forward axis, the clip w of the perspective projection, whose inverse the rasteriser
+// interpolates anyway. Against the interpolated world position's distance (the same up to rounding:
+// a relative 1e-7), the geometry pass has 3 of its 12 varyings fewer, which llvmpipe
+// sets up per triangle and interpolates per pixel: side by side at 1280x720 the demo's
+// geometry pass 11.9 -> 10.7 ms, bench/sponza.txt's 82.0 -> 72.6 (bench/README.md).
+float em_fragment_view_depth()
+{
+    return 1.0 / gl_FragCoord.w;
+}
+
 // Alpha cut-outs: there is no sorted transparency, so BLEND is a mask at 0.5 too.
 void em_alpha_test(vec4 diffuse)
 {
