@@ -20,7 +20,7 @@ size_t em_limits_estimate_bytes(const em_render_options *options, const em_batch
     size_t frame = exr ? 16 : 4 * sample; /* one read-back of the beauty image */
     size_t aovs = (size_t)__builtin_popcount(batch->aovs) + (options->frame.mode == EM_MODE_VIEW);
     size_t aov_file = exr ? 16 : 4;
-    size_t per_pixel = em_renderer_bytes_per_pixel(&renderer)
+    size_t per_pixel = em_renderer_bytes_per_pixel(&renderer, &options->frame)
                        + 2 * frame                                  /* pixel pack buffers */
                        + 4 * sample + (exr ? 16 + 16 * aovs : 0)     /* frame buffers */
                        + 2 * (frame + aovs * aov_file + 4 * sample); /* two writer batches */

@@ -151,9 +151,11 @@ void em_renderer_read(em_renderer *renderer, const em_world *world, const em_fra
     em_pipeline_read_float(p, target == EM_TARGET_HDR, pixels);
 }
 
-size_t em_renderer_bytes_per_pixel(const em_renderer_desc *desc)
+size_t em_renderer_bytes_per_pixel(const em_renderer_desc *desc, const em_frame_params *frame)
 {
-    return em_target_bytes_per_pixel(em_renderer_desc_resolve(desc).bit_depth);
+    bool gtao_full = frame->ssao && frame->ao_method == EM_AO_GTAO &&
+                     frame->ao_resolution == EM_AO_FULL;
+    return em_target_bytes_per_pixel(em_renderer_desc_resolve(desc).bit_depth, gtao_full);
 }
 
 void em_renderer_destroy(em_renderer *renderer)

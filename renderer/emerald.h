@@ -281,10 +281,11 @@ typedef enum {
 void em_renderer_read(em_renderer *renderer, const em_world *world, const em_frame_params *params,
                       em_target target, em_aov aov, void *pixels);
 
-/* Bytes per pixel of the renderer's targets (in main memory on llvmpipe), for an
- * estimate of the memory a size needs before anything is made. em_renderer_create
- * refuses a size over the GL limits or one the driver cannot make (exit 2). */
-size_t em_renderer_bytes_per_pixel(const em_renderer_desc *desc);
+/* Bytes per pixel of the renderer's targets (in main memory on llvmpipe) for frames like
+ * `frame` (GTAO at full size makes more), for an estimate of the memory a size needs
+ * before anything is made. em_renderer_create refuses a size over the GL limits or one
+ * the driver cannot make (exit 2). */
+size_t em_renderer_bytes_per_pixel(const em_renderer_desc *desc, const em_frame_params *frame);
 
 void em_renderer_destroy(em_renderer *renderer);
 

@@ -22,10 +22,16 @@ static const target_format TARGETS[] = {
 };
 #define TARGET_COUNT (int)(sizeof TARGETS / sizeof TARGETS[0])
 
-size_t em_target_bytes_per_pixel(int bit_depth)
+size_t em_target_bytes_per_pixel(int bit_depth, bool gtao_full)
 {
     /* view depth, normal, albedo, depth, two SSAO, HDR, output, AOV */
-    return 8 + 4 + 4 + 4 + 2 + 2 + 8 + (bit_depth == 16 ? 8 : 4) + 16;
+    size_t bytes = 8 + 4 + 4 + 4 + 2 + 2 + 8 + (bit_depth == 16 ? 8 : 4) + 16;
+    /* the AO pass's half-size targets, always made: three RG32F, the RG32UI texels and a
+     * DEPTH16 at a quarter of the pixels (8.5 bytes) */
+    bytes += 9;
+    /* GTAO at full size, made on its first use: the back faces' R32F and DEPTH32F, its
+     * texels (RG32UI), its term and the denoise's middle target (RG32F) */
+    return gtao_full ? bytes + 4 + 4 + 8 + 8 + 8 : bytes;
 }
 
 /* Whether the driver would make a width x height texture of the format (a proxy

@@ -6,13 +6,14 @@
 #ifndef EM_TARGET_LIMITS_H
 #define EM_TARGET_LIMITS_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "error.h"
 
-/* Bytes per pixel of every render target of the pipeline (pipeline.c create_targets),
- * at PNG bit depth 8 or 16. */
-size_t em_target_bytes_per_pixel(int bit_depth);
+/* Bytes per pixel of every render target of the pipeline (pipeline.c create_targets,
+ * ao_pass.c), at PNG bit depth 8 or 16; gtao_full: with GTAO's full-size targets. */
+size_t em_target_bytes_per_pixel(int bit_depth, bool gtao_full);
 
 /* Checks width x height; 0, or -1 with an EM_EXIT_USAGE error naming the size asked for
  * and the limit it passes (option names the option for the message, e.g. "--size").

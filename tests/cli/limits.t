@@ -43,18 +43,28 @@ is_exit 0 "the same lights at 64x36 render" \
     -- "$EMERALD" render "$tmp/quad/many-lights.txt" -q -s 64x36 -o "$tmp/lights-small.png"
 
 # ------------------------------------------------------------------ memory
-# 8000x8000 is within every GL limit of llvmpipe but needs about 4.8 GiB
+# 8000x8000 is within every GL limit of llvmpipe but needs about 5.3 GiB
 if { bash -c 'ulimit -v 4000000 && exec "$0" --version' "$EMERALD"; } >/dev/null 2>&1; then
     refused "$tmp/mem" "-s 8000x8000 under ulimit -v 4000000: not enough memory" \
-        '^emerald: error: --size 8000x8000: the render targets and frame buffers need about 4\.[0-9]+ GiB, but [0-3]\.[0-9]+ GiB of memory is available \(left under ulimit -v\)$' \
+        '^emerald: error: --size 8000x8000: the render targets and frame buffers need about 5\.[0-9]+ GiB, but [0-3]\.[0-9]+ GiB of memory is available \(left under ulimit -v\)$' \
         "the message names both numbers and where the limit comes from" \
         -- bash -c 'ulimit -v 4000000 && exec "$0" render "$1" -s 8000x8000 -o "$2"' \
         "$EMERALD" "$SCENE" "$tmp/mem/f.png"
+    # GTAO at full size makes five targets more (about 32 bytes a pixel): at 6000x6000
+    # about 1.07 GiB more than the hemisphere's 2.98 GiB
+    for ao in "hemisphere 2" "gtao 4"; do
+        set -- $ao
+        refused "$tmp/mem-$1" "-s 6000x6000 --ao $1 under ulimit -v 3000000: not enough memory" \
+            "^emerald: error: --size 6000x6000: the render targets and frame buffers need about $2\\.[0-9]+ GiB, but" \
+            "--ao $1 at full size: about $2.x GiB" \
+            -- bash -c 'ulimit -v 3000000 && exec "$0" render "$1" -s 6000x6000 --ao "$2" -o "$3"' \
+            "$EMERALD" "$SCENE" "$1" "$tmp/mem-$1/f.png"
+    done
     is_exit 0 "a small frame under the same ulimit -v renders" \
         -- bash -c 'ulimit -v 4000000 && exec "$0" render "$1" -q -s 64x36 -o "$2"' \
         "$EMERALD" "$SCENE" "$tmp/small/f.png"
 else
-    skip "this build cannot start under ulimit -v (a sanitizer build reserves more)" 4
+    skip "this build cannot start under ulimit -v (a sanitizer build reserves more)" 10
 fi
 
 # ------------------------------------------------------------------ what fits
