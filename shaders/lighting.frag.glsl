@@ -18,13 +18,14 @@ layout(binding = EM_UNIT_EMISSION) uniform sampler2D g_emission_occlusion;
 
 uniform vec3 u_background;
 
-// adds the pixel's lights to color one at a time (as the forward pass adds them)
+// adds the pixel's lights to color, summed one at a time (as the forward pass sums them)
 // add_lights(color, pixel, g, view_direction, albedo_specular, occlusion)
 #ifdef EM_LIGHT_TILES // with tile_lights.glsl
 void add_lights(inout vec3 color, ivec2 pixel, EmGeometry g, vec3 view_direction,
                 vec4 albedo_specular, float occlusion)
 {
     EmLightLoop loop = em_light_loop(g.covered);
+    EmLit lit = EmLit(vec3(0.0), vec3(0.0));
     int summaries = em_tile_summaries();
     int first = em_tile_first_word(pixel / EM_LIGHT_TILE_SIZE);
     for (int j = 0; j < summaries; j++) {
@@ -36,12 +37,12 @@ void add_lights(inout vec3 color, ivec2 pixel, EmGeometry g, vec3 view_direction
             while (bits != 0u) {
                 int b = findLSB(bits);
                 bits &= bits - 1u;
-                color += em_shade_light(w * 32 + b, loop, g.position, g.normal,
-                                        view_direction, albedo_specular.rgb,
-                                        albedo_specular.a, g.shininess, occlusion);
+                em_shade_light(w * 32 + b, loop, g.position, g.normal, view_direction,
+                               g.shininess, lit);
             }
         }
     }
+    color += em_lit_color(lit, albedo_specular.rgb, albedo_specular.a, occlusion);
 }
 #elif defined(EM_UNROLLED_LIGHTS)
 // EM_UNROLLED_LIGHTS is EM_LIGHT(0) EM_LIGHT(1) ... EM_LIGHT(count - 1). llvmpipe keeps a
@@ -52,21 +53,22 @@ void add_lights(inout vec3 color, ivec2 pixel, EmGeometry g, vec3 view_direction
                 vec4 albedo_specular, float occlusion)
 {
     EmLightLoop loop = em_light_loop(g.covered);
+    EmLit lit = EmLit(vec3(0.0), vec3(0.0));
 #define EM_LIGHT(i)                                                                        \
-    color += em_shade_light(i, loop, g.position, g.normal, view_direction,                 \
-                            albedo_specular.rgb, albedo_specular.a, g.shininess, occlusion);
+    em_shade_light(i, loop, g.position, g.normal, view_direction, g.shininess, lit);
     EM_UNROLLED_LIGHTS
 #undef EM_LIGHT
+    color += em_lit_color(lit, albedo_specular.rgb, albedo_specular.a, occlusion);
 }
 #else
 void add_lights(inout vec3 color, ivec2 pixel, EmGeometry g, vec3 view_direction,
                 vec4 albedo_specular, float occlusion)
 {
     EmLightLoop loop = em_light_loop(g.covered);
+    EmLit lit = EmLit(vec3(0.0), vec3(0.0));
     for (int i = 0; i < loop.light_count; i++)
-        color += em_shade_light(i, loop, g.position, g.normal, view_direction,
-                                albedo_specular.rgb, albedo_specular.a, g.shininess,
-                                occlusion);
+        em_shade_light(i, loop, g.position, g.normal, view_direction, g.shininess, lit);
+    color += em_lit_color(lit, albedo_specular.rgb, albedo_specular.a, occlusion);
 }
 #endif
 

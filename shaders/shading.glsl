@@ -43,8 +43,20 @@ EmLightLoop em_light_loop(bool alive)
     return EmLightLoop(em_read_once(u_light_count, alive), em_read_once(u_attenuation, alive));
 }
 
-vec3 em_shade_light(int i, EmLightLoop loop, vec3 position, vec3 normal, vec3 view_direction,
-                    vec3 albedo, float specular, float shininess, float occlusion)
+// What a pixel's lights add, before its albedo, occlusion and specular intensity, which
+// are the same for every light and multiply the sums once (em_lit_color) instead of each
+// light's term: 7 operations fewer a light, side by side at 1280x720 bench/sponza.txt's
+// lighting pass 94.0 -> 85.8 and 92.5 -> 88.9 ms (33 lights), bench/lights.txt's tiled one
+// 1083 -> 950 ms; the pictures the same but for rounding (the demo's frame 60: one pixel
+// of 230400 by 1/255; bench/README.md).
+struct EmLit {
+    vec3 diffuse;   // sum of attenuation * N.L * colour
+    vec3 highlight; // sum of attenuation * (R.V)^shininess * colour
+};
+
+// Adds light i to the sums.
+void em_shade_light(int i, EmLightLoop loop, vec3 position, vec3 normal, vec3 view_direction,
+                    float shininess, inout EmLit lit)
 {
     Light light = em_light(i);
     // The direction and distance from one inverse square root, and the reflection's dot
@@ -63,12 +75,19 @@ vec3 em_shade_light(int i, EmLightLoop loop, vec3 position, vec3 normal, vec3 vi
     float diffuse = max(facing, 0.0);
     float mirrored =
         2.0 * facing * dot(view_direction, normal) - dot(view_direction, light_direction);
-    float highlight = specular * pow(max(mirrored, 0.0), shininess);
-    vec3 lit = attenuation * (occlusion * diffuse + highlight) * light.color.rgb * albedo;
+    float highlight = pow(max(mirrored, 0.0), shininess);
     // cut off by a select, not an early return: SIMD lanes shade every light anyway, and
     // the return's masks cost more (the demo's lighting 51.6 -> 50.0 ms, bench/lights.txt
     // the same)
-    return distance > light.position.w ? vec3(0.0) : lit;
+    attenuation = distance > light.position.w ? 0.0 : attenuation;
+    lit.diffuse += attenuation * diffuse * light.color.rgb;
+    lit.highlight += attenuation * highlight * light.color.rgb;
+}
+
+// A pixel's lit colour from its lights' sums.
+vec3 em_lit_color(EmLit lit, vec3 albedo, float specular, float occlusion)
+{
+    return (occlusion * lit.diffuse + specular * lit.highlight) * albedo;
 }
 
 vec3 em_ambient(vec3 albedo, float occlusion)
@@ -83,8 +102,8 @@ vec3 em_shade(vec3 position, vec3 normal, vec3 albedo, float specular, float shi
     vec3 view_direction = normalize(u_camera_position - position);
     vec3 color = em_ambient(albedo, occlusion);
     EmLightLoop loop = em_light_loop(alive);
+    EmLit lit = EmLit(vec3(0.0), vec3(0.0));
     for (int i = 0; i < loop.light_count; i++)
-        color += em_shade_light(i, loop, position, normal, view_direction, albedo, specular,
-                                shininess, occlusion);
-    return color;
+        em_shade_light(i, loop, position, normal, view_direction, shininess, lit);
+    return color + em_lit_color(lit, albedo, specular, occlusion);
 }
