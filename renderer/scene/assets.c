@@ -458,7 +458,11 @@ static void fill_vertex(const struct aiMesh *source, unsigned i, const struct ai
     }
     if (source->mTextureCoords[0]) {
         vertex->uv[0] = source->mTextureCoords[0][i].x;
-        vertex->uv[1] = source->mTextureCoords[0][i].y;
+        /* v = 0 is the image's bottom row in Assimp's convention; its textures are
+         * uploaded top row first (texture_decode.c), which GL puts at t = 0. t = 1 - v
+         * samples the same texel under every wrap mode, and the tangent frame is
+         * Assimp's, made from v. */
+        vertex->uv[1] = 1.0f - source->mTextureCoords[0][i].y;
     }
     repair_frame(vertex);
     vertex->tangent[3] = handedness(vertex->normal, vertex->tangent, bitangent);

@@ -74,12 +74,14 @@ static bool png_header_size(const unsigned char *bytes, size_t size, long *width
     return true;
 }
 
-/* Flipped to GL's origin and scanned for alpha here, on the worker, not on the thread
- * that waits for all of them. */
+/* Scanned for alpha here, on the worker, not on the thread that waits for all of them.
+ * The rows stay top first, as files store them, though GL's first row is its bottom one:
+ * the meshes' texture coordinates are turned instead (assets.c, fill_vertex), once a
+ * vertex, where turning the pixels was a copy of every texel (on Sponza 0.14 s of the
+ * texture decode's 0.87). */
 void em_texture_adopt_pixels(unsigned char *pixels, int width, int height,
                              em_decoded_image *out)
 {
-    em_flip_rows(pixels, (size_t)width * 4, height);
     bool has_alpha = false;
     for (size_t i = 3; i < (size_t)width * height * 4 && !has_alpha; i += 4)
         has_alpha = pixels[i] < 255;
