@@ -28,7 +28,7 @@ typedef struct {
 } em_vertex;
 
 typedef struct {
-    unsigned char *pixels; /* RGBA8, bottom row first (GL's texture origin) */
+    unsigned char *pixels; /* RGBA8, top row first, as files store them (texture_decode.c) */
     int width, height;
     char *name;            /* file path, or "MODEL*N" for an embedded texture */
     bool has_alpha;        /* some texel's alpha is under 255 */
