@@ -13,7 +13,7 @@
 #include <stddef.h>
 
 typedef struct {
-    unsigned char *pixels; /* RGBA8, bottom row first (GL's origin); NULL on failure */
+    unsigned char *pixels; /* RGBA8, top row first, as stored; NULL on failure */
     int width, height;
     bool has_alpha;        /* some texel's alpha is under 255 */
     char *problem;         /* on failure: the whole warning ("MODEL: texture X cannot ...") */
