@@ -237,7 +237,11 @@ lighting_ratios() {
     echo "demo (g) lighting fragment / tiled:     $g ($1 ms / $2 ms; $(verdict "$g" 0.99) < 1)"
     set -- $(lighting_pair bench/lights.txt 0-2 auto tiled --light-cutoff 0.004)
     g=$(ratio "$1" "$2")
-    echo "lights (g) 1024 lights auto / tiled:    $g ($1 ms / $2 ms; $(verdict "$g" 1) <= 1)"
+    # which pass auto chose (-v): where it is the tiled one in every frame, the two
+    # figures time the same pass and differ by the machine's noise
+    chose=$("$EMERALD" render bench/lights.txt -s $SIZE -f 0-2 --no-write --light-cutoff 0.004 \
+        -o "$work/lighting/c_#.png" -v 2>&1 | sed -n 's/^emerald: lighting pass: //p')
+    echo "lights (g) 1024 lights auto / tiled:    $g ($1 ms / $2 ms; $(verdict "$g" 1) <= 1; auto's pass: $chose)"
 }
 
 # (e), (e2), (e3): the AO lines (BENCH_ONLY=e runs only these)

@@ -77,8 +77,8 @@ static bool png_header_size(const unsigned char *bytes, size_t size, long *width
 /* Scanned for alpha here, on the worker, not on the thread that waits for all of them.
  * The rows stay top first, as files store them, though GL's first row is its bottom one:
  * the meshes' texture coordinates are turned instead (assets.c, fill_vertex), once a
- * vertex, where turning the pixels was a copy of every texel (on Sponza 0.14 s of the
- * texture decode's 0.87). */
+ * vertex, where turning the pixels was a copy of every texel (side by side, Sponza's
+ * texture decode 0.93 -> 0.87 s; bench/README.md). */
 void em_texture_adopt_pixels(unsigned char *pixels, int width, int height,
                              em_decoded_image *out)
 {
