@@ -140,7 +140,9 @@ FUZZ_BUILD   := build-fuzz
 FUZZ_FLAGS   := -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
                 -fno-omit-frame-pointer
 FUZZ_LIB_SRC := renderer/util/error.c renderer/util/util.c renderer/scene/scene.c \
-                renderer/scene/assets.c renderer/scene/model_guard.c cli/framespec.c \
+                renderer/scene/assets.c renderer/scene/model_guard.c \
+                renderer/scene/material_rules.c renderer/scene/texture_decode.c \
+                renderer/scene/texture_lookup.c renderer/files/timing.c cli/framespec.c \
                 cli/sanitizer_options.c
 FUZZ_LIB_OBJ := $(FUZZ_LIB_SRC:%.c=$(FUZZ_BUILD)/%.o)
 FUZZ_BIN     := $(FUZZ_TARGETS:%=$(FUZZ_BUILD)/fuzz_%)
