@@ -85,6 +85,16 @@ static bool at_word(const cursor *c, const char *word)
     return starts_with(c, word) && c->at + length < c->end && isspace(c->at[length]);
 }
 
+/* Where Assimp's PLY reader looks for its magic: the first line, or the second where the
+ * first byte ends a line ('\n', '\r', '\f' or NUL: it skips through the first '\n'). A
+ * header seen only at the start let "\nply" with a count of 4e9 through, which hung it. */
+static cursor ply_magic_line(cursor c)
+{
+    if (c.at < c.end && (*c.at == '\n' || *c.at == '\r' || *c.at == '\f' || *c.at == '\0'))
+        skip_line(&c);
+    return c;
+}
+
 /* Assimp's PLY reader takes any line starting with "ply", in any case, as its magic; it
  * is picked by a .ply name, or else by the word "ply" in the data. */
 static bool is_ply(const cursor *c, bool by_name)
@@ -271,9 +281,9 @@ size_t em_model_guard_wanted(const unsigned char *head, size_t head_size, size_t
 int em_model_guard_check(const unsigned char *head, size_t head_size, size_t size,
                          const char *format, char *why, size_t why_size)
 {
-    cursor c = {head, head + head_size};
-    if (is_ply(&c, format && strcasecmp(format, "ply") == 0))
-        return check_ply(c, head_size, size, why, why_size);
+    cursor c = {head, head + head_size}, magic = ply_magic_line(c);
+    if (is_ply(&magic, format && strcasecmp(format, "ply") == 0))
+        return check_ply(magic, head_size, size, why, why_size);
     if (starts_with(&c, "glTF"))
         return check_glb(head, head_size, size, why, why_size);
     if (is_gltf_json(c, format))

@@ -326,6 +326,13 @@ printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty floa
 refused index-out-of-range.ply 'out of range'
 printf 'ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nend_header\n0\n' >"$B/count-4e9.ply"
 refused count-4e9.ply 'announces 4000000000 elements'
+# Assimp reads the magic from the second line where the first byte ends a line (\n, \r,
+# \f, NUL): the same header there hung it or made it allocate for 4e9 vertices.
+for first in '\n' '\r\n' '\rjunk\n' '\fjunk\n'; do
+    printf "${first}ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nend_header\n0\n" \
+        >"$B/second-line-magic.ply"
+    refused second-line-magic.ply 'announces 4000000000 elements'
+done
 printf 'OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$B/faces-1e9.off"
 refused faces-1e9.off 'announces 1000000000 faces'
 head -c 3000 /dev/zero | tr '\0' '\377' >"$B/garbage.glb"

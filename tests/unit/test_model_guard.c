@@ -50,6 +50,14 @@ int main(void)
            "obj", 0, NULL);
     expect("end_header at the very end of the data", "ply\nformat ascii 1.0\nend_header",
            "ply", 0, NULL);
+    expect("the magic on the second line after a line end (Assimp skips the first line)",
+           "\r\nply\nelement vertex 4000000000\nend_header\n", "ply", -1,
+           "announces 4000000000");
+    expect_bytes("... after a NUL and the rest of its line",
+                 BYTES("\0junk\nply\nelement vertex 4000000000\nend_header\n"), "glb", -1,
+                 "announces 4000000000");
+    expect("a first line that does not start with a line end is not skipped",
+           "junk\nply\nelement vertex 4000000000\nend_header\n", "ply", 0, NULL);
     expect("a 30-digit count saturates instead of wrapping",
            "ply\nelement v 123456789012345678901234567890\nend_header\n", "ply", -1,
            "18446744073709551615");
