@@ -79,10 +79,18 @@ static int refuse(char *why, size_t why_size, uint64_t count, const char *what, 
 
 /* ---- PLY: `element NAME COUNT` lines up to `end_header` ------------------------------ */
 
+/* What ends a token for Assimp's PLY header parser (TokenMatch): a blank or a line end,
+ * not C's isspace, which also takes '\v': "end_header\v" is no end to Assimp, which
+ * then read on for a header end that never came (found by make fuzz). */
+static bool ends_ply_token(unsigned char c)
+{
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\0' || c == '\f';
+}
+
 static bool at_word(const cursor *c, const char *word)
 {
     size_t length = strlen(word);
-    return starts_with(c, word) && c->at + length < c->end && isspace(c->at[length]);
+    return starts_with(c, word) && c->at + length < c->end && ends_ply_token(c->at[length]);
 }
 
 /* Where Assimp's PLY reader looks for its magic: the first line, or the second where the

@@ -333,6 +333,11 @@ for first in '\n' '\r\n' '\rjunk\n' '\fjunk\n'; do
         >"$B/second-line-magic.ply"
     refused second-line-magic.ply 'announces 4000000000 elements'
 done
+# "end_header" then a vertical tab is no header end to Assimp, which read on for one and
+# hung on this file (found by make fuzz)
+printf 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\v\0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n' \
+    >"$B/end-header-vt.ply"
+refused end-header-vt.ply 'no end_header line'
 printf 'OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$B/faces-1e9.off"
 refused faces-1e9.off 'announces 1000000000 faces'
 head -c 3000 /dev/zero | tr '\0' '\377' >"$B/garbage.glb"

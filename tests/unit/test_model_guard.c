@@ -56,6 +56,11 @@ int main(void)
     expect_bytes("... after a NUL and the rest of its line",
                  BYTES("\0junk\nply\nelement vertex 4000000000\nend_header\n"), "glb", -1,
                  "announces 4000000000");
+    expect("\"end_header\" before a vertical tab ends no header (Assimp's token ends)",
+           "ply\nformat ascii 1.0\nelement vertex 4\nend_header\v\n0\n1\n2\n3\n", "ply", -1,
+           "no end_header");
+    expect("... before a form feed it does",
+           "ply\nformat ascii 1.0\nelement vertex 4\nend_header\f\n0\n1\n2\n3\n", "ply", 0, NULL);
     expect("a first line that does not start with a line end is not skipped",
            "junk\nply\nelement vertex 4000000000\nend_header\n", "ply", 0, NULL);
     expect("a 30-digit count saturates instead of wrapping",
