@@ -103,13 +103,30 @@ static cursor ply_magic_line(cursor c)
     return c;
 }
 
-/* Assimp's PLY reader takes any line starting with "ply", in any case, as its magic; it
- * is picked by a .ply name, or else by the word "ply" in the data. */
-static bool is_ply(const cursor *c, bool by_name)
+/* Formats whose one importer reads data by its name alone: a first line like "plyxyz"
+ * is theirs to reject. */
+static bool read_by_name_alone(const char *format)
+{
+    static const char *const formats[] = {"obj", "off", "stl"};
+    for (size_t i = 0; format && i < sizeof formats / sizeof formats[0]; i++)
+        if (strcasecmp(format, formats[i]) == 0)
+            return true;
+    return false;
+}
+
+/* Assimp's PLY reader takes any line starting with "ply", in any case, as its magic. It
+ * reads data named .ply; data of no known name, or of a name whose importers all turn it
+ * down by its signature (.glb, .gltf), goes to the first importer that finds its token in
+ * the data, which for PLY is "ply" anywhere in its first bytes ("plyzgl" with no
+ * end_header hung it under the name .glb; found by make fuzz). Under the names of
+ * read_by_name_alone, only the word "ply" counts. */
+static bool is_ply(const cursor *c, const char *format)
 {
     if (c->end - c->at < 3 || strncasecmp((const char *)c->at, "ply", 3) != 0)
         return false;
-    return by_name || c->end - c->at == 3 || !isalnum(c->at[3]);
+    if (!read_by_name_alone(format))
+        return true;
+    return c->end - c->at == 3 || !isalnum(c->at[3]);
 }
 
 /* Assimp 5.2 loops forever on a header that ends before its end_header line (a file cut
@@ -290,7 +307,7 @@ int em_model_guard_check(const unsigned char *head, size_t head_size, size_t siz
                          const char *format, char *why, size_t why_size)
 {
     cursor c = {head, head + head_size}, magic = ply_magic_line(c);
-    if (is_ply(&magic, format && strcasecmp(format, "ply") == 0))
+    if (is_ply(&magic, format))
         return check_ply(magic, head_size, size, why, why_size);
     if (starts_with(&c, "glTF"))
         return check_glb(head, head_size, size, why, why_size);

@@ -338,6 +338,10 @@ done
 printf 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\v\0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n' \
     >"$B/end-header-vt.ply"
 refused end-header-vt.ply 'no end_header line'
+# no importer reads .glb data without glTF's signature, so Assimp took this for PLY by the
+# "ply" in it and hung on the header without its end (found by make fuzz)
+printf 'plyzgl\nformat ascii 1.0\nelement vertex 4000\n' >"$B/loose-ply-magic.glb"
+refused loose-ply-magic.glb 'no end_header line'
 printf 'OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$B/faces-1e9.off"
 refused faces-1e9.off 'announces 1000000000 faces'
 head -c 3000 /dev/zero | tr '\0' '\377' >"$B/garbage.glb"

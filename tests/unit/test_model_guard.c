@@ -48,6 +48,10 @@ int main(void)
            -1, "no end_header");
     expect("the same text in a file not named .ply is not PLY", "plyxyz\nformat ascii 1.0\n",
            "obj", 0, NULL);
+    expect("... but is under a name no importer takes it by (.glb: Assimp finds \"ply\")",
+           "plyzgl\nformat ascii 1.0\nelement vertex 4000\n", "glb", -1, "no end_header");
+    expect("... and under no name", "plyzgl\nformat ascii 1.0\nelement vertex 4000\n", NULL, -1,
+           "no end_header");
     expect("end_header at the very end of the data", "ply\nformat ascii 1.0\nend_header",
            "ply", 0, NULL);
     expect("the magic on the second line after a line end (Assimp skips the first line)",
