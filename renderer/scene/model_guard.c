@@ -1,5 +1,6 @@
 /* model_guard: header counts of PLY, OFF and GLB data checked against the data's size, a
- * PLY header checked for its end, and the MIME types of a glTF's JSON for their '/'.
+ * PLY header checked for its end, data named .gltf or .glb for glTF's signature, and the
+ * MIME types of a glTF's JSON for their '/'.
  *
  * Each element a header announces takes at least one byte of the data, so a count larger
  * than the size is a damaged or hostile header, whatever the format's encoding. The scan
@@ -303,12 +304,39 @@ size_t em_model_guard_wanted(const unsigned char *head, size_t head_size, size_t
     return wanted < size ? wanted : size;
 }
 
+/* ---- glTF by name: its signature ---------------------------------------------------- */
+
+/* Assimp's glTF importers read .gltf and .glb data only with glTF's signature, and data
+ * without it goes on to every other importer, each guessing by tokens it finds in it: the
+ * Open Game Engine Exchange importer took "Hvindexarrayt " named .gltf and read past the
+ * end of its buffer (found by make fuzz). Such data is no glTF, whatever it looks like. */
+static bool named_gltf(const char *format)
+{
+    return format && (strcasecmp(format, "gltf") == 0 || strcasecmp(format, "glb") == 0);
+}
+
+static bool has_gltf_signature(cursor c)
+{
+    if (starts_with(&c, "glTF"))
+        return true;
+    if (starts_with(&c, "\xEF\xBB\xBF"))
+        c.at += 3; /* a UTF-8 byte order mark */
+    skip_space(&c);
+    return c.at < c.end && *c.at == '{';
+}
+
 int em_model_guard_check(const unsigned char *head, size_t head_size, size_t size,
                          const char *format, char *why, size_t why_size)
 {
     cursor c = {head, head + head_size}, magic = ply_magic_line(c);
     if (is_ply(&magic, format))
         return check_ply(magic, head_size, size, why, why_size);
+    if (named_gltf(format) && !has_gltf_signature(c)) {
+        snprintf(why, why_size,
+                 "it is not glTF: a .gltf file holds JSON (from '{') and a .glb starts with "
+                 "\"glTF\"");
+        return -1;
+    }
     if (starts_with(&c, "glTF"))
         return check_glb(head, head_size, size, why, why_size);
     if (is_gltf_json(c, format))

@@ -342,6 +342,12 @@ refused end-header-vt.ply 'no end_header line'
 # "ply" in it and hung on the header without its end (found by make fuzz)
 printf 'plyzgl\nformat ascii 1.0\nelement vertex 4000\n' >"$B/loose-ply-magic.glb"
 refused loose-ply-magic.glb 'no end_header line'
+# not glTF, so Assimp's glTF importers passed it on, and its Open Game Engine Exchange
+# importer read past its buffer on the token "indexarray" (found by make fuzz)
+printf 'Hvindexarrayt ' >"$B/not-gltf.gltf"
+refused not-gltf.gltf 'not glTF'
+cp "$B/not-gltf.gltf" "$B/not-gltf.glb"
+refused not-gltf.glb 'not glTF'
 printf 'OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$B/faces-1e9.off"
 refused faces-1e9.off 'announces 1000000000 faces'
 head -c 3000 /dev/zero | tr '\0' '\377' >"$B/garbage.glb"

@@ -50,6 +50,13 @@ int main(void)
            "obj", 0, NULL);
     expect("... but is under a name no importer takes it by (.glb: Assimp finds \"ply\")",
            "plyzgl\nformat ascii 1.0\nelement vertex 4000\n", "glb", -1, "no end_header");
+    expect("data named .gltf without glTF's signature (Assimp would guess another format)",
+           "Hvindexarrayt ", "gltf", -1, "not glTF");
+    expect("... named .glb", "Hvindexarrayt ", "glb", -1, "not glTF");
+    expect("glTF JSON after a byte order mark and blanks", "\xEF\xBB\xBF \n{\"asset\":{}}", "gltf", 0,
+           NULL);
+    expect("the same data under another name is left to Assimp", "Hvindexarrayt ", "obj", 0,
+           NULL);
     expect("... and under no name", "plyzgl\nformat ascii 1.0\nelement vertex 4000\n", NULL, -1,
            "no end_header");
     expect("end_header at the very end of the data", "ply\nformat ascii 1.0\nend_header",
