@@ -213,7 +213,8 @@ ao_ms() {
 
 # (g): the median lighting_ms of a scene's frames for each of two --lighting paths, the
 # two rendered in turn four times, A B, B A, B A, A B (one path's runs are not all in one
-# stretch of the shared machine's load, and each goes first as often); prints "MS_A MS_B"
+# stretch of the shared machine's load, and each goes first as often); prints "MS_A MS_B".
+# Each run's -v lines are kept in $work/lighting-PATH-ROUND.log.
 lighting_pair() {
     scene=$1 frames=$2 a=$3 b=$4
     shift 4
@@ -221,9 +222,10 @@ lighting_pair() {
         order="$a $b"
         case $round in 2 | 3) order="$b $a" ;; esac
         for path in $order; do
-            "$EMERALD" render "$scene" -q -s $SIZE -f "$frames" --no-write --timings-sync \
+            "$EMERALD" render "$scene" -v -s $SIZE -f "$frames" --no-write --timings-sync \
                 --lighting "$path" "$@" --timings "$work/lighting-$path-$round.csv" \
-                -o "$work/lighting/f_#.png"
+                -o "$work/lighting/f_#.png" 2>"$work/lighting-$path-$round.log" ||
+                { cat "$work/lighting-$path-$round.log" >&2; exit 1; }
         done
     done
     for path in "$a" "$b"; do
@@ -237,10 +239,9 @@ lighting_ratios() {
     echo "demo (g) lighting fragment / tiled:     $g ($1 ms / $2 ms; $(verdict "$g" 0.99) < 1)"
     set -- $(lighting_pair bench/lights.txt 0-2 auto tiled --light-cutoff 0.004)
     g=$(ratio "$1" "$2")
-    # which pass auto chose (-v): where it is the tiled one in every frame, the two
-    # figures time the same pass and differ by the machine's noise
-    chose=$("$EMERALD" render bench/lights.txt -s $SIZE -f 0-2 --no-write --light-cutoff 0.004 \
-        -o "$work/lighting/c_#.png" -v 2>&1 | sed -n 's/^emerald: lighting pass: //p')
+    # which pass auto chose (its first run's -v): where it is the tiled one in every frame,
+    # the two figures time the same pass and differ by the machine's noise
+    chose=$(sed -n 's/^emerald: lighting pass: //p' "$work/lighting-auto-1.log")
     echo "lights (g) 1024 lights auto / tiled:    $g ($1 ms / $2 ms; $(verdict "$g" 1) <= 1; auto's pass: $chose)"
 }
 

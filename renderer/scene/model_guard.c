@@ -80,12 +80,18 @@ static int refuse(char *why, size_t why_size, uint64_t count, const char *what, 
 
 /* ---- PLY: `element NAME COUNT` lines up to `end_header` ------------------------------ */
 
+/* A line end to Assimp's text parsers (IsLineEnd). */
+static bool assimp_line_end(unsigned char c)
+{
+    return c == '\n' || c == '\r' || c == '\f' || c == '\0';
+}
+
 /* What ends a token for Assimp's PLY header parser (TokenMatch): a blank or a line end,
  * not C's isspace, which also takes '\v': "end_header\v" is no end to Assimp, which
  * then read on for a header end that never came (found by make fuzz). */
 static bool ends_ply_token(unsigned char c)
 {
-    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\0' || c == '\f';
+    return c == ' ' || c == '\t' || assimp_line_end(c);
 }
 
 static bool at_word(const cursor *c, const char *word)
@@ -95,11 +101,11 @@ static bool at_word(const cursor *c, const char *word)
 }
 
 /* Where Assimp's PLY reader looks for its magic: the first line, or the second where the
- * first byte ends a line ('\n', '\r', '\f' or NUL: it skips through the first '\n'). A
- * header seen only at the start let "\nply" with a count of 4e9 through, which hung it. */
+ * first byte ends a line (it skips through the first '\n'). A header seen only at the
+ * start let "\nply" with a count of 4e9 through, which hung it. */
 static cursor ply_magic_line(cursor c)
 {
-    if (c.at < c.end && (*c.at == '\n' || *c.at == '\r' || *c.at == '\f' || *c.at == '\0'))
+    if (c.at < c.end && assimp_line_end(*c.at))
         skip_line(&c);
     return c;
 }
@@ -321,8 +327,7 @@ static bool has_gltf_signature(cursor c)
         return true;
     if (starts_with(&c, "\xEF\xBB\xBF"))
         c.at += 3; /* a UTF-8 byte order mark */
-    skip_space(&c);
-    return c.at < c.end && *c.at == '{';
+    return is_gltf_json(c, NULL);
 }
 
 int em_model_guard_check(const unsigned char *head, size_t head_size, size_t size,
